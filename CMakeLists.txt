@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(gouge VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(GOUGE_WERROR "Treat warnings as errors" OFF)
+option(GOUGE_TESTS "Build the tests" ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GOUGE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(SUNDIALS REQUIRED)
+# CMake's own finder: pkg-config may point at the parallel HDF5 pulled in by SUNDIALS.
+set(HDF5_PREFER_PARALLEL OFF)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE GOUGE_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GOUGE_GIT_HASH)
+  set(GOUGE_GIT_HASH "unknown")
+endif()
+
+add_library(gouge_common INTERFACE)
+target_include_directories(gouge_common INTERFACE ${CMAKE_SOURCE_DIR})
+
+add_subdirectory(dem)
+add_subdirectory(continuum)
+add_subdirectory(coupling)
+
+if(GOUGE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,6 @@
+add_library(gouge_continuum
+  model_spec.cpp
+)
+target_link_libraries(gouge_continuum PUBLIC gouge_common Eigen3::Eigen
+  PRIVATE SUNDIALS::kinsol_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared)

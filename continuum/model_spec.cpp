@@ -1,0 +1,68 @@
+#include "continuum/model_spec.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace gouge::continuum {
+
+const char* to_string(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::local: return "local";
+    case ModelKind::ngf: return "ngf";
+    case ModelKind::localizing: return "localizing";
+    case ModelKind::automatic: return "auto";
+  }
+  return "?";
+}
+
+const char* to_string(WallKind kind) {
+  switch (kind) {
+    case WallKind::dirichlet: return "dirichlet";
+    case WallKind::neumann: return "neumann";
+    case WallKind::robin: return "robin";
+  }
+  return "?";
+}
+
+namespace {
+void require(bool ok, const std::string& key, double value, const std::string& range) {
+  if (ok && !std::isnan(value)) return;
+  std::ostringstream msg;
+  msg << key << " = " << value << ": allowed range " << range;
+  throw std::invalid_argument(msg.str());
+}
+void validate_wall(const WallCondition& w, const std::string& prefix) {
+  require(w.fluidity >= 0, prefix + "wall_fluidity", w.fluidity, ">= 0");
+  if (w.wall_friction) require(*w.wall_friction > 0, prefix + "wall_friction", *w.wall_friction, "> 0");
+  if (w.fluidity_ratio) require(*w.fluidity_ratio >= 0, prefix + "wall_fluidity_ratio", *w.fluidity_ratio, ">= 0");
+  require(w.robin_length > 0, prefix + "robin_length", w.robin_length, "> 0");
+}
+}  // namespace
+
+void validate(const ModelSpec& m, const Laws& laws) {
+  require(laws.friction.mu_qs >= 0, "laws.mu_qs", laws.friction.mu_qs, ">= 0");
+  require(laws.friction.a > 0, "laws.mu_a", laws.friction.a, "> 0");
+  require(laws.friction.b > 0 && laws.friction.b <= 3, "laws.mu_b", laws.friction.b, "(0, 3]");
+  require(laws.dilatancy.phi_qs >= 0 && laws.dilatancy.phi_qs < 1, "laws.phi_qs", laws.dilatancy.phi_qs, "[0, 1)");
+  require(laws.dilatancy.a > 0, "laws.phi_a", laws.dilatancy.a, "> 0");
+  require(laws.dilatancy.b > 0 && laws.dilatancy.b <= 3, "laws.phi_b", laws.dilatancy.b, "(0, 3]");
+  require(laws.c_N >= 0, "laws.c_N", laws.c_N, ">= 0");
+  require(laws.critical_porosity_excess > 0, "laws.critical_porosity_excess", laws.critical_porosity_excess, "> 0");
+  require(m.cells >= 3 && m.cells <= 1000000, "model.cells", m.cells, "[3, 1e6]");
+  require(m.nonlocal_amplitude >= 0, "model.nonlocal_amplitude", m.nonlocal_amplitude, ">= 0");
+  require(m.nonlocal_exponent > 0 && m.nonlocal_exponent <= 2, "model.nonlocal_exponent", m.nonlocal_exponent, "(0, 2]");
+  require(m.dilatancy_barrier >= 0, "model.dilatancy_barrier", m.dilatancy_barrier, ">= 0");
+  require(m.fluidity_time > 0, "model.fluidity_time", m.fluidity_time, "> 0");
+  require(m.dilatancy_strain > 0, "model.dilatancy_strain", m.dilatancy_strain, "> 0");
+  require(m.end_strain > 0, "model.end_strain", m.end_strain, "> 0");
+  require(m.relative_tolerance > 0 && m.relative_tolerance < 1, "model.relative_tolerance", m.relative_tolerance, "(0, 1)");
+  require(m.absolute_tolerance > 0, "model.absolute_tolerance", m.absolute_tolerance, "> 0");
+  require(m.residual_tolerance > 0, "model.residual_tolerance", m.residual_tolerance, "> 0");
+  require(m.max_iterations >= 1, "model.max_iterations", m.max_iterations, ">= 1");
+  require(m.auto_accuracy > 0 && m.auto_accuracy < 1, "model.auto_accuracy", m.auto_accuracy, "(0, 1)");
+  validate_wall(m.bottom, "model.bottom.");
+  validate_wall(m.top, "model.top.");
+}
+
+}  // namespace gouge::continuum

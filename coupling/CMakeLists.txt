@@ -1,0 +1,20 @@
+add_library(gouge_coupling
+  bench_dem.cpp
+  bench_continuum.cpp
+  checkpoint.cpp
+  commands.cpp
+  dem_command.cpp
+  dem_result.cpp
+  hdf5_io.cpp
+  progress.cpp
+  scene_file.cpp
+  version.cpp
+)
+target_compile_definitions(gouge_coupling PRIVATE GOUGE_VERSION="${PROJECT_VERSION}" GOUGE_GIT_HASH="${GOUGE_GIT_HASH}")
+target_include_directories(gouge_coupling PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(gouge_coupling
+  PUBLIC gouge_dem gouge_continuum
+  PRIVATE ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt GSL::gsl)
+
+add_executable(gouge main.cpp)
+target_link_libraries(gouge PRIVATE gouge_coupling CLI11::CLI11)

@@ -1,0 +1,18 @@
+#pragma once
+// `gouge bench`: throughput figures measured in one process, with the reference codes run
+// side by side on the same scene (LAMMPS for the DEM, SciPy for the continuum).
+#include <string>
+
+namespace gouge {
+
+struct BenchOptions {
+  std::string what = "dem";
+  bool quick = false;
+  bool skip_reference = false;
+};
+
+int run_bench(const BenchOptions& options);
+int run_dem_bench(const BenchOptions& options);
+int run_continuum_bench(const BenchOptions& options);
+
+}  // namespace gouge

@@ -1,0 +1,147 @@
+// DEM throughput: particle-steps per second of a steadily sheared layer (RBC, I = 1e-2,
+// N = 1e-4) for the paper's scene (L = H = 96) and a small one (L = 48, H = 24), on 1 and 2
+// threads; then LAMMPS (gran/hooke/history, fix rigid top wall, the same grains) on the same
+// prepared sample, and the ratio.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "common/units.hpp"
+#include "coupling/bench.hpp"
+#include "coupling/checkpoint.hpp"
+#include "dem/integrator.hpp"
+#include "dem/preparation.hpp"
+#include "dem/shear_run.hpp"
+
+namespace gouge {
+
+namespace {
+
+struct BenchScene {
+  const char* name;
+  double length, thickness;
+  std::uint64_t steps;
+};
+
+dem::DemScene bench_scene(const BenchScene& b) {
+  dem::DemScene scene;
+  scene.sample.layer.length = b.length;
+  scene.sample.layer.thickness = b.thickness;
+  scene.loading.mode = dem::LoadingMode::rate;
+  scene.loading.normal_stress = 1e-4;
+  scene.loading.inertial_number = 1e-2;
+  return scene;
+}
+
+dem::System prepared(const dem::DemScene& scene) {
+  const std::string path = io::sample_cache_path(scene.sample, io::default_cache_dir());
+  if (std::filesystem::exists(path)) return io::load_sample(path);
+  std::fprintf(stderr, "preparing %g x %g sample ...\n", scene.sample.layer.length, scene.sample.layer.thickness);
+  dem::System s = dem::prepare_sample(scene.sample);
+  io::save_sample(path, s);
+  return s;
+}
+
+/// Seconds per step after a warm-up, for a given thread count.
+double time_steps(dem::ShearRun run, int threads, std::uint64_t steps) {
+  run.system.threads = threads;
+  run.system.list.start.clear();
+  dem::initialise_forces(run.system);
+  for (std::uint64_t k = 0; k < steps / 5; ++k) dem::step(run.system);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t k = 0; k < steps; ++k) dem::step(run.system);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return seconds / static_cast<double>(steps);
+}
+
+/// Write the prepared, sheared state as a LAMMPS data file + input; return particle-steps/s.
+double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::string& dir) {
+  const dem::System& s = run.system;
+  const auto& g = s.grains;
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream data(dir + "/data.gouge");
+    data.precision(17);
+    const double ylo = s.bottom_y - 2.0, yhi = s.top.y + 4.0;
+    data << "gouge sample for LAMMPS\n\n" << g.size() << " atoms\n3 atom types\n\n";
+    data << "0 " << s.box.length << " xlo xhi\n" << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const int type = i < g.bottom_begin() ? 1 : (i < g.top_begin() ? 2 : 3);
+      // sphere style: id type diameter density x y z; 2D LAMMPS takes density per area.
+      data << i + 1 << " " << type << " " << 2 * g.radius[i] << " " << units::grain_density << " " << g.x[i] << " "
+           << g.y[i] << " 0\n";
+    }
+    data << "\nVelocities\n\n";
+    for (std::size_t i = 0; i < g.size(); ++i)
+      data << i + 1 << " " << g.vx[i] << " " << g.vy[i] << " 0 0 0 " << g.omega[i] << "\n";
+  }
+  {
+    std::ofstream in(dir + "/in.gouge");
+    in.precision(17);
+    const auto& law = s.law;
+    in << "units lj\ndimension 2\natom_style sphere\nboundary p f p\ncomm_modify vel yes\n"
+       << "read_data data.gouge\n"
+       << "group bottom type 1\ngroup top type 2\ngroup free type 3\n"
+       << "neighbor 0.3 bin\nneigh_modify delay 0 every 1 check yes exclude type 1 1 exclude type 2 2 exclude type 1 2\n"
+       << "pair_style gran/hooke/history " << law.kn << " " << law.kt << " " << law.gamma_n << " " << law.gamma_t
+       << " " << law.mu_g << " 0\npair_coeff * *\n"
+       << "timestep " << s.dt << "\n"
+       << "fix integrate free nve/sphere disc\n"
+       << "fix wall2d all enforce2d\n"
+       << "velocity top set " << s.loading.wall_velocity << " 0 0\n"
+       << "fix load top aveforce NULL " << -s.loading.normal_stress * s.box.length / g.top_count << " NULL\n"
+       << "fix topwall top rigid single force * off on off torque * off off off\n"
+       << "thermo 0\nrun " << steps << "\n";
+  }
+  const std::string cmd = "cd '" + dir + "' && lmp -in in.gouge -log log.lammps -screen none > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return -1.0;
+  std::ifstream log(dir + "/log.lammps");
+  std::string line;
+  const std::regex loop(R"(Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms)");
+  std::smatch m;
+  while (std::getline(log, line))
+    if (std::regex_search(line, m, loop))
+      return static_cast<double>(g.free_count) * std::stod(m[3]) / std::stod(m[1]);
+  return -1.0;
+}
+
+}  // namespace
+
+int run_dem_bench(const BenchOptions& o) {
+  const BenchScene scenes[] = {{"paper L=96 H=96", 96, 96, o.quick ? 300u : 4000u},
+                               {"small L=48 H=24", 48, 24, o.quick ? 2000u : 30000u}};
+  const bool lammps = !o.skip_reference && std::system("command -v lmp > /dev/null 2>&1") == 0;
+  std::printf("gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s)\n");
+  std::printf("%-18s %7s %12s %12s %9s %12s %12s\n", "scene", "grains", "1 thread", "2 threads", "speedup", "LAMMPS 1 core",
+              "gouge/LAMMPS");
+  for (const auto& b : scenes) {
+    const dem::DemScene scene = bench_scene(b);
+    dem::ShearRun run = dem::start_shear(scene, prepared(scene), 1);
+    // Shear into flow before timing (the neighbour list and contacts of a flowing layer).
+    for (std::uint64_t k = 0; k < b.steps; ++k) dem::step(run.system);
+    const double n = static_cast<double>(run.system.grains.free_count);
+    const double one = n / time_steps(run, 1, b.steps);
+    const double two = n / time_steps(run, 2, b.steps);
+    double ref = -1.0;
+    if (lammps) ref = lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string());
+    std::printf("%-18s %7.0f %12.3e %12.3e %9.2f ", b.name, n, one, two, two / one);
+    if (ref > 0) std::printf("%12.3e %12.2f\n", ref, one / ref);
+    else std::printf("%12s %12s\n", "n/a", "n/a");
+    std::fflush(stdout);
+  }
+  if (!lammps && !o.skip_reference) std::printf("(LAMMPS not found: `scripts/setup.sh --bench` installs it)\n");
+  return 0;
+}
+
+int run_bench(const BenchOptions& o) {
+  if (o.what == "continuum") return run_continuum_bench(o);
+  return run_dem_bench(o);
+}
+
+}  // namespace gouge

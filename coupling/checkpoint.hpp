@@ -1,0 +1,32 @@
+#pragma once
+// Checkpoints of DEM runs and the cache of prepared samples: a binary image of the state,
+// versioned and checksummed, written to a temporary file and renamed into place so that a
+// killed run never leaves a torn checkpoint. Holds grains, walls, contact springs, the
+// neighbour list, clock, measurement accumulators and output counters, so that a resumed run
+// continues bit for bit.
+#include <cstdint>
+#include <string>
+
+#include "dem/shear_run.hpp"
+#include "dem/system.hpp"
+
+namespace gouge::io {
+
+inline constexpr std::uint32_t checkpoint_version = 1;
+
+/// Write `data` to `path` atomically (temporary file in the same folder, fsync, rename).
+void write_file_atomically(const std::string& path, const std::string& data);
+
+void save_checkpoint(const std::string& path, const dem::ShearRun& run, const std::string& scene_toml);
+/// Throws std::runtime_error for a missing, torn, foreign or other-version file.
+dem::ShearRun load_checkpoint(const std::string& path, std::string& scene_toml);
+
+void save_sample(const std::string& path, const dem::System& system);
+dem::System load_sample(const std::string& path);
+
+/// Cache file name for a sample spec (a hash of every field that shapes the sample).
+std::string sample_cache_path(const dem::SampleSpec& spec, const std::string& cache_dir);
+/// $GOUGE_CACHE_DIR, else $XDG_CACHE_HOME/gouge, else ~/.cache/gouge (created if needed).
+std::string default_cache_dir();
+
+}  // namespace gouge::io

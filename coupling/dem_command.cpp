@@ -1,0 +1,104 @@
+#include "coupling/dem_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "coupling/checkpoint.hpp"
+#include "coupling/dem_result.hpp"
+#include "coupling/progress.hpp"
+#include "coupling/scene_file.hpp"
+#include "coupling/version.hpp"
+#include "dem/preparation.hpp"
+
+namespace gouge {
+
+namespace {
+
+class OutputObserver : public dem::RunObserver {
+ public:
+  OutputObserver(const DemOptions& o, std::string toml, std::string checkpoint)
+      : options_(o), toml_(std::move(toml)), checkpoint_(std::move(checkpoint)), progress_("dem", o.quiet) {}
+  void sampled(const dem::ShearRun& run) override {
+    char detail[128];
+    std::snprintf(detail, sizeof detail, "strain %.3f/%.3g  t=%.4g  mu=%.3f", run.strain(), run.scene.run.strain,
+                  run.system.time, run.series.back().friction_boundary);
+    progress_.update(std::min(1.0, run.strain() / run.scene.run.strain), detail);
+  }
+  void checkpoint(const dem::ShearRun& run) override {
+    io::save_checkpoint(checkpoint_, run, toml_);
+    io::write_dem_result(options_.output, toml_, run, dem::summarise(run));
+  }
+  Progress& progress() { return progress_; }
+
+ private:
+  const DemOptions& options_;
+  std::string toml_, checkpoint_;
+  Progress progress_;
+};
+
+}  // namespace
+
+int run_dem(const DemOptions& o) {
+  const Scene scene = load_scene(o.scene_path, o.overrides);
+  const std::string toml = to_toml(scene);
+  if (o.threads < 1 || o.threads > 256)
+    throw std::invalid_argument("--threads = " + std::to_string(o.threads) + ": allowed range [1, 256]");
+  const std::string checkpoint = o.output + ".ckpt";
+  std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %d\n", version().c_str(), o.scene_path.c_str(),
+               o.output.c_str(), o.threads);
+
+  dem::ShearRun run;
+  if (o.resume && std::filesystem::exists(checkpoint)) {
+    std::string stored;
+    run = io::load_checkpoint(checkpoint, stored);
+    if (stored != toml)
+      throw std::invalid_argument("--resume: the scene differs from the one in " + checkpoint +
+                                  " (resume needs the same scene and --set values)");
+    run.scene = scene.dem;
+    run.system.threads = o.threads;
+    if (run.system.list.thread_rows.size() != static_cast<std::size_t>(o.threads) + 1) run.system.list.start.clear();
+    std::fprintf(stderr, "resuming at strain %.4f (step %llu)\n", run.strain(),
+                 static_cast<unsigned long long>(run.system.step));
+  } else {
+    const std::string cache_dir = o.cache_dir.empty() ? io::default_cache_dir() : o.cache_dir;
+    std::filesystem::create_directories(cache_dir);
+    const std::string sample_path = io::sample_cache_path(scene.dem.sample, cache_dir);
+    dem::System sample;
+    if (std::filesystem::exists(sample_path)) {
+      sample = io::load_sample(sample_path);
+    } else {
+      if (!o.quiet) std::fprintf(stderr, "preparing sample (seed %llu) ...\n", static_cast<unsigned long long>(scene.dem.sample.seed));
+      dem::PreparationOptions prep;
+      prep.threads = o.threads;
+      sample = dem::prepare_sample(scene.dem.sample, prep);
+      io::save_sample(sample_path, sample);
+    }
+    run = dem::start_shear(scene.dem, std::move(sample), o.threads);
+  }
+
+  OutputObserver observer(o, toml, checkpoint);
+  try {
+    dem::run_shear(run, observer);
+  } catch (const dem::BlowUp& e) {
+    observer.progress().finish();
+    std::fprintf(stderr, "gouge dem: numerical blow-up at step %llu: %s; last checkpoint kept in %s\n",
+                 static_cast<unsigned long long>(e.step), e.what(), checkpoint.c_str());
+    return 1;
+  }
+  observer.progress().finish();
+  const dem::RunSummary s = dem::summarise(run);
+  io::save_checkpoint(checkpoint, run, toml);
+  io::write_dem_result(o.output, toml, run, s);
+  std::printf(
+      "dem %s: state=%s I=%.4g mu=%.4f+-%.4f (stress %.4f) phi=%.5f+-%.5f slip_bottom=%.3f slip_top=%.3f "
+      "bulk_rate/(V/H)=%.3f grains=%zu steps=%llu cpu=%.1fs\n",
+      o.output.c_str(), dem::to_string(s.state), s.inertial_number, s.friction, s.friction_err, s.friction_stress,
+      s.porosity, s.porosity_err, s.slip_bottom, s.slip_top,
+      s.nominal_shear_rate != 0 ? s.bulk_shear_rate / s.nominal_shear_rate : 0.0, run.system.grains.free_count,
+      static_cast<unsigned long long>(run.system.step), run.cpu_seconds);
+  return 0;
+}
+
+}  // namespace gouge

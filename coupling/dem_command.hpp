@@ -1,0 +1,21 @@
+#pragma once
+// `gouge dem`: prepare (or reuse) a sample, shear it, checkpoint, write the result file.
+#include <string>
+#include <vector>
+
+namespace gouge {
+
+struct DemOptions {
+  std::string scene_path;
+  std::string output = "dem.h5";
+  std::vector<std::string> overrides;
+  int threads = 1;
+  bool resume = false;
+  bool quiet = false;
+  std::string cache_dir;  ///< empty: io::default_cache_dir()
+};
+
+/// Returns the process exit status (0 ok, 1 run failed); throws std::invalid_argument on bad input.
+int run_dem(const DemOptions& options);
+
+}  // namespace gouge

@@ -1,0 +1,18 @@
+#pragma once
+// The DEM result file (HDF5) of the user contract: /scene, /summary, /profiles, /series,
+// /snapshots. Written whole to a temporary file and renamed, at every checkpoint and at the
+// end, so a reader (h5py) always finds a complete file and never meets a writer's lock.
+#include <string>
+
+#include "dem/shear_run.hpp"
+
+namespace gouge::io {
+
+struct CostInfo {
+  double preparation_seconds = 0.0;
+};
+
+void write_dem_result(const std::string& path, const std::string& scene_toml, const dem::ShearRun& run,
+                      const dem::RunSummary& summary);
+
+}  // namespace gouge::io

@@ -1,0 +1,143 @@
+#include "dem/contact_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <omp.h>
+
+namespace gouge::dem {
+
+namespace {
+
+struct RowResult {
+  double max_overlap = 0.0;
+  std::size_t contacts = 0;
+};
+
+template <bool Record>
+RowResult contact_rows(const LinearSpringDashpot& law, double dt, const Box& box, const Grains& g,
+                       NeighbourList& list, std::uint32_t row_begin, std::uint32_t row_end, double* fx,
+                       double* fy, double* torque, ContactRecord* record) {
+  RowResult result;
+  const double* x = g.x.data();
+  const double* y = g.y.data();
+  const double* vx = g.vx.data();
+  const double* vy = g.vy.data();
+  const double* w = g.omega.data();
+  const double* rad = g.radius.data();
+  const double* icm = g.inv_contact_mass.data();
+  const double half_length = 0.5 * box.length;
+  for (std::uint32_t i = row_begin; i < row_end; ++i) {
+    const double xi = x[i], yi = y[i], ri = rad[i];
+    double fxi = 0.0, fyi = 0.0, ti = 0.0;
+    for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) {
+      const std::uint32_t j = list.partner[k];
+      double dx = x[j] - xi;
+      if (dx > half_length) dx -= box.length;
+      else if (dx < -half_length) dx += box.length;
+      const double dy = y[j] - yi;
+      const double reach = ri + rad[j];
+      const double dist_sq = dx * dx + dy * dy;
+      if (dist_sq >= reach * reach) {
+        list.spring[k] = 0.0;  // the contact is broken: its history starts afresh next time
+        if constexpr (Record) record->fx[k] = record->fy[k] = 0.0;
+        continue;
+      }
+      const double dist = std::sqrt(dist_sq);
+      const double inv_dist = 1.0 / dist;
+      const double nx = dx * inv_dist, ny = dy * inv_dist;
+      const double overlap = reach - dist;
+      const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
+      const double normal_speed = dvx * nx + dvy * ny;
+      // Lever arms to the contact point at the middle of the overlap: they add up to the
+      // centre distance, so contact torques conserve angular momentum exactly.
+      const double arm_i = ri - 0.5 * overlap, arm_j = rad[j] - 0.5 * overlap;
+      const double tangential_speed = -dvx * ny + dvy * nx - (arm_i * w[i] + arm_j * w[j]);
+      const double m_eff = effective_mass(icm[i], icm[j]);
+      const double fn = normal_force(law, overlap, normal_speed, m_eff);
+      const TangentialContact tc = tangential_force(law, list.spring[k], tangential_speed, dt, fn, m_eff);
+      list.spring[k] = tc.displacement;
+      // Force on i: -F_n n + F_t t, with t = (-n_y, n_x).
+      const double fix = -fn * nx - tc.force * ny;
+      const double fiy = -fn * ny + tc.force * nx;
+      fxi += fix;
+      fyi += fiy;
+      ti += arm_i * tc.force;
+      fx[j] -= fix;
+      fy[j] -= fiy;
+      torque[j] += arm_j * tc.force;
+      if constexpr (Record) {
+        record->fx[k] = fix;
+        record->fy[k] = fiy;
+      }
+      result.max_overlap = std::max(result.max_overlap, overlap / reach);
+      ++result.contacts;
+    }
+    fx[i] += fxi;
+    fy[i] += fyi;
+    torque[i] += ti;
+  }
+  return result;
+}
+
+}  // namespace
+
+ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
+                                      NeighbourList& list, ForceWorkspace& ws, int threads,
+                                      ContactRecord* record) {
+  const std::size_t n = g.size();
+  std::fill(g.fx.begin(), g.fx.end(), 0.0);
+  std::fill(g.fy.begin(), g.fy.end(), 0.0);
+  std::fill(g.torque.begin(), g.torque.end(), 0.0);
+  if (record) {
+    record->fx.assign(list.partner.size(), 0.0);
+    record->fy.assign(list.partner.size(), 0.0);
+  }
+  const int parts = std::max(1, static_cast<int>(list.thread_rows.size()) - 1);
+  if (parts == 1 || threads <= 1) {
+    const RowResult r = record ? contact_rows<true>(law, dt, box, g, list, 0, static_cast<std::uint32_t>(n),
+                                                    g.fx.data(), g.fy.data(), g.torque.data(), record)
+                               : contact_rows<false>(law, dt, box, g, list, 0, static_cast<std::uint32_t>(n),
+                                                     g.fx.data(), g.fy.data(), g.torque.data(), nullptr);
+    return {r.max_overlap, r.contacts};
+  }
+  ws.fx.resize(static_cast<std::size_t>(parts));
+  ws.fy.resize(static_cast<std::size_t>(parts));
+  ws.torque.resize(static_cast<std::size_t>(parts));
+  std::vector<RowResult> results(static_cast<std::size_t>(parts));
+#pragma omp parallel num_threads(parts)
+  {
+    {
+      const int p = omp_get_thread_num();
+      const auto up = static_cast<std::size_t>(p);
+      double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
+      if (p > 0) {
+        ws.fx[up].assign(n, 0.0);
+        ws.fy[up].assign(n, 0.0);
+        ws.torque[up].assign(n, 0.0);
+        fx = ws.fx[up].data();
+        fy = ws.fy[up].data();
+        tq = ws.torque[up].data();
+      }
+      const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
+      results[up] = record ? contact_rows<true>(law, dt, box, g, list, b, e, fx, fy, tq, record)
+                           : contact_rows<false>(law, dt, box, g, list, b, e, fx, fy, tq, nullptr);
+    }
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int q = 1; q < parts; ++q) {
+        g.fx[i] += ws.fx[static_cast<std::size_t>(q)][i];
+        g.fy[i] += ws.fy[static_cast<std::size_t>(q)][i];
+        g.torque[i] += ws.torque[static_cast<std::size_t>(q)][i];
+      }
+  }
+  ContactSummary s;
+  for (const auto& r : results) {
+    s.max_overlap = std::max(s.max_overlap, r.max_overlap);
+    s.contacts += r.contacts;
+  }
+  return s;
+}
+
+}  // namespace gouge::dem

@@ -1,0 +1,35 @@
+#pragma once
+// The contact loop: walks the neighbour list, calls the contact law (contact_law.hpp) for each
+// touching pair, and accumulates forces and torques. One loop, independent of the law's details.
+// Threads split the rows; each thread after the first accumulates into its own buffer, and the
+// buffers are summed in a fixed order, so results are deterministic for a given thread count.
+#include <vector>
+
+#include "dem/box.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/grains.hpp"
+#include "dem/neighbour_list.hpp"
+
+namespace gouge::dem {
+
+/// Per-thread force buffers, reused between steps.
+struct ForceWorkspace {
+  std::vector<std::vector<double>> fx, fy, torque;
+};
+
+/// Forces of every listed pair, kept only when asked (for stress measurements).
+struct ContactRecord {
+  std::vector<double> fx, fy;  ///< force on the lower-index grain i of each entry; 0 if apart
+};
+
+struct ContactSummary {
+  double max_overlap = 0.0;  ///< largest delta / (R_i + R_j) over contacts, for blow-up checks
+  std::size_t contacts = 0;
+};
+
+/// Zero the forces and torques, then add every contact's (Eqs. 1-2). Springs advance by dt.
+ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
+                                      NeighbourList& list, ForceWorkspace& workspace, int threads,
+                                      ContactRecord* record = nullptr);
+
+}  // namespace gouge::dem

@@ -1,0 +1,121 @@
+#include "dem/integrator.hpp"
+
+#include <cmath>
+
+namespace gouge::dem {
+
+namespace {
+
+void half_kick(System& s) {
+  Grains& g = s.grains;
+  const double h = 0.5 * s.dt;
+  for (std::size_t i = 0; i < g.free_count; ++i) {
+    g.vx[i] += h * g.fx[i] * g.inv_mass[i];
+    g.vy[i] += h * g.fy[i] * g.inv_mass[i];
+    g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
+  }
+  TopWall& top = s.top;
+  if (g.top_count == 0) return;
+  const double fy = top.contact_fy - s.loading.normal_stress * s.box.length;
+  top.vy += h * fy / top.mass;
+  if (s.loading.mode == LoadingMode::stress) {
+    top.vx += h * (top.contact_fx + s.loading.shear_stress * s.box.length) / top.mass;
+  } else {
+    top.vx = s.loading.wall_velocity;
+  }
+}
+
+void drift(System& s) {
+  Grains& g = s.grains;
+  for (std::size_t i = 0; i < g.free_count; ++i) {
+    g.x[i] = s.box.wrap(g.x[i] + s.dt * g.vx[i]);
+    g.y[i] += s.dt * g.vy[i];
+  }
+  s.top.displacement_x += s.dt * s.top.vx;
+  s.top.y += s.dt * s.top.vy;
+  sync_wall_grains(s);
+}
+
+void apply_walls(System& s) {
+  Grains& g = s.grains;
+  double fx = 0.0, fy = 0.0;
+  for (std::size_t i = g.top_begin(); i < g.size(); ++i) {
+    fx += g.fx[i];
+    fy += g.fy[i];
+  }
+  s.top.contact_fx = fx;
+  s.top.contact_fy = fy;
+  if (s.background_damping > 0.0) {
+    for (std::size_t i = 0; i < g.free_count; ++i) {
+      g.fx[i] -= s.background_damping * g.mass[i] * g.vx[i];
+      g.fy[i] -= s.background_damping * g.mass[i] * g.vy[i];
+      g.torque[i] -= s.background_damping * g.omega[i] / g.inv_inertia[i];
+    }
+  }
+}
+
+void compute_forces(System& s, ContactRecord* record) {
+  if (needs_rebuild(s.list, s.grains, s.box)) build_neighbour_list(s.list, s.grains, s.box, s.threads);
+  s.last_contacts = compute_contact_forces(s.law, s.dt, s.box, s.grains, s.list, s.workspace, s.threads, record);
+  apply_walls(s);
+}
+
+}  // namespace
+
+void sync_wall_grains(System& s) {
+  Grains& g = s.grains;
+  for (std::size_t i = g.bottom_begin(); i < g.top_begin(); ++i) {
+    g.y[i] = s.bottom_y;
+    g.vx[i] = g.vy[i] = g.omega[i] = 0.0;
+  }
+  for (std::size_t k = 0, i = g.top_begin(); i < g.size(); ++i, ++k) {
+    g.x[i] = s.box.wrap(s.top.offset_x[k] + s.top.displacement_x);
+    g.y[i] = s.top.y;
+    g.vx[i] = s.top.vx;
+    g.vy[i] = s.top.vy;
+    g.omega[i] = 0.0;
+  }
+}
+
+void initialise_forces(System& s) {
+  sync_wall_grains(s);
+  build_neighbour_list(s.list, s.grains, s.box, s.threads);
+  const double dt = s.dt;
+  s.dt = 0.0;  // forces at the current state without advancing the springs
+  compute_forces(s, nullptr);
+  s.dt = dt;
+}
+
+void step(System& s, ContactRecord* record) {
+  half_kick(s);
+  drift(s);
+  compute_forces(s, record);
+  half_kick(s);
+  s.time += s.dt;
+  ++s.step;
+}
+
+double kinetic_energy(const System& s) {
+  const Grains& g = s.grains;
+  double e = 0.0;
+  for (std::size_t i = 0; i < g.free_count; ++i)
+    e += 0.5 * g.mass[i] * (g.vx[i] * g.vx[i] + g.vy[i] * g.vy[i]) +
+         0.5 * g.omega[i] * g.omega[i] / g.inv_inertia[i];
+  return e + 0.5 * s.top.mass * (s.top.vx * s.top.vx + s.top.vy * s.top.vy);
+}
+
+double elastic_energy(const System& s) {
+  const Grains& g = s.grains;
+  double e = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (std::uint32_t k = s.list.start[i]; k < s.list.start[i + 1]; ++k) {
+      const std::size_t j = s.list.partner[k];
+      const double dx = s.box.min_image(g.x[j] - g.x[i]), dy = g.y[j] - g.y[i];
+      const double overlap = g.radius[i] + g.radius[j] - std::sqrt(dx * dx + dy * dy);
+      if (overlap > 0.0)
+        e += 0.5 * s.law.kn * overlap * overlap + 0.5 * s.law.kt * s.list.spring[k] * s.list.spring[k];
+    }
+  return e;
+}
+
+}  // namespace gouge::dem

@@ -1,0 +1,28 @@
+#pragma once
+// Velocity Verlet for grains (translation and rotation) and the rigid top wall.
+//
+// One step (dt):
+//   half_kick     v += dt/2 F/m, w += dt/2 T/I for free grains; the top wall likewise
+//   drift         x += dt v (x wrapped into [0, L)); wall grains follow their wall
+//   neighbours    rebuild the Verlet list only when a grain moved more than skin/2
+//   contacts      F, T from Eqs. 1-2 (springs advance with the half-step velocities)
+//   walls         sum contact forces on the top wall, add -N L in y and, for SBC, tau L in x
+//   half_kick
+// RBC holds the top wall's x velocity at V; its y motion is free under the normal load.
+#include "dem/system.hpp"
+
+namespace gouge::dem {
+
+/// Place the wall grains where their walls are and give them their wall's velocity.
+void sync_wall_grains(System& s);
+/// Zero forces and rebuild the list, then compute forces: call once before the first step.
+void initialise_forces(System& s);
+/// Advance by one step.
+void step(System& s, ContactRecord* record = nullptr);
+
+/// Translational + rotational kinetic energy of free grains plus the top wall's.
+double kinetic_energy(const System& s);
+/// Energy stored in the normal and tangential springs of current contacts.
+double elastic_energy(const System& s);
+
+}  // namespace gouge::dem

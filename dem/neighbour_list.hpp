@@ -1,0 +1,36 @@
+#pragma once
+// Verlet neighbour list with a skin, built from a cell grid, stored as compressed rows.
+// Each pair appears once, under its lower index; wall-wall pairs are never listed. Every
+// entry carries its contact's tangential spring lambda (Eq. 2), which survives rebuilds
+// for pairs still listed. The list is rebuilt only when some grain has moved more than half
+// the skin since the last build.
+#include <cstdint>
+#include <vector>
+
+#include "dem/box.hpp"
+#include "dem/grains.hpp"
+
+namespace gouge::dem {
+
+struct NeighbourList {
+  double skin = 0.3;                    ///< extra distance beyond contact, d
+  std::vector<std::uint32_t> start;     ///< row starts, size n + 1
+  std::vector<std::uint32_t> partner;   ///< j for each entry (j > i)
+  std::vector<double> spring;           ///< lambda for each entry; 0 when not in contact
+  std::vector<double> x_ref, y_ref;     ///< positions at the last build
+  std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance entries over threads
+  std::uint64_t builds = 0;
+};
+
+/// True when some grain has moved more than skin/2 since the last build (or none was made).
+bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& box);
+
+/// Rebuild from scratch with a cell grid, keeping the springs of pairs that stay listed,
+/// and split rows into `threads` parts of equal entry count.
+void build_neighbour_list(NeighbourList& list, const Grains& grains, const Box& box, int threads);
+
+/// All pairs within contact distance + skin by brute force, as (i, j) with i < j; for tests.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Grains& grains, const Box& box,
+                                                                       double skin);
+
+}  // namespace gouge::dem

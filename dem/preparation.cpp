@@ -1,0 +1,145 @@
+#include "dem/preparation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "common/units.hpp"
+#include "dem/integrator.hpp"
+#include "dem/walls.hpp"
+
+namespace gouge::dem {
+
+namespace {
+
+void set_grain(Grains& g, std::size_t i, double x, double y, double diameter) {
+  g.x[i] = x;
+  g.y[i] = y;
+  g.radius[i] = 0.5 * diameter;
+  g.mass[i] = units::disk_mass(diameter);
+}
+
+void zero_motion(System& s) {
+  Grains& g = s.grains;
+  std::fill(g.vx.begin(), g.vx.end(), 0.0);
+  std::fill(g.vy.begin(), g.vy.end(), 0.0);
+  std::fill(g.omega.begin(), g.omega.end(), 0.0);
+  s.top.vx = s.top.vy = 0.0;
+}
+
+}  // namespace
+
+std::uint64_t settle(System& s, double normal_stress, double damping, std::uint64_t max_steps) {
+  s.loading.normal_stress = normal_stress;
+  const double saved = s.background_damping;
+  s.background_damping = damping;
+  // Still: wall speed below 1e-4 of the inertial velocity sqrt(N/rho) and kinetic energy per
+  // grain below 1e-8 N (both checked every 500 steps).
+  const double still_speed = 1e-4 * std::sqrt(normal_stress / units::grain_density);
+  const double still_energy = 1e-8 * normal_stress * static_cast<double>(s.grains.free_count);
+  std::uint64_t k = 0;
+  for (; k < max_steps; ++k) {
+    step(s);
+    if (k % 500 == 499 && std::abs(s.top.vy) < still_speed && kinetic_energy(s) < still_energy) break;
+  }
+  s.background_damping = saved;
+  return k;
+}
+
+void relax(System& s, double damping, std::uint64_t steps) {
+  const double saved = s.background_damping;
+  s.background_damping = damping;
+  for (std::uint64_t k = 0; k < steps; ++k) step(s);
+  s.background_damping = saved;
+}
+
+System prepare_sample(const SampleSpec& spec, const PreparationOptions& options) {
+  std::mt19937_64 rng(spec.seed);
+  const double length = spec.layer.length;
+  const WallLine bottom = make_wall_line(spec.walls, spec.sizes, length, rng);
+  const WallLine top = make_wall_line(spec.walls, spec.sizes, length, rng);
+
+  // Count grains so that they fill H at the target packing (the walls' half-grains excluded).
+  const double mean_sq = 1.0 + std::pow(spec.sizes.width * spec.sizes.spread, 2);  // ~E[d^2]
+  const double free_height = spec.layer.thickness - 1.0;
+  const auto n_free = static_cast<std::size_t>(
+      std::lround(options.packing_fraction * length * free_height / (0.25 * units::pi * mean_sq)));
+  std::vector<double> diameters = draw_diameters(spec.sizes, n_free, rng);
+
+  System s;
+  s.box.length = length;
+  s.law = spec.law;
+  s.threads = options.threads;
+  s.list.skin = 0.3;
+  Grains& g = s.grains;
+  g.free_count = n_free;
+  g.bottom_count = bottom.x.size();
+  g.top_count = top.x.size();
+  g.resize(n_free + g.bottom_count + g.top_count);
+
+  const double pitch = spec.sizes.largest() + 0.02;
+  const auto columns = static_cast<std::size_t>(std::max(1.0, std::floor(length / pitch)));
+  const double pitch_x = length / static_cast<double>(columns);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  for (std::size_t i = 0; i < n_free; ++i) {
+    const std::size_t row = i / columns, column = i % columns;
+    set_grain(g, i, (static_cast<double>(column) + 0.5) * pitch_x + jitter(rng),
+              (static_cast<double>(row) + 1.0) * pitch + jitter(rng), diameters[i]);
+  }
+  const double rows = std::ceil(static_cast<double>(n_free) / static_cast<double>(columns));
+  s.bottom_y = 0.0;
+  s.top.y = (rows + 1.0) * pitch;
+  for (std::size_t k = 0; k < g.bottom_count; ++k) set_grain(g, g.bottom_begin() + k, bottom.x[k], 0.0, bottom.diameter[k]);
+  s.top.offset_x = top.x;
+  s.top.mass = 0.0;
+  for (std::size_t k = 0; k < g.top_count; ++k) {
+    set_grain(g, g.top_begin() + k, top.x[k], s.top.y, top.diameter[k]);
+    s.top.mass += g.mass[g.top_begin() + k];
+  }
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const bool wall = g.is_wall(i);
+    g.inv_mass[i] = wall ? 0.0 : 1.0 / g.mass[i];
+    g.inv_inertia[i] = wall ? 0.0 : 2.0 / (g.mass[i] * g.radius[i] * g.radius[i]);
+    g.inv_contact_mass[i] = i < g.bottom_begin() ? 1.0 / g.mass[i] : (i < g.top_begin() ? 0.0 : 1.0 / s.top.mass);
+  }
+
+  s.loading.mode = LoadingMode::rate;
+  s.loading.wall_velocity = 0.0;
+  s.loading.normal_stress = spec.preparation_stress;
+  s.dt = default_time_step(spec.law, units::disk_mass(spec.sizes.smallest()));
+  s.law.mu_g = 0.0;
+  initialise_forces(s);
+
+  // 2. Compaction at constant wall speed until the packing jams: the wall force, averaged
+  //    over 250 steps, carries ten times the preparation stress (single collisions with the
+  //    front do not count).
+  const double jam_force = 10.0 * spec.preparation_stress * length;
+  s.background_damping = 0.01;
+  const auto max_steps = static_cast<std::uint64_t>(4.0 * s.top.y / (options.compaction_speed * s.dt));
+  double window_force = 0.0;
+  for (std::uint64_t k = 0; k < max_steps; ++k) {
+    s.top.vy = -options.compaction_speed;
+    step(s);
+    s.top.vy = -options.compaction_speed;
+    window_force += s.top.contact_fy;
+    if (k % 250 == 249) {
+      if (window_force / 250.0 > jam_force) break;
+      window_force = 0.0;
+    }
+  }
+  // 3. Frictionless relaxation under ten times the preparation stress (a shorter inertial
+  //    time), until the wall and the grains are still.
+  settle(s, 10.0 * spec.preparation_stress, 0.05, 400000);
+  // 4. Friction back on, settle under the preparation stress.
+  s.law.mu_g = spec.law.mu_g;
+  settle(s, spec.preparation_stress, 0.05, 100000);
+  s.background_damping = 0.0;
+  zero_motion(s);
+  s.time = 0.0;
+  s.step = 0;
+  initialise_forces(s);
+  return s;
+}
+
+}  // namespace gouge::dem

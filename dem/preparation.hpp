@@ -1,0 +1,38 @@
+#pragma once
+// Sample preparation: a dense, relaxed packing between the two walls, at rest.
+//
+// The paper pre-shears at V = 1e-6 and relaxes, which costs millions of steps. gouge instead
+//  1. places the grains on a loose jittered square lattice between the walls,
+//  2. drives the top wall down at `compaction_speed` with frictionless grains (mu_g = 0)
+//     and a weak background drag until the packing jams
+//     (jammed: the wall force averaged over 250 steps exceeds 10 N_prep L),
+//  3. settles under 10 N_prep (still frictionless, stronger drag) until wall and grains are
+//     still, then
+//  4. restores grain friction and settles under N_prep.
+// Frictionless compaction gives random close packing (the densest random state); the shear
+// run then dilates to its steady porosity, which the transient rule discards. docs/validation.md
+// reports the prepared porosity against the sheared quasistatic value.
+#include <functional>
+
+#include "dem/scene.hpp"
+#include "dem/system.hpp"
+
+namespace gouge::dem {
+
+struct PreparationOptions {
+  double packing_fraction = 0.83;  ///< target solid fraction used to count grains for H
+  double compaction_speed = 0.02;  ///< d/t0
+  int threads = 1;
+};
+
+/// Build a prepared sample (time and step reset to 0, all velocities zero).
+System prepare_sample(const SampleSpec& spec, const PreparationOptions& options = {});
+
+/// Relax under normal stress N with background drag until the top wall and the grains are
+/// still (or max_steps); returns the steps taken.
+std::uint64_t settle(System& s, double normal_stress, double damping, std::uint64_t max_steps);
+
+/// Relax a system at rest under its current loading with background drag for `steps` steps.
+void relax(System& s, double damping, std::uint64_t steps);
+
+}  // namespace gouge::dem

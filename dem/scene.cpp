@@ -1,0 +1,113 @@
+#include "dem/scene.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/units.hpp"
+
+namespace gouge::dem {
+
+namespace {
+[[noreturn]] void refuse(const std::string& key, double value, const std::string& range) {
+  std::ostringstream msg;
+  msg << key << " = " << value << ": allowed range " << range;
+  throw std::invalid_argument(msg.str());
+}
+void require(bool ok, const std::string& key, double value, const std::string& range) {
+  if (!ok || std::isnan(value)) refuse(key, value, range);
+}
+}  // namespace
+
+void validate(const DemScene& scene) {
+  const auto& law = scene.sample.law;
+  require(law.kn > 0, "grains.kn", law.kn, "> 0");
+  require(law.kt >= 0, "grains.kt", law.kt, ">= 0");
+  require(law.gamma_n >= 0, "grains.gamma_n", law.gamma_n, ">= 0");
+  require(law.gamma_t >= 0, "grains.gamma_t", law.gamma_t, ">= 0");
+  require(law.mu_g >= 0, "grains.mu_g", law.mu_g, ">= 0");
+  const auto& sizes = scene.sample.sizes;
+  require(sizes.spread >= 0 && sizes.spread < 1, "grains.size_spread", sizes.spread, "[0, 1)");
+  require(sizes.width > 0, "grains.size_width", sizes.width, "> 0");
+  const auto& layer = scene.sample.layer;
+  require(layer.length >= 4 && std::isfinite(layer.length), "layer.length", layer.length, "[4, inf)");
+  require(layer.thickness >= 4 && std::isfinite(layer.thickness), "layer.thickness", layer.thickness, "[4, inf)");
+  const auto& walls = scene.sample.walls;
+  if (!walls.touching)
+    require(walls.spacing >= 0.5 && walls.spacing <= 3.0, "walls.spacing", walls.spacing,
+            "[0.5, 3.0] or \"touching\"");
+  require(scene.sample.preparation_stress > 0 && scene.sample.preparation_stress <= 1e-2,
+          "layer.preparation_stress", scene.sample.preparation_stress, "(0, 1e-2]");
+
+  const auto& load = scene.loading;
+  require(load.normal_stress > 0 && load.normal_stress <= 1e-1, "loading.normal_stress", load.normal_stress,
+          "(0, 0.1]");
+  if (load.mode == LoadingMode::rate) {
+    if (load.stress_ratio) refuse("loading.stress_ratio", *load.stress_ratio, "not allowed with mode = \"rate\"");
+    if (load.wall_velocity && load.inertial_number)
+      throw std::invalid_argument(
+          "loading.wall_velocity and loading.inertial_number: give exactly one of them for mode = \"rate\"");
+    if (!load.wall_velocity && !load.inertial_number)
+      throw std::invalid_argument("loading.wall_velocity: missing; mode = \"rate\" needs wall_velocity or inertial_number");
+    if (load.wall_velocity)
+      require(*load.wall_velocity > 0 && *load.wall_velocity <= 0.1, "loading.wall_velocity", *load.wall_velocity,
+              "(0, 0.1]");
+    if (load.inertial_number)
+      require(*load.inertial_number > 0 && *load.inertial_number <= 1.0, "loading.inertial_number",
+              *load.inertial_number, "(0, 1]");
+  } else {
+    if (load.wall_velocity) refuse("loading.wall_velocity", *load.wall_velocity, "not allowed with mode = \"stress\"");
+    if (load.inertial_number)
+      refuse("loading.inertial_number", *load.inertial_number, "not allowed with mode = \"stress\"");
+    if (!load.stress_ratio) throw std::invalid_argument("loading.stress_ratio: missing; mode = \"stress\" needs it");
+    require(*load.stress_ratio >= 0 && *load.stress_ratio <= 2.0, "loading.stress_ratio", *load.stress_ratio,
+            "[0, 2]");
+  }
+  const auto& run = scene.run;
+  require(run.strain > 0 && std::isfinite(run.strain), "run.strain", run.strain, "(0, inf)");
+  require(run.checkpoint_every > 0, "run.checkpoint_every", run.checkpoint_every, "> 0");
+  require(run.skin > 0 && run.skin <= 2.0, "run.skin", run.skin, "(0, 2]");
+  require(run.sample_every > 0 && run.sample_every <= 1.0, "run.sample_every", run.sample_every, "(0, 1]");
+  require(run.snapshot_every > 0, "run.snapshot_every", run.snapshot_every, "> 0");
+  require(run.samples_per_block >= 1, "run.samples_per_block", static_cast<double>(run.samples_per_block), ">= 1");
+  require(run.wall_exclusion >= 0 && 2 * run.wall_exclusion < layer.thickness, "run.wall_exclusion",
+          run.wall_exclusion, "[0, thickness/2)");
+  require(run.max_overlap > 0 && run.max_overlap < 0.5, "run.max_overlap", run.max_overlap, "(0, 0.5)");
+  require(run.stop_inertial_number > 0, "run.stop_inertial_number", run.stop_inertial_number, "> 0");
+  require(run.stop_window > 0, "run.stop_window", run.stop_window, "> 0");
+  require(run.max_time >= 0, "run.max_time", run.max_time, ">= 0 (0: no limit)");
+  require(run.trajectory_every >= 0, "run.trajectory_every", run.trajectory_every, ">= 0 (0: none)");
+  const double smallest_mass = units::disk_mass(sizes.smallest());
+  const double bound = stable_time_step(law, smallest_mass);
+  if (run.time_step != 0.0) {
+    std::ostringstream range;
+    range << "(0, " << bound << "] (velocity-Verlet stability bound for d_min = " << sizes.smallest() << ")";
+    require(run.time_step > 0 && run.time_step <= bound, "run.time_step", run.time_step, range.str());
+  }
+}
+
+double resolved_wall_velocity(const LoadingSpec& loading, double thickness) {
+  if (loading.wall_velocity) return *loading.wall_velocity;
+  if (loading.inertial_number) return units::wall_velocity_for(*loading.inertial_number, thickness, loading.normal_stress);
+  return 0.0;
+}
+
+Loading resolved_loading(const LoadingSpec& spec, double thickness) {
+  Loading l;
+  l.mode = spec.mode;
+  l.normal_stress = spec.normal_stress;
+  if (spec.mode == LoadingMode::rate) {
+    l.wall_velocity = resolved_wall_velocity(spec, thickness);
+  } else {
+    l.wall_velocity = 0.0;
+    l.shear_stress = spec.stress_ratio.value_or(0.0) * spec.normal_stress;
+  }
+  return l;
+}
+
+double scene_time_step(const DemScene& scene) {
+  if (scene.run.time_step > 0) return scene.run.time_step;
+  return default_time_step(scene.sample.law, units::disk_mass(scene.sample.sizes.smallest()));
+}
+
+}  // namespace gouge::dem

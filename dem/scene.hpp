@@ -1,0 +1,71 @@
+#pragma once
+// A DEM scene: everything that defines one shear run. Defaults are the paper's (Table 1,
+// Sect. 2) and ../docs/scene.md lists each key. validate() refuses every value outside its
+// allowed range with std::invalid_argument naming the scene key.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dem/contact_law.hpp"
+#include "dem/size_distribution.hpp"
+#include "dem/system.hpp"
+#include "dem/walls.hpp"
+
+namespace gouge::dem {
+
+struct LayerSpec {
+  double length = 96.0;     ///< L
+  double thickness = 96.0;  ///< H at preparation (wall line to wall line)
+};
+
+/// What the sample is made of; it keys the cache of prepared samples.
+struct SampleSpec {
+  LinearSpringDashpot law;
+  SizeDistribution sizes;
+  LayerSpec layer;
+  WallSpec walls;
+  std::uint64_t seed = 1;
+  double preparation_stress = 1e-4;  ///< N during compaction
+};
+
+struct LoadingSpec {
+  LoadingMode mode = LoadingMode::rate;
+  double normal_stress = 1e-4;
+  std::optional<double> wall_velocity;    ///< rate: V
+  std::optional<double> inertial_number;  ///< rate: sets V = I sqrt(N/rho) H instead
+  std::optional<double> stress_ratio;     ///< stress: tau / N
+};
+
+struct RunSpec {
+  double strain = 10.0;             ///< total shear strain
+  double checkpoint_every = 1.0;    ///< strain between checkpoints (and result-file rewrites)
+  double time_step = 0.0;           ///< 0: default_time_step()
+  double skin = 0.3;                ///< Verlet skin, d
+  double sample_every = 0.005;      ///< strain between samples (RBC); SBC samples every 0.5 t_inertial
+  double snapshot_every = 0.25;     ///< strain between stored instantaneous profiles
+  std::size_t samples_per_block = 20;
+  double wall_exclusion = 6.0;      ///< d excluded near each wall from the global porosity
+  double max_overlap = 0.05;        ///< blow-up threshold on delta / (R_i + R_j)
+  double stop_inertial_number = 1e-5;  ///< SBC: flow has stopped below this mean I ...
+  double stop_window = 20.0;           ///< ... over this many inertial times d sqrt(rho/N)
+  double max_time = 0.0;            ///< 0: no limit; else stop (state transient) at this time
+  double trajectory_every = 0.0;    ///< strain between trajectory frames; 0: none
+};
+
+struct DemScene {
+  SampleSpec sample;
+  LoadingSpec loading;
+  RunSpec run;
+};
+
+/// Throws std::invalid_argument("key = value: allowed range ...") for the first bad value.
+void validate(const DemScene& scene);
+
+/// Wall velocity of the scene at thickness H (from V or from I via Eq. 3).
+double resolved_wall_velocity(const LoadingSpec& loading, double thickness);
+Loading resolved_loading(const LoadingSpec& loading, double thickness);
+
+/// Time step of the scene: run.time_step, or the default for the smallest grain.
+double scene_time_step(const DemScene& scene);
+
+}  // namespace gouge::dem

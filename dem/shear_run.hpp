@@ -1,0 +1,97 @@
+#pragma once
+// A shear run: the prepared sample under RBC or SBC, sampled at fixed intervals, until the
+// strain target, a flow stop (SBC), or the time limit. The run holds everything a checkpoint
+// needs; observers (output, checkpoints, progress) are called at fixed points and never change
+// it, so a resumed run repeats an unbroken one bit for bit on one thread.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/measurements.hpp"
+#include "dem/scene.hpp"
+#include "dem/system.hpp"
+
+namespace gouge::dem {
+
+enum class RunState { running, steady, stopped, transient, failed };
+const char* to_string(RunState state);
+
+/// Sums of slab quantities over the samples of one block.
+struct ProfileBlock {
+  std::size_t samples = 0;
+  std::vector<double> solid_area, free_area, area_velocity, stress_xy, stress_yy;
+};
+
+struct Snapshots {
+  std::vector<double> time;
+  std::vector<std::vector<double>> velocity_x, porosity;
+};
+
+struct ShearRun {
+  DemScene scene;
+  System system;
+  SlabGrid grid;
+  double thickness0 = 0.0;       ///< H when shear started (strain = displacement / H0)
+  std::uint64_t sample_interval = 1;  ///< steps between samples
+  std::uint64_t next_sample_step = 0;
+  double next_snapshot_strain = 0.0;
+  double next_checkpoint_strain = 0.0;
+  double next_trajectory_strain = 0.0;
+  std::vector<SeriesSample> series;
+  std::vector<ProfileBlock> blocks;  ///< the last one may be partial
+  Snapshots snapshots;
+  RunState state = RunState::running;
+  double stop_time = 0.0, stop_strain = 0.0;
+  double cpu_seconds = 0.0, wall_seconds = 0.0;  ///< of the shear run itself, over all resumes
+  std::uint64_t checkpoints = 0;
+
+  double strain() const { return system.top.displacement_x / thickness0; }
+};
+
+/// Numerical blow-up: NaN positions or overlap above run.max_overlap.
+struct BlowUp : std::runtime_error {
+  std::uint64_t step;
+  BlowUp(const std::string& what, std::uint64_t at) : std::runtime_error(what), step(at) {}
+};
+
+/// Observers of a run, called by run_shear. Default implementations do nothing.
+struct RunObserver {
+  virtual ~RunObserver() = default;
+  virtual void sampled(const ShearRun&) {}
+  virtual void snapshot(const ShearRun&) {}
+  virtual void trajectory_frame(const ShearRun&) {}
+  virtual void checkpoint(const ShearRun&) {}
+  /// Return false to end the run early (state stays running; resumable).
+  virtual bool keep_going(const ShearRun&) { return true; }
+};
+
+/// Take over a prepared sample: apply the scene's normal stress, relax, start the clock.
+ShearRun start_shear(const DemScene& scene, System prepared, int threads);
+
+/// Step until the run ends (or an observer asks to stop). Throws BlowUp.
+void run_shear(ShearRun& run, RunObserver& observer);
+
+/// Steady-state results of a finished run (paper's measurements).
+struct RunSummary {
+  RunState state = RunState::running;
+  std::size_t first_block = 0;     ///< blocks before it are transient
+  double transient_strain = 0.0;
+  double inertial_number = 0.0, wall_velocity = 0.0, thickness = 0.0, normal_stress = 0.0;
+  double friction = 0.0, friction_err = 0.0;           ///< sigma_xy(H)/N (RBC) or tau/N (SBC)
+  double friction_stress = 0.0, friction_stress_err = 0.0;  ///< from the averaged stress tensor
+  double friction_boundary = 0.0, friction_boundary_err = 0.0;
+  double porosity = 0.0, porosity_err = 0.0;
+  double shear_stress_fluctuation = 0.0;  ///< std(sigma_xy(H)) / N
+  double slip_bottom = 0.0, slip_bottom_err = 0.0, slip_top = 0.0, slip_top_err = 0.0;  ///< / V
+  double bulk_shear_rate = 0.0, bulk_shear_rate_err = 0.0;  ///< centre of the layer, 1/t0
+  double nominal_shear_rate = 0.0;  ///< V / H
+  double stop_time = 0.0, stop_strain = 0.0;
+  // Profiles over slabs.
+  std::vector<double> y, velocity_x, velocity_x_err, shear_rate, porosity_profile, porosity_profile_err,
+      stress_xy, stress_yy;
+};
+
+RunSummary summarise(const ShearRun& run);
+
+}  // namespace gouge::dem

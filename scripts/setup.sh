@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs gouge's build and test dependencies from Debian's packages when they are missing.
+# Usage: scripts/setup.sh [--bench]   (--bench also installs LAMMPS and SciPy for the comparisons)
+set -euo pipefail
+packages=(build-essential cmake pkg-config libsundials-dev libeigen3-dev libgsl-dev libhdf5-dev
+  libgtest-dev libtomlplusplus-dev libcli11-dev libfmt-dev python3-matplotlib python3-h5py python3-numpy)
+if [[ "${1:-}" == "--bench" ]]; then packages+=(lammps python3-scipy); fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(dem_tests
+  dem/contact_law_test.cpp
+)
+target_link_libraries(dem_tests PRIVATE gouge_dem GTest::gtest_main)
+gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
