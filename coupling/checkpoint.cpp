@@ -270,6 +270,8 @@ std::string sample_cache_path(const dem::SampleSpec& spec, const std::string& ca
   key.put<std::uint8_t>(spec.walls.touching);
   key.put(spec.seed);
   key.put(spec.preparation_stress);
+  key.put(spec.preshear_strain);
+  key.put(spec.preshear_inertial_number);
   key.put(checkpoint_version);
   char name[64];
   std::snprintf(name, sizeof name, "sample-%016llx.bin",

@@ -153,10 +153,12 @@ Scene scene_from_table(const toml::table& root) {
   }
 
   const toml::table* layer = subtable(root, "layer");
-  if (layer) check_keys(*layer, "layer.", {"length", "thickness", "preparation_stress"});
+  if (layer) check_keys(*layer, "layer.", {"length", "thickness", "preparation_stress", "preshear_strain", "preshear_inertial_number"});
   read_number(layer, "layer.", "length", sample.layer.length);
   read_number(layer, "layer.", "thickness", sample.layer.thickness);
   read_number(layer, "layer.", "preparation_stress", sample.preparation_stress);
+  read_number(layer, "layer.", "preshear_strain", sample.preshear_strain);
+  read_number(layer, "layer.", "preshear_inertial_number", sample.preshear_inertial_number);
 
   const toml::table* walls = subtable(root, "walls");
   if (walls) {
@@ -315,7 +317,9 @@ std::string to_toml(const Scene& s) {
                      {"size_width", sample.sizes.width}, {"allow_attraction", sample.law.allow_attraction}};
   toml::table layer{{"length", sample.layer.length},
                     {"thickness", sample.layer.thickness},
-                    {"preparation_stress", sample.preparation_stress}};
+                    {"preparation_stress", sample.preparation_stress},
+                    {"preshear_strain", sample.preshear_strain},
+                    {"preshear_inertial_number", sample.preshear_inertial_number}};
   toml::table walls;
   if (sample.walls.touching) walls.insert("spacing", "touching");
   else walls.insert("spacing", sample.walls.spacing);

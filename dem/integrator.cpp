@@ -77,6 +77,11 @@ void sync_wall_grains(System& s) {
   }
 }
 
+void rebase_top_wall(System& s) {
+  for (auto& x : s.top.offset_x) x = s.box.wrap(x + s.top.displacement_x);
+  s.top.displacement_x = 0.0;
+}
+
 void initialise_forces(System& s) {
   sync_wall_grains(s);
   build_neighbour_list(s.list, s.grains, s.box, s.threads);

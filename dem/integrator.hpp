@@ -15,6 +15,8 @@ namespace gouge::dem {
 
 /// Place the wall grains where their walls are and give them their wall's velocity.
 void sync_wall_grains(System& s);
+/// Fold the top wall's travel into its grains' offsets and zero it (positions unchanged).
+void rebase_top_wall(System& s);
 /// Zero forces and rebuild the list, then compute forces: call once before the first step.
 void initialise_forces(System& s);
 /// Advance by one step.

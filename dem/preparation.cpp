@@ -134,8 +134,22 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   // 4. Friction back on, settle under the preparation stress.
   s.law.mu_g = spec.law.mu_g;
   settle(s, spec.preparation_stress, 0.05, 100000);
+  // 5. Pre-shear into the critical state (RBC at I = preshear_inertial_number) over
+  //    preshear_strain, then hold the wall and settle: this brings the random close packing
+  //    of step 3 to the porosity of quasistatic shear, as the paper's slow pre-shear does.
+  if (spec.preshear_strain > 0) {
+    const double thickness = s.thickness();
+    s.loading.normal_stress = spec.preparation_stress;
+    s.loading.wall_velocity = units::wall_velocity_for(spec.preshear_inertial_number, thickness, spec.preparation_stress);
+    const auto steps = static_cast<std::uint64_t>(spec.preshear_strain * thickness / (s.loading.wall_velocity * s.dt));
+    for (std::uint64_t k = 0; k < steps; ++k) step(s);
+    s.loading.wall_velocity = 0.0;
+    s.top.vx = 0.0;
+    settle(s, spec.preparation_stress, 0.05, 200000);
+  }
   s.background_damping = 0.0;
   zero_motion(s);
+  rebase_top_wall(s);
   s.time = 0.0;
   s.step = 0;
   initialise_forces(s);

@@ -8,10 +8,13 @@
 //     (jammed: the wall force averaged over 250 steps exceeds 10 N_prep L),
 //  3. settles under 10 N_prep (still frictionless, stronger drag) until wall and grains are
 //     still, then
-//  4. restores grain friction and settles under N_prep.
-// Frictionless compaction gives random close packing (the densest random state); the shear
-// run then dilates to its steady porosity, which the transient rule discards. docs/validation.md
-// reports the prepared porosity against the sheared quasistatic value.
+//  4. restores grain friction and settles under N_prep,
+//  5. pre-shears at I = 1e-2 over a strain of 2 (RBC) and settles with the wall held.
+// Frictionless compaction gives random close packing, denser than any sheared state (porosity
+// ~0.16 against phi_qs = 0.186): such a sample has a dilatancy peak and stops under SBC well
+// above mu_qs. The short pre-shear replaces the paper's slow one (V = 1e-6, millions of
+// steps) and brings the sample to the sheared (critical-state) porosity; tests/dem and
+// docs/validation.md check the prepared porosity against phi_qs.
 #include <functional>
 
 #include "dem/scene.hpp"

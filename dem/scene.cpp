@@ -38,6 +38,10 @@ void validate(const DemScene& scene) {
             "[0.5, 3.0] or \"touching\"");
   require(scene.sample.preparation_stress > 0 && scene.sample.preparation_stress <= 1e-2,
           "layer.preparation_stress", scene.sample.preparation_stress, "(0, 1e-2]");
+  require(scene.sample.preshear_strain >= 0 && scene.sample.preshear_strain <= 100, "layer.preshear_strain",
+          scene.sample.preshear_strain, "[0, 100]");
+  require(scene.sample.preshear_inertial_number > 0 && scene.sample.preshear_inertial_number <= 0.3,
+          "layer.preshear_inertial_number", scene.sample.preshear_inertial_number, "(0, 0.3]");
 
   const auto& load = scene.loading;
   require(load.normal_stress > 0 && load.normal_stress <= 1e-1, "loading.normal_stress", load.normal_stress,

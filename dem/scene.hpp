@@ -25,7 +25,9 @@ struct SampleSpec {
   LayerSpec layer;
   WallSpec walls;
   std::uint64_t seed = 1;
-  double preparation_stress = 1e-4;  ///< N during compaction
+  double preparation_stress = 1e-4;  ///< N during compaction and pre-shear
+  double preshear_strain = 2.0;      ///< strain of the pre-shear that ends preparation (0: none)
+  double preshear_inertial_number = 1e-2;
 };
 
 struct LoadingSpec {

@@ -85,7 +85,7 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
   if (s.loading.mode == LoadingMode::rate) s.top.vx = s.loading.wall_velocity;
   s.time = 0.0;
   s.step = 0;
-  s.top.displacement_x = 0.0;
+  rebase_top_wall(s);
   initialise_forces(s);
   run.grid = make_slab_grid(s.bottom_y, run.thickness0);
   const double sample_time = s.loading.mode == LoadingMode::rate

@@ -49,3 +49,28 @@ inline double momentum_y(const System& s) {
 }
 
 }  // namespace gouge::dem::testing
+
+#include "dem/preparation.hpp"
+#include "dem/scene.hpp"
+
+namespace gouge::dem::testing {
+
+/// A small prepared layer (cached in memory per size and seed) for tests that need walls.
+inline const System& small_layer(double length = 12.0, double thickness = 10.0, std::uint64_t seed = 7) {
+  struct Entry {
+    double length, thickness;
+    std::uint64_t seed;
+    System system;
+  };
+  static std::vector<Entry> cache;
+  for (const auto& e : cache)
+    if (e.length == length && e.thickness == thickness && e.seed == seed) return e.system;
+  SampleSpec spec;
+  spec.layer.length = length;
+  spec.layer.thickness = thickness;
+  spec.seed = seed;
+  cache.push_back({length, thickness, seed, prepare_sample(spec)});
+  return cache.back().system;
+}
+
+}  // namespace gouge::dem::testing

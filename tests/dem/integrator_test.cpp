@@ -1,0 +1,171 @@
+// Velocity Verlet with contacts: energy, momentum, periodic wrapping, neighbour lists.
+#include "dem/integrator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "dem/neighbour_list.hpp"
+#include "test_systems.hpp"
+
+namespace gouge::dem {
+namespace {
+
+using testing::Disk;
+using testing::free_disks;
+
+/// Closed elastic system: layer between a fixed bottom wall and a free top wall under a
+/// constant load N (its potential N L y_top belongs to the energy).
+double total_energy(const System& s) {
+  return kinetic_energy(s) + elastic_energy(s) + s.loading.normal_stress * s.box.length * s.top.y;
+}
+
+/// The small layer made frictionless and elastic, settled to equilibrium under N = 1e-4.
+const System& elastic_layer() {
+  static const System settled = [] {
+    System s = testing::small_layer();
+    s.law.gamma_t = s.law.mu_g = 0.0;
+    std::fill(s.list.spring.begin(), s.list.spring.end(), 0.0);
+    s.loading.mode = LoadingMode::stress;
+    initialise_forces(s);
+    settle(s, 1e-4, 0.05, 400000);
+    s.law.gamma_n = 0.0;
+    return s;
+  }();
+  return settled;
+}
+
+double max_energy_error(double dt, double duration, std::uint64_t seed) {
+  System s = elastic_layer();
+  s.dt = dt;
+  s.loading.mode = LoadingMode::stress;
+  s.loading.shear_stress = 0.0;
+  s.loading.normal_stress = 1e-4;  // the preparation stress: the packing is in equilibrium
+  // The settled packing vibrating with velocities ~1e-5 (overlaps are ~1e-4 d): contacts
+  // persist, so the dynamics is smooth and Verlet's error is its textbook O(dt^2). (Where
+  // contacts open and close, each event adds an error whose size depends on the phase of the
+  // step at contact exit; the max over a chaotic many-body run then scales erratically.)
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> v(0.0, 1e-5);
+  for (std::size_t i = 0; i < s.grains.free_count; ++i) {
+    s.grains.vx[i] = v(rng);
+    s.grains.vy[i] = v(rng);
+    s.grains.omega[i] = v(rng);
+  }
+  initialise_forces(s);
+  const double e0 = total_energy(s), scale = kinetic_energy(s);
+  double worst = 0.0;
+  const auto steps = static_cast<std::uint64_t>(std::llround(duration / dt));
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    step(s);
+    if (k % 50 == 0) worst = std::max(worst, std::abs(total_energy(s) - e0) / scale);
+  }
+  return worst;
+}
+
+TEST(Integrator, EnergyConservedWithoutDissipationAndErrorScalesAsDtSquared) {
+  // Duration 2000 t0: 1e5 steps at dt = 0.02. Errors summed over three initial conditions.
+  const double dts[3] = {0.04, 0.02, 0.01};
+  double error[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    for (std::uint64_t seed : {1, 2, 3}) error[k] += max_energy_error(dts[k], 2000.0, seed) / 3.0;
+  std::printf("max relative energy error: dt=0.04 %.3e, 0.02 %.3e, 0.01 %.3e\n", error[0], error[1], error[2]);
+  // Errors are relative to the vibrational (initial kinetic) energy. Stated bound over 1e5
+  // steps at dt = 0.02: (omega dt)^2 / 4 = 3e-4 for the stiffest mode, omega = sqrt(kn / m_eff)
+  // = 1.77 for two of the smallest grains (Verlet's energy oscillates with amplitude ~ (omega dt)^2/8).
+  EXPECT_LT(error[1], 3e-4);
+  // Order of convergence from the three steps: 2 within +-0.5.
+  const double order = std::log(error[0] / error[2]) / std::log(4.0);
+  EXPECT_NEAR(order, 2.0, 0.5);
+}
+
+TEST(Integrator, LinearMomentumConservedInPeriodicBox) {
+  // Inelastic frictional collisions among free disks, many across the periodic boundary.
+  std::vector<Disk> disks;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (int row = 0; row < 6; ++row)
+    for (int col = 0; col < 8; ++col)
+      disks.push_back({col * 1.25 + 0.3 * (row % 2), row * 1.25, 1.0 + 2 * u(rng), u(rng), u(rng), u(rng)});
+  LinearSpringDashpot law;
+  law.gamma_t = 0.2;
+  System s = free_disks(disks, 10.0, law, 0.05);
+  const double px = testing::momentum_x(s), py = testing::momentum_y(s);
+  std::size_t contacts = 0;
+  for (int k = 0; k < 20000; ++k) {
+    step(s);
+    contacts += s.last_contacts.contacts;
+  }
+  ASSERT_GT(contacts, 1000u);
+  // Pairwise forces cancel to rounding: |p| ~ 0.1, 48 grains, 2e4 steps -> 1e-14.
+  EXPECT_NEAR(testing::momentum_x(s), px, 1e-14);
+  EXPECT_NEAR(testing::momentum_y(s), py, 1e-14);
+  for (std::size_t i = 0; i < s.grains.size(); ++i) {
+    EXPECT_GE(s.grains.x[i], 0.0);
+    EXPECT_LT(s.grains.x[i], 10.0);
+  }
+}
+
+TEST(Integrator, PeriodicWrappingIsTranslationInvariant) {
+  // The same oblique collision in the middle of the box and straddling x = L.
+  LinearSpringDashpot law;
+  auto collide = [&](double shift) {
+    System s = free_disks({{4.0 + shift, 1.0, 1.0, 0.01, 0.0, 0.0}, {5.05 + shift, 1.3, 0.9, -0.01, 0.0, 0.0}}, 10.0,
+                          law, 0.02);
+    for (int k = 0; k < 5000; ++k) step(s);
+    return s;
+  };
+  const System a = collide(0.0), b = collide(5.5);  // b's pair straddles x = 10 = 0
+  for (std::size_t i = 0; i < 2; ++i) {
+    // Shifted coordinates round differently: agreement to 1e-9 of the velocities.
+    EXPECT_NEAR(a.grains.vx[i], b.grains.vx[i], 1e-9 * std::abs(a.grains.vx[i]));
+    EXPECT_NEAR(a.grains.vy[i], b.grains.vy[i], 1e-9 * std::abs(a.grains.vy[i]));
+    EXPECT_NEAR(a.grains.omega[i], b.grains.omega[i], 1e-9 * std::abs(a.grains.omega[i]) + 1e-15);
+    EXPECT_NEAR(b.grains.x[i], a.box.wrap(a.grains.x[i] + 5.5), 1e-9);
+  }
+  EXPECT_GT(std::abs(a.grains.vy[0]), 1e-4);  // they did collide
+}
+
+TEST(NeighbourList, CellListMatchesBruteForce) {
+  System s = testing::small_layer();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (std::size_t i = 0; i < s.grains.free_count; ++i) {
+    s.grains.x[i] = s.box.wrap(s.grains.x[i] + u(rng));
+    s.grains.y[i] += u(rng);
+  }
+  for (double skin : {0.1, 0.3, 1.0}) {
+    NeighbourList list;
+    list.skin = skin;
+    build_neighbour_list(list, s.grains, s.box, 2);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> listed;
+    for (std::uint32_t i = 0; i < s.grains.size(); ++i)
+      for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) listed.emplace_back(i, list.partner[k]);
+    EXPECT_EQ(listed, brute_force_pairs(s.grains, s.box, skin)) << "skin " << skin;
+  }
+}
+
+TEST(NeighbourList, SpringsSurviveRebuilds) {
+  System s = testing::small_layer();
+  s.loading.wall_velocity = 1e-3;
+  s.top.vx = 1e-3;
+  initialise_forces(s);
+  for (int k = 0; k < 200; ++k) step(s);
+  // Springs by pair before and after a forced rebuild.
+  auto springs = [](const System& q) {
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
+    for (std::uint32_t i = 0; i < q.grains.size(); ++i)
+      for (std::uint32_t k = q.list.start[i]; k < q.list.start[i + 1]; ++k)
+        if (q.list.spring[k] != 0.0) v.emplace_back(i, q.list.partner[k], q.list.spring[k]);
+    return v;
+  };
+  const auto before = springs(s);
+  ASSERT_FALSE(before.empty());
+  build_neighbour_list(s.list, s.grains, s.box, 1);
+  EXPECT_EQ(springs(s), before);
+}
+
+}  // namespace
+}  // namespace gouge::dem
