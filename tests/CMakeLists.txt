@@ -9,3 +9,13 @@ add_executable(dem_tests
 )
 target_link_libraries(dem_tests PRIVATE gouge_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(coupling_tests
+  coupling/checkpoint_test.cpp
+  coupling/scene_file_test.cpp
+)
+target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(coupling_tests PRIVATE gouge_coupling ${HDF5_C_LIBRARIES} GTest::gtest_main)
+gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:gouge>)

@@ -1,0 +1,124 @@
+// Checkpoints: a resumed run repeats an unbroken one bit for bit; damaged files are refused.
+#include "coupling/checkpoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "coupling/dem_result.hpp"
+#include "coupling/hdf5_io.hpp"
+#include "dem/preparation.hpp"
+
+namespace gouge {
+namespace {
+
+dem::DemScene tiny_scene() {
+  dem::DemScene scene;
+  scene.sample.layer = {12.0, 10.0};
+  scene.sample.seed = 3;
+  scene.loading.normal_stress = 1e-4;
+  scene.loading.inertial_number = 5e-2;
+  scene.run.strain = 0.6;
+  scene.run.checkpoint_every = 0.2;
+  return scene;
+}
+
+struct StopAfterFirstCheckpoint : dem::RunObserver {
+  std::string path;
+  bool saved = false;
+  void checkpoint(const dem::ShearRun& run) override {
+    io::save_checkpoint(path, run, "scene");
+    saved = true;
+  }
+  bool keep_going(const dem::ShearRun&) override { return !saved; }
+};
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("gouge-test-" + name)).string();
+}
+
+TEST(Checkpoint, ResumedRunIsBitwiseIdenticalToUnbrokenRun) {
+  const dem::DemScene scene = tiny_scene();
+  const dem::System sample = dem::prepare_sample(scene.sample);
+  dem::ShearRun unbroken = dem::start_shear(scene, sample, 1);
+  dem::RunObserver none;
+  dem::run_shear(unbroken, none);
+
+  dem::ShearRun first = dem::start_shear(scene, sample, 1);
+  StopAfterFirstCheckpoint stopper;
+  stopper.path = temp_path("resume.ckpt");
+  dem::run_shear(first, stopper);
+  ASSERT_TRUE(stopper.saved);
+  ASSERT_LT(first.strain(), scene.run.strain);
+  std::string toml;
+  dem::ShearRun resumed = io::load_checkpoint(stopper.path, toml);
+  EXPECT_EQ(toml, "scene");
+  resumed.scene = scene;
+  dem::run_shear(resumed, none);
+
+  EXPECT_EQ(resumed.system.step, unbroken.system.step);
+  EXPECT_EQ(resumed.system.grains.x, unbroken.system.grains.x);
+  EXPECT_EQ(resumed.system.grains.vx, unbroken.system.grains.vx);
+  EXPECT_EQ(resumed.system.list.spring, unbroken.system.list.spring);
+  ASSERT_EQ(resumed.series.size(), unbroken.series.size());
+  for (std::size_t k = 0; k < unbroken.series.size(); ++k)
+    EXPECT_EQ(resumed.series[k].friction_boundary, unbroken.series[k].friction_boundary);
+  EXPECT_EQ(dem::summarise(resumed).friction, dem::summarise(unbroken).friction);
+  std::filesystem::remove(stopper.path);
+}
+
+TEST(Checkpoint, DamagedOrForeignFilesAreRefused) {
+  const dem::DemScene scene = tiny_scene();
+  dem::ShearRun run = dem::start_shear(scene, dem::prepare_sample(scene.sample), 1);
+  const std::string path = temp_path("damaged.ckpt");
+  io::save_checkpoint(path, run, "scene");
+  std::string toml;
+  EXPECT_NO_THROW(io::load_checkpoint(path, toml));
+  // Flip one byte in the payload: checksum mismatch.
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x5a');
+  }
+  EXPECT_THROW(io::load_checkpoint(path, toml), std::runtime_error);
+  // Truncated.
+  std::filesystem::resize_file(path, 50);
+  EXPECT_THROW(io::load_checkpoint(path, toml), std::runtime_error);
+  // Foreign.
+  { std::ofstream(path) << "not a checkpoint"; }
+  EXPECT_THROW(io::load_checkpoint(path, toml), std::runtime_error);
+  EXPECT_THROW(io::load_sample(path), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
+TEST(ResultFile, HoldsTheContractLayout) {
+  dem::DemScene scene = tiny_scene();
+  scene.run.strain = 0.2;
+  dem::ShearRun run = dem::start_shear(scene, dem::prepare_sample(scene.sample), 1);
+  dem::RunObserver none;
+  dem::run_shear(run, none);
+  const std::string path = temp_path("result.h5");
+  io::write_dem_result(path, "toml text", run, dem::summarise(run));
+  io::H5Handle file = io::open_file(path);
+  for (const char* name : {"/scene", "/summary", "/profiles/y", "/profiles/velocity_x", "/profiles/shear_rate",
+                           "/profiles/porosity", "/profiles/stress_xy", "/profiles/stress_yy", "/profiles/velocity_x_err",
+                           "/profiles/porosity_err", "/series/time", "/series/strain", "/series/top_velocity_x",
+                           "/series/thickness", "/series/friction_boundary", "/series/porosity",
+                           "/series/com_velocity_x", "/snapshots/velocity_x", "/snapshots/porosity", "/snapshots/time"})
+    EXPECT_TRUE(io::has_object(file, name)) << name;
+  io::H5Handle summary = io::open_group(file, "summary");
+  for (const char* attr : {"inertial_number", "friction", "porosity", "normal_stress", "wall_velocity", "thickness",
+                           "friction_err", "porosity_err", "shear_stress_fluctuation", "slip_bottom", "slip_top",
+                           "bulk_shear_rate", "grains", "steps", "cpu_seconds", "wall_seconds", "threads"})
+    EXPECT_TRUE(io::has_attribute(summary, attr)) << attr;
+  EXPECT_EQ(io::read_string_attribute(summary, "state"), "transient");
+  io::H5Handle scene_group = io::open_group(file, "scene");
+  EXPECT_EQ(io::read_string_attribute(scene_group, "toml"), "toml text");
+  EXPECT_EQ(io::read_dataset(file, "/series/time").size(), run.series.size());
+  std::filesystem::remove(path);
+  EXPECT_THROW(io::open_file(path), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gouge
