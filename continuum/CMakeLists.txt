@@ -1,5 +1,8 @@
 add_library(gouge_continuum
+  column.cpp
   model_spec.cpp
+  steady_solver.cpp
+  transient_solver.cpp
 )
 target_link_libraries(gouge_continuum PUBLIC gouge_common Eigen3::Eigen
   PRIVATE SUNDIALS::kinsol_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared

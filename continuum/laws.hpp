@@ -67,9 +67,9 @@ inline double critical_inertial_number(const Laws& laws) {
   return inertial_number_for_porosity(laws.dilatancy, laws.dilatancy.phi_qs + laws.critical_porosity_excess);
 }
 
-/// Barker & Gray (JFM 2017) well-posedness of incompressible mu(I):
+/// Barker & Gray (JFM 2017; Barker et al. JFM 2015) well-posedness of incompressible mu(I):
 ///   C(I) = 4 nu^2 - 4 nu + mu^2 (1 - nu/2)^2,  nu = I mu'(I) / mu,
-/// ill-posed where C < 0 (small I for Eq. 5).
+/// ill-posed where C > 0. For Eq. 5 with the paper's fit that is I < 2.05e-3 (and very large I).
 inline double well_posedness(const FrictionLaw& law, double inertial_number) {
   const double mu = friction(law, inertial_number);
   const double nu = inertial_number * friction_slope(law, inertial_number) / mu;

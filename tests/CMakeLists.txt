@@ -19,3 +19,10 @@ target_link_libraries(coupling_tests PRIVATE gouge_coupling ${HDF5_C_LIBRARIES} 
 gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:gouge>)
+
+add_executable(continuum_tests
+  continuum/laws_test.cpp
+  continuum/steady_solver_test.cpp
+)
+target_link_libraries(continuum_tests PRIVATE gouge_continuum GTest::gtest_main)
+gtest_discover_tests(continuum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,49 @@
+#include "continuum/column.hpp"
+
+#include <algorithm>
+
+namespace gouge::continuum {
+
+LocalLaw local_law(const Laws& laws, const ModelSpec& model) {
+  LocalLaw law;
+  law.friction = laws.friction;
+  law.dilatancy = laws.dilatancy;
+  law.critical_porosity_excess = laws.critical_porosity_excess;
+  law.barrier = model.kind == ModelKind::localizing ? model.dilatancy_barrier : 0.0;
+  return law;
+}
+
+Column make_column(const Laws& laws, const ModelSpec& model, double normal_stress, double thickness) {
+  Column c;
+  c.law = local_law(laws, model);
+  c.kind = model.kind == ModelKind::automatic ? ModelKind::ngf : model.kind;
+  c.form = c.kind == ModelKind::localizing ? FluidityForm::henann_kamrin : model.form;
+  c.amplitude = model.nonlocal_amplitude;
+  c.alpha = model.nonlocal_exponent;
+  c.bottom = model.bottom;
+  c.top = model.top;
+  c.normal_stress = normal_stress;
+  c.thickness = thickness;
+  c.cells = model.cells;
+  return c;
+}
+
+WallValue resolve_wall(const WallCondition& wall, const LocalLaw& law, double mu, double pressure) {
+  WallValue v;
+  v.kind = wall.kind;
+  v.robin_length = wall.robin_length;
+  if (wall.wall_friction) v.fluidity = local_fluidity(law.friction, *wall.wall_friction, pressure);
+  else if (wall.fluidity_ratio) v.fluidity = *wall.fluidity_ratio * local_fluidity(law.friction, std::abs(mu), pressure);
+  else v.fluidity = wall.fluidity;
+  return v;
+}
+
+double fluidity_scale(const Column& c, double mu) {
+  const double g_loc = local_fluidity(c.law.friction, std::abs(mu), c.normal_stress);
+  const double gb = resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity;
+  const double gt = resolve_wall(c.top, c.law, mu, c.normal_stress).fluidity;
+  const double inertial_rate = std::sqrt(c.normal_stress / units::grain_density);
+  return std::max({g_loc, gb, gt, 1e-8 * inertial_rate});
+}
+
+}  // namespace gouge::continuum

@@ -1,0 +1,77 @@
+#pragma once
+// Nonlocal granular fluidity (Kamrin & Koval, PRL 108, 178301, 2012; Henann & Kamrin, PNAS
+// 2013 and Int. J. Plasticity 2014), in gouge's units (common/units.hpp).
+//
+//   gammadot = g mu                                       (fluidity: g = gammadot / mu)
+//   local law: mu_loc(I), I = gammadot d / sqrt(P / rho)  (Eq. 3 with the local shear rate)
+//   g_loc(mu, P) = sqrt(P / (rho d^2)) I_loc(mu) / mu     (I_loc the inverse of mu_loc; 0 below mu_s)
+//   steady:  A^2 d^2 g'' = S(g)  with
+//     kamrin_koval   S = |mu - mu_s|^(2 alpha) (g - g_loc)   (xi = A d / |mu - mu_s|^alpha)
+//     henann_kamrin  S = (mu_loc(I(mu g)) - mu) g           (any local law, also non-monotonic)
+//   dynamic: t_g dg/dt = A^2 d^2 g'' - S(g)
+// The henann_kamrin form linearised about g = 0 gives t_g dg/dt = A^2 d^2 g'' + (mu - mu_s) g:
+// between g = 0 walls, perturbations grow iff mu - mu_s > (pi A d / H)^2.
+#include <cmath>
+
+#include "common/units.hpp"
+#include "continuum/laws.hpp"
+#include "continuum/model_spec.hpp"
+
+namespace gouge::continuum {
+
+/// The local friction law a model uses: Eq. 5, plus for the localizing model the dilatancy
+/// barrier  mu_loc(I) = mu(I) + B max(0, 1 - (phi(I) - phi_qs) / (phi_c - phi_qs))  (Eqs. 8, 12):
+/// material below the critical porosity must spend extra work to dilate before it shears.
+struct LocalLaw {
+  FrictionLaw friction;
+  DilatancyLaw dilatancy;
+  double barrier = 0.0;                  ///< B (0: plain Eq. 5)
+  double critical_porosity_excess = 3.2e-3;
+
+  double yield() const { return friction.mu_qs + barrier; }  ///< mu_loc(0)
+};
+
+LocalLaw local_law(const Laws& laws, const ModelSpec& model);
+
+/// mu_loc(I).
+inline double local_friction(const LocalLaw& law, double inertial_number) {
+  double mu = friction(law.friction, inertial_number);
+  if (law.barrier > 0.0) {
+    const double excess = porosity(law.dilatancy, inertial_number) - law.dilatancy.phi_qs;
+    const double deficit = 1.0 - excess / law.critical_porosity_excess;
+    if (deficit > 0.0) mu += law.barrier * deficit;
+  }
+  return mu;
+}
+
+/// Inertial number of a shear rate under pressure P (d = 1).
+inline double inertial_number_of(double shear_rate, double pressure) {
+  return std::abs(shear_rate) / std::sqrt(pressure / units::grain_density);
+}
+
+/// g_loc(mu, P) for the monotonic law (Eq. 5 inverse); 0 at or below mu_qs.
+inline double local_fluidity(const FrictionLaw& law, double mu, double pressure) {
+  if (mu <= law.mu_qs) return 0.0;
+  return std::sqrt(pressure / units::grain_density) * inertial_number_for(law, mu) / mu;
+}
+
+/// Cooperativity coefficient |mu - mu_s|^(2 alpha) of the Kamrin-Koval form.
+inline double cooperativity(double mu, double mu_s, double alpha) {
+  return std::pow(std::abs(mu - mu_s), 2.0 * alpha);
+}
+
+/// Decay length xi = A d / |mu - mu_s|^alpha (d = 1).
+inline double cooperativity_length(double amplitude, double mu, double mu_s, double alpha) {
+  return amplitude / std::pow(std::abs(mu - mu_s), alpha);
+}
+
+/// S(g) of the chosen form at friction mu (>= 0) and pressure P.
+inline double fluidity_source(FluidityForm form, const LocalLaw& law, double alpha, double g, double mu,
+                              double pressure) {
+  if (form == FluidityForm::kamrin_koval)
+    return cooperativity(mu, law.friction.mu_qs, alpha) * (g - local_fluidity(law.friction, mu, pressure));
+  const double inertial = inertial_number_of(mu * g, pressure);
+  return (local_friction(law, inertial) - mu) * g;
+}
+
+}  // namespace gouge::continuum

@@ -1,0 +1,289 @@
+#include "continuum/steady_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "continuum/sundials_support.hpp"
+
+namespace gouge::continuum {
+
+namespace {
+
+struct StressProblem {
+  const Column* column;
+  double mu;
+  WallValue bottom, top;
+};
+
+/// F_j = A^2 lap g - S(g_j) at fixed mu (SBC), scaled by the caller's fscale.
+void stress_residual(const StressProblem& p, const double* g, double* f) {
+  const Column& c = *p.column;
+  const int n = c.cells;
+  const double h = c.cell_width();
+  for (int j = 0; j < n; ++j) {
+    const double below = j > 0 ? g[j - 1] : ghost_fluidity(p.bottom, g[0], h);
+    const double above = j + 1 < n ? g[j + 1] : ghost_fluidity(p.top, g[n - 1], h);
+    f[j] = fluidity_residual(c, below, g[j], above, p.mu);
+  }
+}
+
+int stress_callback(N_Vector u, N_Vector f, void* user) {
+  stress_residual(*static_cast<const StressProblem*>(user), N_VGetArrayPointer(u), N_VGetArrayPointer(f));
+  return 0;
+}
+
+struct RateProblem {
+  const Column* column;
+  double wall_velocity;
+};
+
+// Unknowns per cell j: [3j] g_j, [3j+1] mu_j, [3j+2] w_j (velocity at the face above cell j).
+void rate_residual(const RateProblem& p, const double* u, double* f) {
+  const Column& c = *p.column;
+  const int n = c.cells;
+  const double h = c.cell_width();
+  const double mu = u[1];
+  const WallValue bottom = resolve_wall(c.bottom, c.law, mu, c.normal_stress);
+  const WallValue top = resolve_wall(c.top, c.law, mu, c.normal_stress);
+  for (int j = 0; j < n; ++j) {
+    const double g = u[3 * j], mu_j = u[3 * j + 1], w = u[3 * j + 2];
+    const double below = j > 0 ? u[3 * (j - 1)] : ghost_fluidity(bottom, g, h);
+    const double above = j + 1 < n ? u[3 * (j + 1)] : ghost_fluidity(top, g, h);
+    f[3 * j] = fluidity_residual(c, below, g, above, mu_j);
+    f[3 * j + 1] = j + 1 < n ? u[3 * (j + 1) + 1] - mu_j : (w - p.wall_velocity) / p.wall_velocity;
+    const double w_below = j > 0 ? u[3 * (j - 1) + 2] : 0.0;
+    f[3 * j + 2] = (w - w_below - h * mu_j * g) / p.wall_velocity;
+  }
+}
+
+int rate_callback(N_Vector u, N_Vector f, void* user) {
+  const auto* p = static_cast<const RateProblem*>(user);
+  const double* x = N_VGetArrayPointer(u);
+  if (!(x[1] > 0.0)) return 1;  // recoverable: friction must stay positive
+  rate_residual(*p, x, N_VGetArrayPointer(f));
+  return 0;
+}
+
+void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vector<double>& g) {
+  const int n = c.cells;
+  const double h = c.cell_width();
+  out.friction = mu;
+  out.thickness = c.thickness;
+  out.normal_stress = c.normal_stress;
+  out.y.resize(n);
+  out.fluidity = g;
+  out.shear_rate.resize(n);
+  out.velocity.resize(n);
+  out.porosity.resize(n);
+  double face = 0.0;
+  for (int j = 0; j < n; ++j) {
+    out.y[j] = c.centre(j);
+    out.shear_rate[j] = mu * g[j];
+    out.velocity[j] = face + 0.5 * h * out.shear_rate[j];
+    face += h * out.shear_rate[j];
+    out.porosity[j] = porosity(c.law.dilatancy, inertial_number_of(out.shear_rate[j], c.normal_stress));
+  }
+  out.wall_velocity = face;
+  out.inertial_number = units::inertial_number(face, c.thickness, c.normal_stress);
+}
+
+struct Newton {
+  KinsolMemory mem;
+  Matrix matrix;
+  LinearSolver solver;
+};
+
+Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& spec, KINSysFn fn, void* user,
+                   const Vector* constraints) {
+  Newton k;
+  k.mem.reset(KINCreate(ctx));
+  if (!k.mem) throw SolverError("KINCreate", -1);
+  check(KINInit(k.mem.get(), fn, u.get()), "KINInit");
+  check(KINSetUserData(k.mem.get(), user), "KINSetUserData");
+  if (constraints) check(KINSetConstraints(k.mem.get(), constraints->get()), "KINSetConstraints");
+  k.matrix.reset(SUNBandMatrix(N_VGetLength(u.get()), band, band, ctx));
+  k.solver.reset(SUNLinSol_Band(u.get(), k.matrix.get(), ctx));
+  check(KINSetLinearSolver(k.mem.get(), k.solver.get(), k.matrix.get()), "KINSetLinearSolver");
+  check(KINSetFuncNormTol(k.mem.get(), spec.residual_tolerance), "KINSetFuncNormTol");
+  check(KINSetScaledStepTol(k.mem.get(), 1e-14), "KINSetScaledStepTol");
+  check(KINSetNumMaxIters(k.mem.get(), spec.max_iterations), "KINSetNumMaxIters");
+  check(KINSetMaxSetupCalls(k.mem.get(), 1), "KINSetMaxSetupCalls");  // exact Newton: fresh Jacobian each step
+  check(KINSetErrHandlerFn(k.mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
+        "KINSetErrHandlerFn");
+  return k;
+}
+
+/// Run KINSol; record flag, iterations and the residual norm.
+bool newton_solve(Newton& k, const Vector& u, const Vector& uscale, const Vector& fscale, SteadyProfile& out,
+                  const char* what) {
+  const int flag = KINSol(k.mem.get(), u.get(), KIN_LINESEARCH, uscale.get(), fscale.get());
+  long iterations = 0;
+  KINGetNumNonlinSolvIters(k.mem.get(), &iterations);
+  KINGetFuncNorm(k.mem.get(), &out.residual_norm);
+  out.iterations += iterations;
+  out.flag = flag;
+  if (flag >= 0) return true;
+  out.message = std::string(what) + ": KINSol returned SUNDIALS flag " + std::to_string(flag) + " after " +
+                std::to_string(iterations) + " Newton iterations (scaled residual " + std::to_string(out.residual_norm) + ")";
+  return false;
+}
+
+bool finite(const double* x, long n) {
+  for (long k = 0; k < n; ++k)
+    if (!std::isfinite(x[k])) return false;
+  return true;
+}
+
+}  // namespace
+
+double analytic_fluidity(const Column& c, double mu, double y) {
+  const double g_loc = local_fluidity(c.law.friction, mu, c.normal_stress);
+  const double g_w = resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity;
+  const double xi = cooperativity_length(c.amplitude, mu, c.law.friction.mu_qs, c.alpha);
+  const double H = c.thickness;
+  return g_loc + (g_w - g_loc) * std::cosh((y - 0.5 * H) / xi) / std::cosh(0.5 * H / xi);
+}
+
+double analytic_wall_velocity(const Column& c, double mu) {
+  const double g_loc = local_fluidity(c.law.friction, mu, c.normal_stress);
+  const double g_w = resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity;
+  const double xi = cooperativity_length(c.amplitude, mu, c.law.friction.mu_qs, c.alpha);
+  const double H = c.thickness;
+  return mu * (g_loc * H + 2.0 * xi * (g_w - g_loc) * std::tanh(0.5 * H / xi));
+}
+
+SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& spec, const std::vector<double>* initial) {
+  SteadyProfile out;
+  const int n = c.cells;
+  if (c.kind == ModelKind::local) {  // g = g_loc everywhere: uniform shear
+    fill_profile(out, c, mu, std::vector<double>(n, local_fluidity(c.law.friction, mu, c.normal_stress)));
+    out.status = SolveStatus::converged;
+    return out;
+  }
+  Context ctx;
+  StressProblem problem{&c, mu, resolve_wall(c.bottom, c.law, mu, c.normal_stress),
+                        resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  const double g_ref = fluidity_scale(c, mu);
+  const double h = c.cell_width();
+  Vector u = make_vector(n, ctx), uscale = make_vector(n, ctx), fscale = make_vector(n, ctx),
+         constraints = make_vector(n, ctx);
+  const double g_loc = local_fluidity(c.law.friction, mu, c.normal_stress);
+  for (int j = 0; j < n; ++j) {
+    data(u)[j] = initial ? (*initial)[j] : std::max(g_loc, 1e-3 * g_ref);
+    data(uscale)[j] = 1.0 / g_ref;
+    data(fscale)[j] = 1.0 / (g_ref * (c.diffusivity() / (h * h) + cooperativity(mu, c.law.friction.mu_qs, 0.5) + 1e-3));
+    data(constraints)[j] = 1.0;  // g >= 0
+  }
+  Newton k = make_newton(ctx, u, 1, spec, stress_callback, &problem, &constraints);
+  if (newton_solve(k, u, uscale, fscale, out, "steady SBC") && finite(data(u), n)) {
+    fill_profile(out, c, mu, std::vector<double>(data(u), data(u) + n));
+    out.status = SolveStatus::converged;
+  }
+  return out;
+}
+
+namespace {
+
+SteadyProfile rate_attempt(const Column& c, double V, const ModelSpec& spec, const std::vector<double>& g0, double mu0) {
+  SteadyProfile out;
+  const int n = c.cells;
+  const long size = 3L * n;
+  Context ctx;
+  RateProblem problem{&c, V};
+  const double h = c.cell_width();
+  Vector u = make_vector(size, ctx), uscale = make_vector(size, ctx), fscale = make_vector(size, ctx),
+         constraints = make_vector(size, ctx);
+  const double g_ref = std::max(fluidity_scale(c, mu0), V / (mu0 * c.thickness));
+  double w = 0.0;
+  for (int j = 0; j < n; ++j) {
+    w += h * mu0 * g0[j];
+    data(u)[3 * j] = g0[j];
+    data(u)[3 * j + 1] = mu0;
+    data(u)[3 * j + 2] = w;
+    data(uscale)[3 * j] = 1.0 / g_ref;
+    data(uscale)[3 * j + 1] = 1.0 / mu0;
+    data(uscale)[3 * j + 2] = 1.0;  // w is already divided by V in its residual rows
+    data(fscale)[3 * j] = 1.0 / (g_ref * (c.diffusivity() / (h * h) + 0.1));
+    data(fscale)[3 * j + 1] = 1.0;
+    data(fscale)[3 * j + 2] = 1.0;
+    data(constraints)[3 * j] = 1.0;      // g >= 0
+    data(constraints)[3 * j + 1] = 2.0;  // mu > 0
+    data(constraints)[3 * j + 2] = 0.0;
+  }
+  // Rescale w by V so the velocity chain is O(1).
+  for (int j = 0; j < n; ++j) data(uscale)[3 * j + 2] = 1.0 / V;
+  Newton k = make_newton(ctx, u, 3, spec, rate_callback, &problem, &constraints);
+  if (newton_solve(k, u, uscale, fscale, out, "steady RBC") && finite(data(u), size)) {
+    std::vector<double> g(n);
+    for (int j = 0; j < n; ++j) g[j] = data(u)[3 * j];
+    fill_profile(out, c, data(u)[1], g);
+    out.status = SolveStatus::converged;
+  }
+  return out;
+}
+
+}  // namespace
+
+SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec) {
+  const int n = c.cells;
+  const double shear_rate = V / c.thickness;
+  const double mu_local = local_friction(c.law, inertial_number_of(shear_rate, c.normal_stress));
+  if (c.kind == ModelKind::local) {
+    SteadyProfile out;
+    const double mu = friction(c.law.friction, inertial_number_of(shear_rate, c.normal_stress));
+    fill_profile(out, c, mu, std::vector<double>(n, shear_rate / mu));
+    out.status = SolveStatus::converged;
+    out.roots = 1;
+    return out;
+  }
+  // Initial guess: the local friction with its uniform fluidity; for the localizing model a
+  // band in the middle carrying all of V (the uniform state is unstable there).
+  std::vector<double> g0(n, shear_rate / mu_local);
+  if (c.kind == ModelKind::localizing) {
+    const double width = std::max(4.0 * c.amplitude, 0.1 * c.thickness);
+    double total = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double s = (c.centre(j) - 0.5 * c.thickness) / width;
+      g0[j] = std::exp(-s * s);
+      total += g0[j] * c.cell_width() * mu_local;
+    }
+    for (auto& g : g0) g *= V / total;
+  }
+  SteadyProfile out = rate_attempt(c, V, spec, g0, mu_local);
+  long iterations = out.iterations;
+  if (out.status != SolveStatus::converged) {
+    // Continuation from a faster, well-behaved state down to V by halving.
+    double v = 16.0 * V;
+    double mu = local_friction(c.law, inertial_number_of(v / c.thickness, c.normal_stress));
+    std::vector<double> g(n, v / (c.thickness * mu));
+    for (; ; v = std::max(V, 0.5 * v)) {
+      out = rate_attempt(c, v, spec, g, mu);
+      iterations += out.iterations;
+      if (out.status != SolveStatus::converged) break;
+      g = out.fluidity;
+      mu = out.friction;
+      if (v == V) break;
+    }
+  }
+  out.iterations = iterations;
+  if (out.status == SolveStatus::converged && c.form == FluidityForm::kamrin_koval &&
+      c.bottom.kind == WallKind::dirichlet && c.top.kind == WallKind::dirichlet &&
+      c.bottom.fluidity == c.top.fluidity && !c.bottom.wall_friction && !c.top.wall_friction &&
+      !c.bottom.fluidity_ratio && !c.top.fluidity_ratio && c.law.barrier == 0.0) {
+    // Count sign changes of V(mu) - V over (mu_s, mu_max] on a fine logarithmic grid.
+    const double mu_s = c.law.friction.mu_qs;
+    const double mu_max = friction(c.law.friction, 1.0);
+    int roots = 0;
+    double previous = analytic_wall_velocity(c, mu_s + 1e-9) - V;
+    for (int k = 1; k <= 400; ++k) {
+      const double mu = mu_s + 1e-9 * std::pow((mu_max - mu_s) / 1e-9, k / 400.0);
+      const double value = analytic_wall_velocity(c, mu) - V;
+      if ((value > 0) != (previous > 0)) ++roots;
+      previous = value;
+    }
+    out.roots = roots;
+  }
+  return out;
+}
+
+}  // namespace gouge::continuum

@@ -1,0 +1,301 @@
+#include "continuum/transient_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "continuum/sundials_support.hpp"
+
+namespace gouge::continuum {
+
+const char* to_string(TransientState state) {
+  switch (state) {
+    case TransientState::steady: return "steady";
+    case TransientState::stopped: return "stopped";
+    case TransientState::transient: return "transient";
+    case TransientState::failed: return "failed";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr int fields = 4;  // v, mu, g, phi per cell
+
+struct Problem {
+  const Column* column;
+  TransientOptions options;
+  double fluidity_time;  // t_g
+  double solid;          // h0 (1 - phi0): solid height per cell
+  double face_mass;      // rho * solid
+  double g_floor;
+  double ramp;           // t_ramp
+  double gamma_phi;
+};
+
+double cell_height(const Problem& p, double phi) { return p.solid / (1.0 - phi); }
+
+double drive_velocity(const Problem& p, double t) {
+  return p.options.wall_velocity * (1.0 - std::exp(-t / p.ramp));
+}
+
+void residual(const Problem& p, double t, const double* u, const double* up, double* r) {
+  const Column& c = *p.column;
+  const int n = c.cells;
+  const double N = c.normal_stress;
+  for (int j = 0; j < n; ++j) {
+    const double* x = u + fields * j;
+    const double* xp = up + fields * j;
+    double* rj = r + fields * j;
+    const double v = x[0], mu = x[1], g = x[2], phi = x[3];
+    const double h = cell_height(p, phi);
+    const double v_below = j > 0 ? u[fields * (j - 1)] : 0.0;
+    const double rate = (v - v_below) / h;
+    // Momentum at the face above cell j.
+    if (j + 1 < n) {
+      rj[0] = p.face_mass * xp[0] - N * (u[fields * (j + 1) + 1] - mu);
+    } else if (p.options.drive == Drive::rate) {
+      rj[0] = (v - drive_velocity(p, t)) / std::max(p.options.wall_velocity, 1e-300);
+    } else {
+      rj[0] = (p.options.wall_mass + 0.5 * p.face_mass) * xp[0] - (p.options.shear_stress - N * mu);
+    }
+    // Constitutive (algebraic) row, in units of the shear rate.
+    rj[1] = rate - mu * (g + p.g_floor);
+    // Fluidity dynamics with a finite-volume Laplacian on the material cells.
+    const WallValue bottom = resolve_wall(c.bottom, c.law, mu, N), top = resolve_wall(c.top, c.law, mu, N);
+    double flux_below, flux_above;
+    if (j > 0) {
+      const double hb = cell_height(p, u[fields * (j - 1) + 3]);
+      flux_below = (g - u[fields * (j - 1) + 2]) / (0.5 * (h + hb));
+    } else {
+      flux_below = (g - ghost_fluidity(bottom, g, h)) / h;
+    }
+    if (j + 1 < n) {
+      const double ha = cell_height(p, u[fields * (j + 1) + 3]);
+      flux_above = (u[fields * (j + 1) + 2] - g) / (0.5 * (h + ha));
+    } else {
+      flux_above = (ghost_fluidity(top, g, h) - g) / h;
+    }
+    const double lap = (flux_above - flux_below) / h;
+    rj[2] = p.fluidity_time * xp[2] - (c.diffusivity() * lap - fluidity_source(c.form, c.law, c.alpha, g, std::abs(mu), N));
+    // Dilatancy.
+    if (p.options.dilatancy) {
+      const double target = porosity(c.law.dilatancy, inertial_number_of(rate, N));
+      rj[3] = xp[3] - std::abs(rate) / p.gamma_phi * (target - phi);
+    } else {
+      rj[3] = xp[3];
+    }
+  }
+  // Top wall travel.
+  r[fields * n] = up[fields * n] - u[fields * (n - 1)];
+}
+
+int residual_callback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
+  const auto* p = static_cast<const Problem*>(user);
+  const double* u = N_VGetArrayPointer(y);
+  const int n = p->column->cells;
+  for (int j = 0; j < n; ++j)
+    if (!(u[fields * j + 3] < 0.99) || !std::isfinite(u[fields * j])) return 1;  // retry with a smaller step
+  residual(*p, t, u, N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+  return 0;
+}
+
+}  // namespace
+
+BandMeasure narrowest_window(const std::vector<double>& y, const std::vector<double>& rate, double h, double share) {
+  BandMeasure out;
+  const std::size_t n = rate.size();
+  double total = 0.0;
+  for (double r : rate) total += std::abs(r) * h;
+  if (total <= 0.0 || n == 0) return out;
+  // Two pointers over cells: smallest [a, b] with sum >= share * total.
+  double best = 1e300, sum = 0.0;
+  std::size_t a = 0;
+  for (std::size_t b = 0; b < n; ++b) {
+    sum += std::abs(rate[b]) * h;
+    while (a <= b && sum - std::abs(rate[a]) * h >= share * total) sum -= std::abs(rate[a++]) * h;
+    if (sum >= share * total) {
+      // Fractional trimming of the end cells makes the width continuous.
+      const double excess = (sum - share * total) / (std::abs(rate[a]) * h + 1e-300);
+      const double width = (static_cast<double>(b - a + 1) - std::min(1.0, excess)) * h;
+      if (width < best) {
+        best = width;
+        out.centre = 0.5 * (y[a] + y[b]);
+      }
+    }
+  }
+  out.width = best;
+  return out;
+}
+
+TransientResult solve_transient(const Column& c, const ModelSpec& spec, const TransientOptions& o) {
+  TransientResult out;
+  const int n = c.cells;
+  const long size = static_cast<long>(fields) * n + 1;
+  const double N = c.normal_stress;
+  const double t_inertial = std::sqrt(units::grain_density / N);
+  const double phi0 = o.initial_porosity >= 0 ? o.initial_porosity : c.law.dilatancy.phi_qs;
+  const double mu_target = o.drive == Drive::stress ? o.shear_stress / N
+                                                    : friction(c.law.friction, inertial_number_of(o.wall_velocity / c.thickness, N));
+  const double g_scale = fluidity_scale(c, mu_target);
+
+  Problem p{&c, o, spec.fluidity_time * t_inertial, c.cell_width() * (1.0 - phi0),
+            units::grain_density * c.cell_width() * (1.0 - phi0), 1e-12 * g_scale, o.ramp_time * t_inertial,
+            spec.dilatancy_strain};
+
+  Context ctx;
+  Vector y = make_vector(size, ctx), yp = make_vector(size, ctx), id = make_vector(size, ctx),
+         atol = make_vector(size, ctx), constraints = make_vector(size, ctx);
+  const double v_scale = o.drive == Drive::rate ? o.wall_velocity
+                                                : std::max(1e-8, mu_target * g_scale * c.thickness);
+  const double g0 = o.initial_fluidity > 0 ? o.initial_fluidity : 1e-3 * g_scale;
+  for (int j = 0; j < n; ++j) {
+    double* x = data(y) + fields * j;
+    x[0] = 0.0;
+    x[1] = 0.0;
+    x[2] = g0;
+    x[3] = phi0;
+    double* i = data(id) + fields * j;
+    i[0] = (j + 1 == n && o.drive == Drive::rate) ? 0.0 : 1.0;
+    i[1] = 0.0;
+    i[2] = 1.0;
+    i[3] = 1.0;
+    double* a = data(atol) + fields * j;
+    a[0] = spec.absolute_tolerance * v_scale / spec.relative_tolerance * 1e-3;
+    a[1] = 1e-9;
+    a[2] = 1e-6 * g_scale * 1e-3;
+    a[3] = 1e-9;
+    double* k = data(constraints) + fields * j;
+    k[0] = 0.0;
+    k[1] = 0.0;
+    k[2] = 1.0;  // g >= 0
+    k[3] = 0.0;
+  }
+  data(y)[size - 1] = 0.0;
+  data(id)[size - 1] = 1.0;
+  data(atol)[size - 1] = 1e-9 * c.thickness;
+  data(constraints)[size - 1] = 0.0;
+  N_VConst(0.0, yp.get());
+
+  IdaMemory mem(IDACreate(ctx));
+  if (!mem) throw SolverError("IDACreate", -1);
+  check(IDASetErrHandlerFn(mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr), "IDASetErrHandlerFn");
+  check(IDAInit(mem.get(), residual_callback, 0.0, y.get(), yp.get()), "IDAInit");
+  check(IDASVtolerances(mem.get(), spec.relative_tolerance, atol.get()), "IDASVtolerances");
+  check(IDASetUserData(mem.get(), &p), "IDASetUserData");
+  check(IDASetId(mem.get(), id.get()), "IDASetId");
+  check(IDASetConstraints(mem.get(), constraints.get()), "IDASetConstraints");
+  check(IDASetMaxNumSteps(mem.get(), 200000), "IDASetMaxNumSteps");
+  Matrix matrix(SUNBandMatrix(size, 5, 5, ctx));
+  LinearSolver solver(SUNLinSol_Band(y.get(), matrix.get(), ctx));
+  check(IDASetLinearSolver(mem.get(), solver.get(), matrix.get()), "IDASetLinearSolver");
+
+  const double t_first = 1e-2 * t_inertial;
+  int flag = IDACalcIC(mem.get(), IDA_YA_YDP_INIT, t_first);
+  if (flag < 0) {
+    out.flag = flag;
+    out.message = "IDACalcIC returned SUNDIALS flag " + std::to_string(flag) + " at t = 0";
+    return out;
+  }
+  double t_end = o.max_time;
+  if (t_end <= 0) {
+    if (o.drive == Drive::rate) t_end = spec.end_strain * c.thickness / o.wall_velocity + p.ramp;
+    else t_end = 1e6 * t_inertial;
+  }
+  auto record = [&](double t) {
+    const double* u = data(y);
+    double height = 0, mass = 0, momentum = 0, phi_sum = 0, phi_height = 0;
+    std::vector<double> v_centre(n);
+    double v_below = 0, y_base = 0;
+    for (int j = 0; j < n; ++j) {
+      const double phi = u[fields * j + 3], h = cell_height(p, phi);
+      v_centre[j] = 0.5 * (v_below + u[fields * j]);
+      v_below = u[fields * j];
+      mass += p.solid;
+      momentum += p.solid * v_centre[j];
+      y_base += h;
+      height += h;
+      phi_sum += phi * h;
+      phi_height += h;
+    }
+    // Global porosity excluding 6 d at each wall.
+    double ex_sum = 0, ex_h = 0, yb = 0;
+    for (int j = 0; j < n; ++j) {
+      const double phi = u[fields * j + 3], h = cell_height(p, phi);
+      if (yb + 0.5 * h >= 6.0 && yb + 0.5 * h <= height - 6.0) {
+        ex_sum += phi * h;
+        ex_h += h;
+      }
+      yb += h;
+    }
+    out.time.push_back(t);
+    out.strain.push_back(u[size - 1] / c.thickness);
+    out.top_velocity_x.push_back(u[fields * (n - 1)]);
+    out.thickness.push_back(height);
+    out.friction_boundary.push_back(u[fields * (n - 1) + 1]);
+    out.porosity.push_back(ex_h > 0 ? ex_sum / ex_h : phi_sum / phi_height);
+    out.com_velocity_x.push_back(momentum / mass);
+    out.velocity_frames.push_back(std::move(v_centre));
+  };
+  record(0.0);
+  out.state = TransientState::transient;
+  std::vector<double> previous(data(y), data(y) + size);
+  const double factor = std::pow(10.0, 1.0 / o.outputs_per_decade);
+  for (double t_out = t_first;; t_out *= factor) {
+    const double target = std::min(t_out, t_end);
+    double t_reached = 0;
+    flag = IDASolve(mem.get(), target, &t_reached, y.get(), yp.get(), IDA_NORMAL);
+    if (flag < 0) {
+      out.flag = flag;
+      out.state = TransientState::failed;
+      out.message = "IDASolve returned SUNDIALS flag " + std::to_string(flag) + " at t = " + std::to_string(t_reached);
+      break;
+    }
+    record(t_reached);
+    const double* u = data(y);
+    // Steady: velocities and fluidities change by less than the tolerance per output, after
+    // the ramp. Stopped (SBC): the top wall is slower than 1e-9 of the inertial velocity.
+    double change = 0, norm = 0;
+    for (int j = 0; j < n; ++j) {
+      change = std::max(change, std::abs(u[fields * j] - previous[fields * j]));
+      norm = std::max(norm, std::abs(u[fields * j]));
+    }
+    previous.assign(u, u + size);
+    const double inertial_velocity = std::sqrt(N / units::grain_density);
+    if (o.drive == Drive::stress && t_reached > 10 * p.fluidity_time && std::abs(u[fields * (n - 1)]) < 1e-9 * inertial_velocity) {
+      out.state = TransientState::stopped;
+      break;
+    }
+    if (t_reached > 3 * p.ramp && norm > 0 && change <= o.steady_tolerance * norm) {
+      out.state = TransientState::steady;
+      break;
+    }
+    if (o.drive == Drive::rate && out.strain.back() >= spec.end_strain) break;
+    if (t_reached >= t_end) break;
+  }
+  long steps = 0;
+  IDAGetNumSteps(mem.get(), &steps);
+  out.steps = steps;
+  // Final profile on the material cells.
+  const double* u = data(y);
+  SteadyProfile& f = out.final_profile;
+  f.status = out.state == TransientState::failed ? SolveStatus::failed : SolveStatus::converged;
+  f.normal_stress = N;
+  f.friction = u[fields * (n - 1) + 1];
+  double base = 0, v_below = 0;
+  for (int j = 0; j < n; ++j) {
+    const double phi = u[fields * j + 3], h = cell_height(p, phi);
+    f.y.push_back(base + 0.5 * h);
+    base += h;
+    f.velocity.push_back(0.5 * (v_below + u[fields * j]));
+    f.shear_rate.push_back((u[fields * j] - v_below) / h);
+    v_below = u[fields * j];
+    f.fluidity.push_back(u[fields * j + 2]);
+    f.porosity.push_back(phi);
+  }
+  f.thickness = base;
+  f.wall_velocity = u[fields * (n - 1)];
+  f.inertial_number = units::inertial_number(f.wall_velocity, base, N);
+  return out;
+}
+
+}  // namespace gouge::continuum

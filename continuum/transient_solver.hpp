@@ -1,0 +1,65 @@
+#pragma once
+// Transients of the column (IDA: DAE, consistent initial conditions by IDACalcIC, band
+// Jacobian by difference quotients).
+//
+// Unknowns per cell j, interleaved: v_j (x velocity of the face above cell j), mu_j (friction
+// = tau_j / N, algebraic), g_j (fluidity), phi_j (porosity); one more: X, the top wall's travel.
+//   momentum   m dv_j/dt = N (mu_{j+1} - mu_j),  m = rho (1 - phi) h: solid mass per length
+//              between cell centres (constant: cells are material cells)
+//   fluidity   gammadot_j - mu_j (g_j + g_floor) = 0        (algebraic, gammadot = dv/dy)
+//   dynamics   t_g dg_j/dt = A^2 d^2 lap(g) - S(g_j)         (fluidity.hpp)
+//   dilatancy  dphi_j/dt = |gammadot_j| / gamma_phi (phi(I_j) - phi_j)   (toward Eq. 8)
+//   thickness  h_j = h0 (1 - phi0) / (1 - phi_j): the layer thickens as it dilates
+//   top wall   RBC: v_top = V (1 - exp(-t / t_ramp)) (algebraic);
+//              SBC: (m_w + m/2) dv_top/dt = tau - N mu_top
+// t_g = fluidity_time x the inertial time d sqrt(rho/N); g_floor = 1e-12 of the fluidity scale
+// keeps the algebraic row regular where the material is jammed (g -> 0).
+#include <string>
+#include <vector>
+
+#include "continuum/column.hpp"
+#include "continuum/steady_solver.hpp"
+
+namespace gouge::continuum {
+
+enum class Drive { rate, stress };
+enum class TransientState { steady, stopped, transient, failed };
+const char* to_string(TransientState state);
+
+struct TransientOptions {
+  Drive drive = Drive::rate;
+  double wall_velocity = 1e-3;   ///< RBC
+  double shear_stress = 0.0;     ///< SBC: tau
+  double initial_fluidity = 0.0; ///< 0: 1e-3 of the fluidity scale
+  double initial_porosity = -1;  ///< < 0: phi_qs
+  bool dilatancy = true;         ///< porosity (and thickness) evolve
+  double wall_mass = 1.0;        ///< top wall mass per length (SBC)
+  double ramp_time = 5.0;        ///< RBC start-up ramp, in inertial times
+  double max_time = 0.0;         ///< 0: end_strain (RBC) or 1e6 inertial times (SBC)
+  int outputs_per_decade = 20;
+  double steady_tolerance = 1e-7;  ///< relative change of v between outputs that counts as steady
+};
+
+struct TransientResult {
+  TransientState state = TransientState::failed;
+  std::string message;
+  int flag = 0;
+  long steps = 0;
+  // Series at output times.
+  std::vector<double> time, strain, top_velocity_x, thickness, friction_boundary, porosity, com_velocity_x;
+  // Final profile (cell centres) and summary.
+  SteadyProfile final_profile;
+  std::vector<std::vector<double>> velocity_frames;  ///< v at cell centres at each output
+};
+
+TransientResult solve_transient(const Column& column, const ModelSpec& spec, const TransientOptions& options);
+
+/// Width of the narrowest window holding `share` of the velocity jump across a profile (the
+/// localization index of docs/continuum.md) and the window's centre.
+struct BandMeasure {
+  double width = 0, centre = 0;
+};
+BandMeasure narrowest_window(const std::vector<double>& y, const std::vector<double>& shear_rate, double cell_width,
+                             double share = 0.8);
+
+}  // namespace gouge::continuum
