@@ -197,7 +197,7 @@ Scene scene_from_table(const toml::table& root) {
     check_keys(*run, "run.",
                {"strain", "seed", "checkpoint_every", "time_step", "skin", "sample_every", "snapshot_every",
                 "samples_per_block", "wall_exclusion", "max_overlap", "stop_inertial_number", "stop_window",
-                "max_time", "trajectory_every"});
+                "max_time", "trajectory_every", "initial_velocity"});
   read_number(run, "run.", "strain", r.strain);
   double seed = static_cast<double>(sample.seed);
   read_count(run, "run.", "seed", seed);
@@ -218,6 +218,7 @@ Scene scene_from_table(const toml::table& root) {
   read_number(run, "run.", "stop_window", r.stop_window);
   read_number(run, "run.", "max_time", r.max_time);
   read_number(run, "run.", "trajectory_every", r.trajectory_every);
+  read_number(run, "run.", "initial_velocity", r.initial_velocity);
 
   const toml::table* laws = subtable(root, "laws");
   if (laws)
@@ -342,7 +343,8 @@ std::string to_toml(const Scene& s) {
                   {"stop_inertial_number", r.stop_inertial_number},
                   {"stop_window", r.stop_window},
                   {"max_time", r.max_time},
-                  {"trajectory_every", r.trajectory_every}};
+                  {"trajectory_every", r.trajectory_every},
+                  {"initial_velocity", r.initial_velocity}};
   toml::table laws{{"mu_qs", s.laws.friction.mu_qs},
                    {"mu_a", s.laws.friction.a},
                    {"mu_b", s.laws.friction.b},

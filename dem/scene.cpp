@@ -80,6 +80,7 @@ void validate(const DemScene& scene) {
   require(run.stop_inertial_number > 0, "run.stop_inertial_number", run.stop_inertial_number, "> 0");
   require(run.stop_window > 0, "run.stop_window", run.stop_window, "> 0");
   require(run.max_time >= 0, "run.max_time", run.max_time, ">= 0 (0: no limit)");
+  require(std::isfinite(run.initial_velocity), "run.initial_velocity", run.initial_velocity, "finite (< 0: the imposed V)");
   require(run.trajectory_every >= 0, "run.trajectory_every", run.trajectory_every, ">= 0 (0: none)");
   const double smallest_mass = units::disk_mass(sizes.smallest());
   const double bound = stable_time_step(law, smallest_mass);

@@ -52,6 +52,10 @@ struct RunSpec {
   double stop_window = 20.0;           ///< ... over this many inertial times d sqrt(rho/N)
   double max_time = 0.0;            ///< 0: no limit; else stop (state transient) at this time
   double trajectory_every = 0.0;    ///< strain between trajectory frames; 0: none
+  /// Free grains start with the linear profile v_x = V y / H of this wall velocity (RBC: the
+  /// imposed V when negative, the default). Starting from rest instead (0) costs a momentum
+  /// diffusion transient of ~H^2 / (N dmu/dgammadot / rho), tens of strains at I = 0.1.
+  double initial_velocity = -1.0;
 };
 
 struct DemScene {

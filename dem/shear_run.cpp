@@ -1,5 +1,6 @@
 #include "dem/shear_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -82,7 +83,11 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
   s.top.vx = s.top.vy = 0.0;
   run.thickness0 = s.thickness();
   s.loading = resolved_loading(scene.loading, run.thickness0);
-  if (s.loading.mode == LoadingMode::rate) s.top.vx = s.loading.wall_velocity;
+  double start_velocity = scene.run.initial_velocity;
+  if (start_velocity < 0) start_velocity = s.loading.mode == LoadingMode::rate ? s.loading.wall_velocity : 0.0;
+  s.top.vx = start_velocity;
+  for (std::size_t i = 0; i < s.grains.free_count; ++i)
+    s.grains.vx[i] = start_velocity * std::clamp((s.grains.y[i] - s.bottom_y) / run.thickness0, 0.0, 1.0);
   s.time = 0.0;
   s.step = 0;
   rebase_top_wall(s);
@@ -185,17 +190,20 @@ RunSummary summarise(const ShearRun& run) {
   std::size_t blocks = run.blocks.size();
   if (blocks && run.blocks.back().samples < spb) --blocks;
   const auto& series = run.series;
-  std::vector<double> friction_blocks(blocks), porosity_blocks(blocks);
+  std::vector<double> friction_blocks(blocks), porosity_blocks(blocks), com_blocks(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
-    double f = 0, p = 0;
+    double f = 0, p = 0, v = 0;
     for (std::size_t k = b * spb; k < (b + 1) * spb; ++k) {
       f += series[k].friction_boundary;
       p += series[k].porosity;
+      v += series[k].com_velocity_x;
     }
     friction_blocks[b] = f / spb;
     porosity_blocks[b] = p / spb;
+    com_blocks[b] = v / spb;
   }
-  out.first_block = std::max(mser_truncation(friction_blocks), mser_truncation(porosity_blocks));
+  out.first_block = std::max({mser_truncation(friction_blocks), mser_truncation(porosity_blocks),
+                              mser_truncation(com_blocks)});
   if (run.state == RunState::steady && (blocks < 4 || out.first_block + 1 >= blocks / 2)) out.state = RunState::transient;
   const std::size_t first = std::min(out.first_block * spb, series.empty() ? 0 : series.size() - 1);
   out.transient_strain = series.empty() ? 0.0 : series[first].strain;

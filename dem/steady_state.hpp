@@ -5,8 +5,8 @@
 // Transient rule (MSER, White 1997): for a series of block means z_1..z_n, the truncation d
 // minimises the marginal standard error  sum_{k>d} (z_k - mean_{>d})^2 / (n - d)^2  over
 // d < n/2. It balances bias (keeping transient) against variance (keeping too little).
-// gouge applies it to the block means of the boundary friction and of the global porosity and
-// discards the later of the two truncations. If the minimum lies at the search limit the run
+// gouge applies it to the block means of the boundary friction, the global porosity and the
+// centre-of-mass velocity, and discards the latest of the three truncations. If the minimum lies at the search limit the run
 // never settled: its state is `transient`.
 #include <cstddef>
 #include <vector>
