@@ -38,13 +38,13 @@ struct ModelSpec {
   WallCondition bottom, top;
   /// localizing: extra friction needed to shear material below the critical porosity,
   /// mu_loc(I) = mu(I) + barrier * max(0, 1 - (phi(I) - phi_qs) / (phi_c - phi_qs)).
-  double dilatancy_barrier = 0.02;
+  double dilatancy_barrier = 0.05;
   // Transients (IDA).
   double fluidity_time = 1.0;       ///< t_g in the fluidity equation t_g dg/dt, in inertial times d sqrt(rho/N)
   double dilatancy_strain = 0.05;   ///< porosity relaxes toward phi(I) over this local strain
   double end_strain = 20.0;         ///< transient: stop after this wall strain (or at steady state)
   double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-12;
+  double absolute_tolerance = 1e-9;  ///< IDA, relative to each variable's scale
   double residual_tolerance = 1e-10;  ///< KINSOL scaled residual norm
   int max_iterations = 200;
   /// Accuracy `auto` must reach on the quantity asked (relative), see docs/continuum.md.

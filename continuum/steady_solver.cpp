@@ -236,10 +236,14 @@ SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec
     out.roots = 1;
     return out;
   }
-  // Initial guess: the local friction with its uniform fluidity; for the localizing model a
-  // band in the middle carrying all of V (the uniform state is unstable there).
+  // Initial guess: the local friction with its uniform fluidity. Where the local law softens
+  // at the mean rate (d mu_loc / dI < 0: uniform shear is linearly unstable) Newton would
+  // still find the uniform, unstable state from there, so start instead from a band in the
+  // middle carrying all of V.
   std::vector<double> g0(n, shear_rate / mu_local);
-  if (c.kind == ModelKind::localizing) {
+  const double I_mean = inertial_number_of(shear_rate, c.normal_stress);
+  const bool softening = local_friction(c.law, 1.01 * I_mean) < local_friction(c.law, I_mean);
+  if (c.kind == ModelKind::localizing && softening) {
     const double width = std::max(4.0 * c.amplitude, 0.1 * c.thickness);
     double total = 0.0;
     for (int j = 0; j < n; ++j) {

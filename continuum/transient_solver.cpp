@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "continuum/sundials_support.hpp"
 
@@ -30,6 +31,7 @@ struct Problem {
   double g_floor;
   double ramp;           // t_ramp
   double gamma_phi;
+  double velocity_scale;
 };
 
 double cell_height(const Problem& p, double phi) { return p.solid / (1.0 - phi); }
@@ -51,7 +53,11 @@ void residual(const Problem& p, double t, const double* u, const double* up, dou
     const double v_below = j > 0 ? u[fields * (j - 1)] : 0.0;
     const double rate = (v - v_below) / h;
     // Momentum at the face above cell j.
-    if (j + 1 < n) {
+    if (!p.options.inertia) {
+      const double mu_applied = p.options.shear_stress / N;
+      rj[0] = (v - v_below - h * mu_applied * (g + p.g_floor)) / p.velocity_scale;
+      rj[1] = mu - mu_applied;
+    } else if (j + 1 < n) {
       rj[0] = p.face_mass * xp[0] - N * (u[fields * (j + 1) + 1] - mu);
     } else if (p.options.drive == Drive::rate) {
       rj[0] = (v - drive_velocity(p, t)) / std::max(p.options.wall_velocity, 1e-300);
@@ -59,7 +65,7 @@ void residual(const Problem& p, double t, const double* u, const double* up, dou
       rj[0] = (p.options.wall_mass + 0.5 * p.face_mass) * xp[0] - (p.options.shear_stress - N * mu);
     }
     // Constitutive (algebraic) row, in units of the shear rate.
-    rj[1] = rate - mu * (g + p.g_floor);
+    if (p.options.inertia) rj[1] = rate - mu * (g + p.g_floor);
     // Fluidity dynamics with a finite-volume Laplacian on the material cells.
     const WallValue bottom = resolve_wall(c.bottom, c.law, mu, N), top = resolve_wall(c.top, c.law, mu, N);
     double flux_below, flux_above;
@@ -101,6 +107,13 @@ int residual_callback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user)
 
 }  // namespace
 
+double band_fraction(const std::vector<double>& rate, double mean_rate) {
+  if (rate.empty()) return 0.0;
+  std::size_t fast = 0;
+  for (double r : rate) fast += std::abs(r) > mean_rate;
+  return static_cast<double>(fast) / static_cast<double>(rate.size());
+}
+
 BandMeasure narrowest_window(const std::vector<double>& y, const std::vector<double>& rate, double h, double share) {
   BandMeasure out;
   const std::size_t n = rate.size();
@@ -138,9 +151,11 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
                                                     : friction(c.law.friction, inertial_number_of(o.wall_velocity / c.thickness, N));
   const double g_scale = fluidity_scale(c, mu_target);
 
+  if (!o.inertia && o.drive != Drive::stress)
+    throw std::invalid_argument("transient: quasistatic momentum (no inertia) needs a stress drive");
   Problem p{&c, o, spec.fluidity_time * t_inertial, c.cell_width() * (1.0 - phi0),
             units::grain_density * c.cell_width() * (1.0 - phi0), 1e-12 * g_scale, o.ramp_time * t_inertial,
-            spec.dilatancy_strain};
+            spec.dilatancy_strain, std::sqrt(N / units::grain_density)};
 
   Context ctx;
   Vector y = make_vector(size, ctx), yp = make_vector(size, ctx), id = make_vector(size, ctx),
@@ -155,15 +170,15 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     x[2] = g0;
     x[3] = phi0;
     double* i = data(id) + fields * j;
-    i[0] = (j + 1 == n && o.drive == Drive::rate) ? 0.0 : 1.0;
+    i[0] = ((j + 1 == n && o.drive == Drive::rate) || !o.inertia) ? 0.0 : 1.0;
     i[1] = 0.0;
     i[2] = 1.0;
     i[3] = 1.0;
     double* a = data(atol) + fields * j;
-    a[0] = spec.absolute_tolerance * v_scale / spec.relative_tolerance * 1e-3;
-    a[1] = 1e-9;
-    a[2] = 1e-6 * g_scale * 1e-3;
-    a[3] = 1e-9;
+    a[0] = spec.absolute_tolerance * v_scale;
+    a[1] = spec.absolute_tolerance;
+    a[2] = spec.absolute_tolerance * g_scale;
+    a[3] = spec.absolute_tolerance;
     double* k = data(constraints) + fields * j;
     k[0] = 0.0;
     k[1] = 0.0;
@@ -172,7 +187,7 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   }
   data(y)[size - 1] = 0.0;
   data(id)[size - 1] = 1.0;
-  data(atol)[size - 1] = 1e-9 * c.thickness;
+  data(atol)[size - 1] = spec.absolute_tolerance * c.thickness;
   data(constraints)[size - 1] = 0.0;
   N_VConst(0.0, yp.get());
 

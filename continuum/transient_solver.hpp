@@ -33,6 +33,9 @@ struct TransientOptions {
   double initial_fluidity = 0.0; ///< 0: 1e-3 of the fluidity scale
   double initial_porosity = -1;  ///< < 0: phi_qs
   bool dilatancy = true;         ///< porosity (and thickness) evolve
+  /// false (SBC only): quasistatic momentum, the stress is uniform and equal to tau at all
+  /// times and v follows from gammadot = mu g (the fluidity start-up alone).
+  bool inertia = true;
   double wall_mass = 1.0;        ///< top wall mass per length (SBC)
   double ramp_time = 5.0;        ///< RBC start-up ramp, in inertial times
   double max_time = 0.0;         ///< 0: end_strain (RBC) or 1e6 inertial times (SBC)
@@ -59,6 +62,9 @@ TransientResult solve_transient(const Column& column, const ModelSpec& spec, con
 struct BandMeasure {
   double width = 0, centre = 0;
 };
+/// Share of the layer shearing faster than the mean rate V/H (the paper's "inside a band",
+/// Sect. 6): ~1 for uniform shear, w/H for a band of width w.
+double band_fraction(const std::vector<double>& shear_rate, double mean_rate);
 BandMeasure narrowest_window(const std::vector<double>& y, const std::vector<double>& shear_rate, double cell_width,
                              double share = 0.8);
 

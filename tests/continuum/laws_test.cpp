@@ -52,7 +52,7 @@ TEST(Laws, LocalizingLawHasItsMinimumAtTheCriticalInertialNumber) {
   model.kind = ModelKind::localizing;
   const LocalLaw law = local_law(laws, model);
   const double ic = critical_inertial_number(laws);
-  EXPECT_NEAR(local_friction(law, 0.0), 0.258 + 0.02, 1e-12);
+  EXPECT_NEAR(local_friction(law, 0.0), 0.258 + model.dilatancy_barrier, 1e-12);
   EXPECT_GT(local_friction(law, 0.3 * ic), local_friction(law, ic));  // softening below I_c
   EXPECT_GT(local_friction(law, 3.0 * ic), local_friction(law, ic));  // Eq. 5 above I_c
   EXPECT_DOUBLE_EQ(local_friction(law, 2.0 * ic), friction(laws.friction, 2.0 * ic));

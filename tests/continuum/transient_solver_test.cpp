@@ -1,0 +1,200 @@
+// IDA transients: long-time limit equals the KINSOL steady state, independence of t_g,
+// linear stability of g = 0, flow cessation, and localization with a non-monotonic law.
+#include "continuum/transient_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace gouge::continuum {
+namespace {
+
+Column column(int cells, double H = 24.0) {
+  Column c;
+  c.law = local_law(Laws{}, ModelSpec{});
+  c.normal_stress = 1e-4;
+  c.thickness = H;
+  c.cells = cells;
+  c.bottom.fluidity = c.top.fluidity = 2e-4;
+  return c;
+}
+
+double max_relative_difference(const std::vector<double>& a, const std::vector<double>& b, double scale) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]) / scale);
+  return d;
+}
+
+TEST(TransientSolver, LongTimeLimitIsTheSteadyStateAndIndependentOfFluidityTime) {
+  for (FluidityForm form : {FluidityForm::kamrin_koval, FluidityForm::henann_kamrin}) {
+    Column c = column(64);
+    c.form = form;
+    const double V = 5e-3;
+    ModelSpec spec;
+    const SteadyProfile steady = solve_steady_rate(c, V, spec);
+    ASSERT_EQ(steady.status, SolveStatus::converged) << steady.message;
+    TransientOptions o;
+    o.wall_velocity = V;
+    o.dilatancy = false;  // fixed geometry: the same discrete problem as KINSOL's
+    spec.end_strain = 200.0;
+    for (double t_g : {0.5, 5.0}) {
+      spec.fluidity_time = t_g;
+      const TransientResult r = solve_transient(c, spec, o);
+      ASSERT_EQ(r.state, TransientState::steady) << r.message;
+      // Steady when v changes by < 1e-7 per output (12% of t): friction and profiles agree
+      // with Newton's to 1e-5 relative (IDA tolerance 1e-6 and the steadiness threshold).
+      EXPECT_NEAR(r.final_profile.friction / steady.friction, 1.0, 1e-5) << "t_g " << t_g;
+      EXPECT_LT(max_relative_difference(r.final_profile.velocity, steady.velocity, V), 1e-5);
+      EXPECT_LT(max_relative_difference(r.final_profile.fluidity, steady.fluidity, steady.fluidity[0]), 1e-4);
+    }
+  }
+}
+
+TEST(TransientSolver, DilatancyThickensTheLayerToTheSteadyPorosity) {
+  Column c = column(64);
+  const double V = 5e-3;
+  ModelSpec spec;
+  spec.end_strain = 200.0;
+  TransientOptions o;
+  o.wall_velocity = V;
+  const TransientResult r = solve_transient(c, spec, o);
+  ASSERT_NE(r.state, TransientState::failed) << r.message;
+  // Final porosity in the middle equals Eq. 8 at the local inertial number (relaxed).
+  const int mid = c.cells / 2;
+  const double I = inertial_number_of(r.final_profile.shear_rate[mid], c.normal_stress);
+  EXPECT_NEAR(r.final_profile.porosity[mid], porosity(c.law.dilatancy, I), 1e-6);
+  // Thickness follows solid conservation: H = sum h0 (1 - phi0) / (1 - phi).
+  EXPECT_GT(r.thickness.back(), c.thickness);
+  // KINSOL on the final thickness agrees with IDA's friction (non-uniform cells: O(h^2), 1e-3).
+  Column thick = c;
+  thick.thickness = r.thickness.back();
+  const SteadyProfile s = solve_steady_rate(thick, V, spec);
+  EXPECT_NEAR(r.final_profile.friction / s.friction, 1.0, 1e-3);
+}
+
+TEST(TransientSolver, ZeroFluidityIsUnstableIffMuMinusMuSExceedsThreshold) {
+  // Henann-Kamrin form, g = 0 at both walls, SBC with quasistatic momentum (uniform stress):
+  // a small seed grows iff mu - mu_s > (pi A d / H)^2 (the lowest sine mode of
+  // t_g g' = A^2 g'' + (mu - mu_s) g).
+  Column c = column(64, 12.0);
+  c.form = FluidityForm::henann_kamrin;
+  c.bottom.fluidity = c.top.fluidity = 0.0;
+  const double threshold = std::pow(units::pi * c.amplitude / c.thickness, 2);
+  ModelSpec spec;
+  for (double factor : {0.8, 1.25}) {
+    const double mu = c.law.friction.mu_qs + factor * threshold;
+    TransientOptions o;
+    o.drive = Drive::stress;
+    o.shear_stress = mu * c.normal_stress;
+    o.initial_fluidity = 1e-8;
+    o.dilatancy = false;
+    o.inertia = false;
+    o.max_time = 2e4 * std::sqrt(units::grain_density / c.normal_stress);
+    const TransientResult r = solve_transient(c, spec, o);
+    ASSERT_NE(r.state, TransientState::failed) << r.message;
+    const double g_mid = r.final_profile.fluidity[c.cells / 2];
+    if (factor < 1) EXPECT_LT(g_mid, 1e-8) << "stable below threshold";
+    else EXPECT_GT(g_mid, 1e-6) << "unstable above threshold";
+  }
+}
+
+TEST(TransientSolver, StressBelowYieldComesToRest) {
+  Column c = column(48);
+  c.bottom.kind = c.top.kind = WallKind::neumann;
+  ModelSpec spec;
+  TransientOptions o;
+  o.drive = Drive::stress;
+  o.shear_stress = 0.24 * c.normal_stress;
+  o.initial_fluidity = 1e-3;  // start flowing, then stop
+  const TransientResult r = solve_transient(c, spec, o);
+  EXPECT_EQ(r.state, TransientState::stopped) << r.message;
+  EXPECT_LT(std::abs(r.top_velocity_x.back()), 1e-9 * std::sqrt(c.normal_stress / units::grain_density));
+}
+
+// Width of the narrowest window holding 80% of the velocity jump.
+double band_width(const SteadyProfile& p, double h) { return narrowest_window(p.y, p.shear_rate, h).width; }
+
+/// Width of the band's steepest edge: distance between the heights where the shear rate
+/// crosses 10% and 90% of its maximum, on the side of the band facing the larger static zone.
+double edge_width(const SteadyProfile& p) {
+  const auto& r = p.shear_rate;
+  const std::size_t peak = std::max_element(r.begin(), r.end()) - r.begin();
+  const double top = r[peak];
+  auto crossing = [&](double level, int direction) {
+    for (std::size_t k = peak; k < r.size() && k != static_cast<std::size_t>(-1); k += direction)
+      if (r[k] < level * top) {
+        const std::size_t inner = k - direction;
+        const double f = (level * top - r[k]) / (r[inner] - r[k]);
+        return p.y[k] + f * (p.y[inner] - p.y[k]);
+      }
+    return p.y[direction > 0 ? r.size() - 1 : 0];
+  };
+  const bool downward = peak > r.size() / 2;  // the static zone lies below the band
+  const int dir = downward ? -1 : 1;
+  return std::abs(crossing(0.9, dir) - crossing(0.1, dir));
+}
+
+TEST(TransientSolver, NonMonotonicLawIsIllPosedLocallyAndRegularisedByNgf) {
+  // The localizing law (Eq. 5 plus the dilatancy barrier) decreases on (0, I_c). Under RBC at
+  // I = I_c / 4 both models shear a band. Its width follows the lever rule (the band sits on
+  // the rising branch above I_c) in both; what the local model (A = 0) lacks is a length: its
+  // band edge is one cell wide and collapses with the grid, while NGF's edge converges.
+  Laws laws;
+  ModelSpec spec;
+  spec.kind = ModelKind::localizing;
+  spec.end_strain = 30.0;
+  const double H = 24.0, I = 0.25 * critical_inertial_number(laws);
+  const double V = I * H * std::sqrt(1e-4 / units::grain_density);
+  std::vector<double> local_edges, ngf_edges, ngf_widths;
+  for (int cells : {48, 96, 192}) {
+    for (bool nonlocal : {false, true}) {
+      spec.cells = cells;
+      Column c = make_column(laws, spec, 1e-4, H);
+      c.bottom.fluidity = c.top.fluidity = 0.0;
+      if (!nonlocal) c.kind = ModelKind::local;  // A = 0, the same law
+      TransientOptions o;
+      o.wall_velocity = V;
+      o.dilatancy = false;
+      o.initial_fluidity = 1e-4;
+      const TransientResult r = solve_transient(c, spec, o);
+      ASSERT_NE(r.state, TransientState::failed) << r.message;
+      const double width = band_width(r.final_profile, c.cell_width()), edge = edge_width(r.final_profile);
+      std::printf("cells %d %s: band (80%% window) %.3f, edge %.3f, friction %.4f\n", cells, nonlocal ? "ngf" : "local",
+                  width, edge, r.final_profile.friction);
+      (nonlocal ? ngf_edges : local_edges).push_back(edge);
+      if (nonlocal) ngf_widths.push_back(width);
+    }
+  }
+  // Local: the edge scales with h (a cell or two on every grid).
+  EXPECT_NEAR(local_edges[0] / local_edges[2], 4.0, 1.5);
+  // NGF: edge and band width converge (changes below 2% from 96 to 192 cells).
+  EXPECT_NEAR(ngf_edges[2] / ngf_edges[1], 1.0, 0.02);
+  EXPECT_NEAR(ngf_widths[2] / ngf_widths[1], 1.0, 0.02);
+  EXPECT_LT(ngf_widths[2], 0.7 * H);  // a band: uniform shear would need 0.8 H
+}
+
+TEST(SteadyLocalizing, BandBelowCriticalInertialNumberAndNoneAbove) {
+  Laws laws;
+  ModelSpec spec;
+  spec.kind = ModelKind::localizing;
+  spec.cells = 384;
+  const double H = 96.0, ic = critical_inertial_number(laws);
+  for (double ratio : {0.25, 4.0}) {
+    Column c = make_column(laws, spec, 1e-4, H);
+    c.bottom.fluidity = c.top.fluidity = 0.0;  // neutral walls: a wall fluidity would pin bands to the walls
+    const double V = ratio * ic * H * std::sqrt(1e-4 / units::grain_density);
+    const SteadyProfile p = solve_steady_rate(c, V, spec);
+    ASSERT_EQ(p.status, SolveStatus::converged) << p.message;
+    const double share = narrowest_window(p.y, p.shear_rate, c.cell_width()).width / H;
+    const double fast = band_fraction(p.shear_rate, V / H);
+    std::printf("I/I_c = %.2f: 80%% of the velocity jump within %.3f H, %.3f of H shears faster than V/H, friction %.4f\n",
+                ratio, share, fast, p.friction);
+    // Band: a minority of the layer carries the shear (lever rule ~ I / I_band); distributed:
+    // most of it shears faster than the mean (all but the slower cells at the g = 0 walls).
+    if (ratio < 1) EXPECT_LT(fast, 0.4);
+    else EXPECT_GT(fast, 0.6);
+  }
+}
+
+}  // namespace
+}  // namespace gouge::continuum
