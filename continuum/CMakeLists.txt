@@ -1,5 +1,6 @@
 add_library(gouge_continuum
   column.cpp
+  model_choice.cpp
   model_spec.cpp
   steady_solver.cpp
   transient_solver.cpp

@@ -57,6 +57,7 @@ inline double local_fluidity(const FrictionLaw& law, double mu, double pressure)
 
 /// Cooperativity coefficient |mu - mu_s|^(2 alpha) of the Kamrin-Koval form.
 inline double cooperativity(double mu, double mu_s, double alpha) {
+  if (alpha == 0.5) return std::abs(mu - mu_s);
   return std::pow(std::abs(mu - mu_s), 2.0 * alpha);
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "continuum/sundials_support.hpp"
@@ -32,6 +34,7 @@ struct Problem {
   double ramp;           // t_ramp
   double gamma_phi;
   double velocity_scale;
+  double rate_floor;
 };
 
 double cell_height(const Problem& p, double phi) { return p.solid / (1.0 - phi); }
@@ -44,6 +47,8 @@ void residual(const Problem& p, double t, const double* u, const double* up, dou
   const Column& c = *p.column;
   const int n = c.cells;
   const double N = c.normal_stress;
+  const WallValue bottom = resolve_wall(c.bottom, c.law, u[1], N);
+  const WallValue top = resolve_wall(c.top, c.law, u[fields * (n - 1) + 1], N);
   for (int j = 0; j < n; ++j) {
     const double* x = u + fields * j;
     const double* xp = up + fields * j;
@@ -67,7 +72,6 @@ void residual(const Problem& p, double t, const double* u, const double* up, dou
     // Constitutive (algebraic) row, in units of the shear rate.
     if (p.options.inertia) rj[1] = rate - mu * (g + p.g_floor);
     // Fluidity dynamics with a finite-volume Laplacian on the material cells.
-    const WallValue bottom = resolve_wall(c.bottom, c.law, mu, N), top = resolve_wall(c.top, c.law, mu, N);
     double flux_below, flux_above;
     if (j > 0) {
       const double hb = cell_height(p, u[fields * (j - 1) + 3]);
@@ -85,8 +89,11 @@ void residual(const Problem& p, double t, const double* u, const double* up, dou
     rj[2] = p.fluidity_time * xp[2] - (c.diffusivity() * lap - fluidity_source(c.form, c.law, c.alpha, g, std::abs(mu), N));
     // Dilatancy.
     if (p.options.dilatancy) {
-      const double target = porosity(c.law.dilatancy, inertial_number_of(rate, N));
-      rj[3] = xp[3] - std::abs(rate) / p.gamma_phi * (target - phi);
+      // |gammadot| smoothed over 1e-9 of the inertial rate: the kink at rest otherwise stalls
+      // Newton in cells that start or stop shearing.
+      const double speed = std::sqrt(rate * rate + p.rate_floor * p.rate_floor);
+      const double target = porosity(c.law.dilatancy, inertial_number_of(speed, N));
+      rj[3] = xp[3] - speed / p.gamma_phi * (target - phi);
     } else {
       rj[3] = xp[3];
     }
@@ -155,7 +162,7 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     throw std::invalid_argument("transient: quasistatic momentum (no inertia) needs a stress drive");
   Problem p{&c, o, spec.fluidity_time * t_inertial, c.cell_width() * (1.0 - phi0),
             units::grain_density * c.cell_width() * (1.0 - phi0), 1e-12 * g_scale, o.ramp_time * t_inertial,
-            spec.dilatancy_strain, std::sqrt(N / units::grain_density)};
+            spec.dilatancy_strain, std::sqrt(N / units::grain_density), 1e-9 * std::sqrt(N / units::grain_density)};
 
   Context ctx;
   Vector y = make_vector(size, ctx), yp = make_vector(size, ctx), id = make_vector(size, ctx),
@@ -200,7 +207,8 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   check(IDASetId(mem.get(), id.get()), "IDASetId");
   check(IDASetConstraints(mem.get(), constraints.get()), "IDASetConstraints");
   check(IDASetMaxNumSteps(mem.get(), 200000), "IDASetMaxNumSteps");
-  Matrix matrix(SUNBandMatrix(size, 5, 5, ctx));
+  // Bandwidths: the momentum row reaches mu_{j+1} (+5); the porosity row reaches v_{j-1} (-7).
+  Matrix matrix(SUNBandMatrix(size, 5, 7, ctx));
   LinearSolver solver(SUNLinSol_Band(y.get(), matrix.get(), ctx));
   check(IDASetLinearSolver(mem.get(), solver.get(), matrix.get()), "IDASetLinearSolver");
 
@@ -290,6 +298,14 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   long steps = 0;
   IDAGetNumSteps(mem.get(), &steps);
   out.steps = steps;
+  if (std::getenv("GOUGE_IDA_STATS")) {
+    long res = 0, jac = 0, etf = 0, ncf = 0;
+    IDAGetNumResEvals(mem.get(), &res);
+    IDAGetNumJacEvals(mem.get(), &jac);
+    IDAGetNumErrTestFails(mem.get(), &etf);
+    IDAGetNumNonlinSolvConvFails(mem.get(), &ncf);
+    std::fprintf(stderr, "IDA: steps %ld residuals %ld jacobians %ld error-test fails %ld convergence fails %ld\n", steps, res, jac, etf, ncf);
+  }
   // Final profile on the material cells.
   const double* u = data(y);
   SteadyProfile& f = out.final_profile;

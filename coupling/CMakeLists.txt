@@ -3,6 +3,7 @@ add_library(gouge_coupling
   bench_continuum.cpp
   checkpoint.cpp
   commands.cpp
+  continuum_run.cpp
   dem_command.cpp
   dem_result.cpp
   hdf5_io.cpp

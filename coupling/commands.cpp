@@ -3,10 +3,12 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "common/units.hpp"
 #include "coupling/bench.hpp"
+#include "coupling/continuum_run.hpp"
 #include "coupling/dem_command.hpp"
 #include "coupling/version.hpp"
 
@@ -26,6 +28,19 @@ int run_command_line(int argc, char** argv) {
   dem_cmd->add_flag("--resume", dem.resume, "continue from OUTPUT.ckpt if present");
   dem_cmd->add_flag("--quiet", dem.quiet, "no progress on stderr");
   dem_cmd->add_option("--cache", dem.cache_dir, "folder of prepared samples");
+
+  std::string solve_scene, solve_output = "solve.h5", solve_model, solve_laws;
+  std::vector<std::string> solve_sets;
+  bool solve_transient = false, solve_quiet = false;
+  auto* solve_cmd = app.add_subcommand("solve", "solve the 1D continuum problem of a scene");
+  solve_cmd->add_option("scene", solve_scene, "scene file (TOML)")->required();
+  solve_cmd->add_option("-o,--output", solve_output, "result file (HDF5)")->capture_default_str();
+  solve_cmd->add_option("--set", solve_sets, "override a scene key: key=value (repeatable)");
+  solve_cmd->add_option("--model", solve_model, "local | ngf | localizing | auto (default: [model] kind)")
+      ->check(CLI::IsMember({"local", "ngf", "localizing", "auto"}));
+  solve_cmd->add_option("--laws", solve_laws, "fit file (TOML) whose [laws] replace the scene's");
+  solve_cmd->add_flag("--transient", solve_transient, "start-up from rest with IDA instead of the steady state");
+  solve_cmd->add_flag("--quiet", solve_quiet, "no progress on stderr");
 
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "performance figures");
@@ -49,6 +64,28 @@ int run_command_line(int argc, char** argv) {
   }
   if (*dem_cmd) return run_dem(dem);
   if (*bench_cmd) return run_bench(bench);
+  if (*solve_cmd) {
+    Scene scene = load_scene(solve_scene, solve_sets);
+    if (!solve_laws.empty()) apply_fit_file(scene, solve_laws);
+    std::optional<continuum::ModelKind> kind;
+    if (solve_model == "local") kind = continuum::ModelKind::local;
+    else if (solve_model == "ngf") kind = continuum::ModelKind::ngf;
+    else if (solve_model == "localizing") kind = continuum::ModelKind::localizing;
+    else if (solve_model == "auto") kind = continuum::ModelKind::automatic;
+    if (!solve_quiet) std::fprintf(stderr, "gouge %s  solve %s -> %s\n", version().c_str(), solve_scene.c_str(), solve_output.c_str());
+    const ContinuumRun run = run_continuum(scene, kind, solve_transient);
+    if (!solve_quiet && run.reason != "requested") std::fprintf(stderr, "model auto: %s\n", run.reason.c_str());
+    if (run.state == "failed") {
+      std::fprintf(stderr, "gouge solve: %s\n", run.profile.message.c_str());
+      return 1;
+    }
+    write_continuum_result(solve_output, to_toml(scene), run);
+    std::printf("solve %s: model=%s state=%s I=%.4g mu=%.4f V=%.4g phi=%.5f I_c=%.4g regime=%s band_fraction=%.3f cpu=%.3gs\n",
+                solve_output.c_str(), continuum::to_string(run.model), run.state.c_str(), run.profile.inertial_number,
+                run.profile.friction, run.profile.wall_velocity, run.porosity, run.critical_inertial_number,
+                run.regime.c_str(), run.band_fraction, run.cpu_seconds);
+    return 0;
+  }
   if (*units_cmd) {
     const units::SiScales si;
     std::printf("gouge units (paper Sect. 3): length d, mass m, force kn*d; time t0 = sqrt(m/kn); rho = 4/pi\n");

@@ -1,0 +1,139 @@
+#include "coupling/continuum_run.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <unistd.h>
+
+#include "coupling/hdf5_io.hpp"
+#include "coupling/version.hpp"
+
+namespace gouge {
+
+namespace {
+
+double global_porosity(const continuum::SteadyProfile& p, double exclusion) {
+  double sum = 0, height = 0;
+  for (std::size_t k = 0; k < p.y.size(); ++k)
+    if (p.y[k] >= exclusion && p.y[k] <= p.thickness - exclusion) {
+      sum += p.porosity[k];
+      height += 1;
+    }
+  return height > 0 ? sum / height : 0.0;
+}
+
+}  // namespace
+
+ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKind> model, bool transient) {
+  using namespace continuum;
+  ContinuumRun out;
+  const auto clock0 = std::clock();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double N = scene.dem.loading.normal_stress, H = scene.dem.sample.layer.thickness;
+  ModelSpec spec = scene.model;
+  if (model) spec.kind = *model;
+  const bool rate = scene.dem.loading.mode == dem::LoadingMode::rate;
+  const double V = rate ? dem::resolved_wall_velocity(scene.dem.loading, H) : 0.0;
+  const double mu_applied = rate ? 0.0 : scene.dem.loading.stress_ratio.value_or(0.0);
+  out.reason = "requested";
+  if (spec.kind == ModelKind::automatic) {
+    const Column probe = make_column(scene.laws, spec, N, H);
+    const double inertial = rate ? inertial_number_of(V / H, N) : inertial_number_for(scene.laws.friction, mu_applied);
+    const double mu = rate ? friction(scene.laws.friction, inertial) : mu_applied;
+    const ModelChoice choice = choose_model(probe, scene.laws, rate, mu, inertial, spec.auto_accuracy);
+    spec.kind = choice.kind;
+    out.reason = choice.reason;
+  }
+  if (spec.kind == ModelKind::localizing) spec.form = FluidityForm::henann_kamrin;
+  out.model = spec.kind;
+  const Column column = make_column(scene.laws, spec, N, H);
+  if (transient) {
+    TransientOptions o;
+    o.drive = rate ? Drive::rate : Drive::stress;
+    o.wall_velocity = V;
+    o.shear_stress = mu_applied * N;
+    TransientResult r = solve_transient(column, spec, o);
+    out.profile = r.final_profile;
+    out.state = to_string(r.state);
+    out.steps = r.steps;
+    if (r.state == TransientState::failed) out.profile.message = r.message;
+    out.transient = std::move(r);
+  } else {
+    out.profile = rate ? solve_steady_rate(column, V, spec) : solve_steady_stress(column, mu_applied, spec);
+    out.state = out.profile.status == SolveStatus::converged ? "steady" : "failed";
+    if (!rate && out.profile.status == SolveStatus::converged && out.profile.wall_velocity <= 0.0) out.state = "stopped";
+    out.steps = out.profile.iterations;
+  }
+  out.porosity = global_porosity(out.profile, 6.0);
+  out.critical_inertial_number = critical_inertial_number(scene.laws);
+  out.regime = out.profile.inertial_number < out.critical_inertial_number ? "localized" : "distributed";
+  out.band_fraction = band_fraction(out.profile.shear_rate, out.profile.wall_velocity / std::max(out.profile.thickness, 1e-300));
+  out.cpu_seconds = static_cast<double>(std::clock() - clock0) / CLOCKS_PER_SEC;
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+void write_continuum_result(const std::string& path, const std::string& toml, const ContinuumRun& run) {
+  using namespace io;
+  if (run.state == "failed") {
+    for (double v : run.profile.velocity)
+      if (!std::isfinite(v)) throw std::runtime_error("continuum solve failed with non-finite values: " + run.profile.message);
+  }
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    H5Handle file = create_file(tmp);
+    {
+      H5Handle g = create_group(file, "scene");
+      write_attribute(g, "toml", toml);
+      write_attribute(g, "gouge_version", version());
+      write_attribute(g, "created", now_iso8601());
+      write_attribute(g, "engine", std::string("continuum"));
+    }
+    const auto& p = run.profile;
+    {
+      H5Handle g = create_group(file, "summary");
+      write_attribute(g, "state", run.state);
+      write_attribute(g, "message", p.message);
+      write_attribute(g, "model", std::string(continuum::to_string(run.model)));
+      write_attribute(g, "model_reason", run.reason);
+      write_attribute(g, "inertial_number", p.inertial_number);
+      write_attribute(g, "friction", p.friction);
+      write_attribute(g, "porosity", run.porosity);
+      write_attribute(g, "normal_stress", p.normal_stress);
+      write_attribute(g, "wall_velocity", p.wall_velocity);
+      write_attribute(g, "thickness", p.thickness);
+      write_attribute(g, "critical_inertial_number", run.critical_inertial_number);
+      write_attribute(g, "regime", run.regime);
+      write_attribute(g, "band_fraction", run.band_fraction);
+      write_attribute(g, "roots", static_cast<double>(p.roots));
+      write_attribute(g, "steps", static_cast<double>(run.steps));
+      write_attribute(g, "cpu_seconds", run.cpu_seconds);
+      write_attribute(g, "wall_seconds", run.wall_seconds);
+      write_attribute(g, "threads", 1.0);
+    }
+    {
+      H5Handle g = create_group(file, "profiles");
+      write_dataset(g, "y", p.y);
+      write_dataset(g, "velocity_x", p.velocity);
+      write_dataset(g, "shear_rate", p.shear_rate);
+      write_dataset(g, "porosity", p.porosity);
+      write_dataset(g, "fluidity", p.fluidity);
+      write_dataset(g, "stress_xy", std::vector<double>(p.y.size(), p.friction * p.normal_stress));
+      write_dataset(g, "stress_yy", std::vector<double>(p.y.size(), p.normal_stress));
+    }
+    if (run.transient) {
+      const auto& t = *run.transient;
+      H5Handle g = create_group(file, "series");
+      write_dataset(g, "time", t.time);
+      write_dataset(g, "strain", t.strain);
+      write_dataset(g, "top_velocity_x", t.top_velocity_x);
+      write_dataset(g, "thickness", t.thickness);
+      write_dataset(g, "friction_boundary", t.friction_boundary);
+      write_dataset(g, "porosity", t.porosity);
+      write_dataset(g, "com_velocity_x", t.com_velocity_x);
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace gouge
