@@ -11,7 +11,8 @@ add_library(gouge_coupling
   scene_file.cpp
   version.cpp
 )
-target_compile_definitions(gouge_coupling PRIVATE GOUGE_VERSION="${PROJECT_VERSION}" GOUGE_GIT_HASH="${GOUGE_GIT_HASH}")
+target_compile_definitions(gouge_coupling PRIVATE GOUGE_VERSION="${PROJECT_VERSION}" GOUGE_GIT_HASH="${GOUGE_GIT_HASH}"
+  GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(gouge_coupling PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gouge_coupling
   PUBLIC gouge_dem gouge_continuum

@@ -34,9 +34,9 @@ double median_seconds(F&& f, int repeat) {
 
 std::map<std::string, double> scipy_figures(bool quick) {
   std::map<std::string, double> out;
-  const char* script = "bench/continuum_scipy.py";
+  const std::string script = std::string(GOUGE_SOURCE_DIR) + "/bench/continuum_scipy.py";
   if (std::system("/usr/bin/python3 -c 'import scipy' > /dev/null 2>&1") != 0) return out;
-  const std::string cmd = std::string("/usr/bin/python3 ") + script + (quick ? " --quick" : "");
+  const std::string cmd = "/usr/bin/python3 " + script + (quick ? " --quick" : "");
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   if (!pipe) return out;
   char name[64];

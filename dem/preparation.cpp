@@ -128,6 +128,7 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
       window_force = 0.0;
     }
   }
+  s.background_damping = 0.0;  // settle() applies its own drag; the pre-shear must have none
   // 3. Frictionless relaxation under ten times the preparation stress (a shorter inertial
   //    time), until the wall and the grains are still.
   settle(s, 10.0 * spec.preparation_stress, 0.05, 400000);
@@ -141,6 +142,11 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
     const double thickness = s.thickness();
     s.loading.normal_stress = spec.preparation_stress;
     s.loading.wall_velocity = units::wall_velocity_for(spec.preshear_inertial_number, thickness, spec.preparation_stress);
+    // Start from the linear velocity profile, or the shear stays near the top wall for many
+    // strains while momentum diffuses down.
+    for (std::size_t i = 0; i < s.grains.free_count; ++i)
+      s.grains.vx[i] = s.loading.wall_velocity * std::clamp((s.grains.y[i] - s.bottom_y) / thickness, 0.0, 1.0);
+    s.top.vx = s.loading.wall_velocity;
     const auto steps = static_cast<std::uint64_t>(spec.preshear_strain * thickness / (s.loading.wall_velocity * s.dt));
     for (std::uint64_t k = 0; k < steps; ++k) step(s);
     s.loading.wall_velocity = 0.0;
