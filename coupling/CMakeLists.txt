@@ -9,6 +9,7 @@ add_library(gouge_coupling
   hdf5_io.cpp
   progress.cpp
   scene_file.cpp
+  trajectory_writer.cpp
   version.cpp
 )
 target_compile_definitions(gouge_coupling PRIVATE GOUGE_VERSION="${PROJECT_VERSION}" GOUGE_GIT_HASH="${GOUGE_GIT_HASH}"

@@ -140,6 +140,7 @@ void run_fields(IO& io, R& r) {
   io(r.cpu_seconds);
   io(r.wall_seconds);
   io(r.checkpoints);
+  io(r.trajectory_frames);
 }
 
 std::string read_whole(const std::string& path) {

@@ -3,12 +3,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "coupling/checkpoint.hpp"
 #include "coupling/dem_result.hpp"
 #include "coupling/progress.hpp"
 #include "coupling/scene_file.hpp"
+#include "coupling/trajectory_writer.hpp"
 #include "coupling/version.hpp"
 #include "dem/preparation.hpp"
 
@@ -26,6 +28,14 @@ class OutputObserver : public dem::RunObserver {
                   run.system.time, run.series.back().friction_boundary);
     progress_.update(std::min(1.0, run.strain() / run.scene.run.strain), detail);
   }
+  void trajectory_frame(const dem::ShearRun& run) override {
+    if (trajectory_) trajectory_->append(run);
+  }
+  void open_trajectory(const dem::ShearRun& run, std::uint64_t keep) {
+    const std::filesystem::path out(options_.output);
+    const std::string path = (out.parent_path() / (out.stem().string() + "-traj.h5")).string();
+    trajectory_ = std::make_unique<io::TrajectoryWriter>(path, run, keep);
+  }
   void checkpoint(const dem::ShearRun& run) override {
     io::save_checkpoint(checkpoint_, run, toml_);
     io::write_dem_result(options_.output, toml_, run, dem::summarise(run));
@@ -36,6 +46,7 @@ class OutputObserver : public dem::RunObserver {
   const DemOptions& options_;
   std::string toml_, checkpoint_;
   Progress progress_;
+  std::unique_ptr<io::TrajectoryWriter> trajectory_;
 };
 
 }  // namespace
@@ -79,6 +90,7 @@ int run_dem(const DemOptions& o) {
   }
 
   OutputObserver observer(o, toml, checkpoint);
+  if (scene.dem.run.trajectory_every > 0) observer.open_trajectory(run, o.resume ? run.trajectory_frames : 0);
   try {
     dem::run_shear(run, observer);
   } catch (const dem::BlowUp& e) {

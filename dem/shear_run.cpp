@@ -141,6 +141,7 @@ void run_shear(ShearRun& run, RunObserver& observer) {
       observer.snapshot(run);
     }
     if (spec.trajectory_every > 0 && strain >= run.next_trajectory_strain) {
+      ++run.trajectory_frames;
       observer.trajectory_frame(run);
       run.next_trajectory_strain += spec.trajectory_every;
     }

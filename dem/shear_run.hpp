@@ -45,6 +45,7 @@ struct ShearRun {
   double stop_time = 0.0, stop_strain = 0.0;
   double cpu_seconds = 0.0, wall_seconds = 0.0;  ///< of the shear run itself, over all resumes
   std::uint64_t checkpoints = 0;
+  std::uint64_t trajectory_frames = 0;  ///< frames handed to the observer so far
 
   double strain() const { return system.top.displacement_x / thickness0; }
 };
