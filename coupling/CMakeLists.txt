@@ -3,10 +3,15 @@ add_library(gouge_coupling
   bench_continuum.cpp
   checkpoint.cpp
   commands.cpp
+  compare_command.cpp
   continuum_run.cpp
   dem_command.cpp
   dem_result.cpp
+  fit_command.cpp
+  fitting.cpp
+  result_reader.cpp
   hdf5_io.cpp
+  localization.cpp
   progress.cpp
   scene_file.cpp
   trajectory_writer.cpp

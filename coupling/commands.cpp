@@ -3,12 +3,16 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
 #include "common/units.hpp"
 #include "coupling/bench.hpp"
+#include "coupling/compare_command.hpp"
 #include "coupling/continuum_run.hpp"
+#include "coupling/fit_command.hpp"
 #include "coupling/dem_command.hpp"
 #include "coupling/version.hpp"
 
@@ -42,6 +46,27 @@ int run_command_line(int argc, char** argv) {
   solve_cmd->add_flag("--transient", solve_transient, "start-up from rest with IDA instead of the steady state");
   solve_cmd->add_flag("--quiet", solve_quiet, "no progress on stderr");
 
+  FitOptions fit;
+  auto* fit_cmd = app.add_subcommand("fit", "fit Eq. 5, Eq. 8 and c_N (Eq. 6) to DEM result files");
+  fit_cmd->add_option("runs", fit.inputs, "DEM result files (HDF5)")->required();
+  fit_cmd->add_option("-o,--output", fit.output, "fit file (TOML)")->capture_default_str();
+  fit_cmd->add_option("--bootstrap", fit.bootstrap, "confidence intervals from N bootstrap resamples (0: covariance)");
+
+  CompareOptions cmp;
+  auto* compare_cmd = app.add_subcommand("compare", "a DEM result against the continuum on the same scene");
+  compare_cmd->add_option("result", cmp.input, "result file (HDF5)")->required();
+  compare_cmd->add_option("--laws", cmp.laws, "fit file (TOML)");
+  compare_cmd->add_option("-o,--output", cmp.output, "comparison file (HDF5)");
+  compare_cmd->add_option("--model", cmp.model, "local | ngf | localizing | auto")
+      ->check(CLI::IsMember({"local", "ngf", "localizing", "auto"}));
+
+  std::vector<std::string> plot_inputs;
+  std::string plot_dir = "figures", plot_laws;
+  auto* plot_cmd = app.add_subcommand("plot", "PNG figures from result files (python3-matplotlib)");
+  plot_cmd->add_option("results", plot_inputs, "result files (HDF5)")->required();
+  plot_cmd->add_option("-o,--output", plot_dir, "folder for the PNGs")->capture_default_str();
+  plot_cmd->add_option("--laws", plot_laws, "fit file to draw over the data");
+
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "performance figures");
   bench_cmd->add_option("what", bench.what, "dem | continuum")->check(CLI::IsMember({"dem", "continuum"}));
@@ -64,6 +89,18 @@ int run_command_line(int argc, char** argv) {
   }
   if (*dem_cmd) return run_dem(dem);
   if (*bench_cmd) return run_bench(bench);
+  if (*fit_cmd) return run_fit(fit);
+  if (*compare_cmd) return run_compare(cmp);
+  if (*plot_cmd) {
+    for (const auto& f : plot_inputs)
+      if (!std::filesystem::exists(f)) throw std::invalid_argument(f + ": result file not found");
+    std::string cmd = "/usr/bin/python3 '" + std::string(GOUGE_SOURCE_DIR) + "/coupling/plot/gouge_plot.py' -o '" + plot_dir + "'";
+    if (!plot_laws.empty()) cmd += " --laws '" + plot_laws + "'";
+    for (const auto& f : plot_inputs) cmd += " '" + f + "'";
+    const int status = std::system(cmd.c_str());
+    if (status != 0) throw std::runtime_error("plotting failed (needs /usr/bin/python3 with python3-matplotlib and python3-h5py)");
+    return 0;
+  }
   if (*solve_cmd) {
     Scene scene = load_scene(solve_scene, solve_sets);
     if (!solve_laws.empty()) apply_fit_file(scene, solve_laws);

@@ -1,0 +1,106 @@
+#include "coupling/fit_command.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "coupling/checkpoint.hpp"
+#include "coupling/result_reader.hpp"
+
+namespace gouge {
+
+FitReport fit_runs(const FitOptions& o) {
+  if (o.inputs.empty()) throw std::invalid_argument("gouge fit: no result files given (the fit set is empty)");
+  FitReport report;
+  std::vector<double> I_rbc, mu_rbc, mu_err, I_all, phi, phi_err;
+  std::vector<double> sbc_mu, sbc_N, sbc_I, sbc_I_err;
+  for (const auto& path : o.inputs) {
+    const ResultFile r = read_result(path);
+    if (r.engine != "dem") throw std::invalid_argument(path + ": a " + r.engine + " result; gouge fit takes DEM results");
+    if (r.state != "steady") {
+      std::fprintf(stderr, "gouge fit: skipping %s (state %s)\n", path.c_str(), r.state.c_str());
+      continue;
+    }
+    ++report.runs;
+    const double I = r.get("inertial_number");
+    I_all.push_back(I);
+    phi.push_back(r.get("porosity"));
+    phi_err.push_back(std::max(r.get("porosity_err"), 1e-5));
+    if (r.scene.dem.loading.mode == dem::LoadingMode::rate) {
+      I_rbc.push_back(I);
+      mu_rbc.push_back(r.get("friction"));
+      mu_err.push_back(std::max(r.get("friction_err"), 1e-4));
+    } else {
+      sbc_mu.push_back(r.get("friction"));
+      sbc_N.push_back(r.get("normal_stress"));
+      sbc_I.push_back(I);
+      // Relative error of I from the wall velocity's batch error is not stored; use 5%.
+      sbc_I_err.push_back(0.05 * I);
+    }
+  }
+  if (report.runs == 0) throw std::invalid_argument("gouge fit: none of the files holds a steady run (the fit set is empty)");
+  report.inertial_min = *std::min_element(I_all.begin(), I_all.end());
+  report.inertial_max = *std::max_element(I_all.begin(), I_all.end());
+  auto power = [&](const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& s, double c,
+                   double a, double b) {
+    return o.bootstrap > 0 ? fit::fit_power_law_bootstrap(x, y, s, c, a, b, o.bootstrap, 1) : fit::fit_power_law(x, y, s, c, a, b);
+  };
+  report.friction = power(I_rbc, mu_rbc, mu_err, 0.258, 0.85, 0.81);
+  report.porosity = power(I_all, phi, phi_err, 0.1858, 0.224, 0.85);
+  const double mu_qs = report.friction.status == fit::FitStatus::converged ? report.friction.offset : 0.258;
+  const double a = report.friction.status == fit::FitStatus::converged ? report.friction.amplitude : 0.85;
+  const double b = report.friction.status == fit::FitStatus::converged ? report.friction.exponent : 0.81;
+  report.c_N = fit::fit_sbc_shift(sbc_mu, sbc_N, sbc_I, sbc_I_err, mu_qs, a, b, 0.3);
+  return report;
+}
+
+std::string fit_file_text(const FitReport& r) {
+  std::ostringstream t;
+  t.precision(8);
+  t << "# gouge fit: laws fitted to " << r.runs << " DEM runs (95% confidence intervals)\n[laws]\n";
+  auto put = [&](const char* key, double v, fit::Interval ci) {
+    t << key << " = " << v << "\n" << key << "_ci95 = [" << ci.low << ", " << ci.high << "]\n";
+  };
+  if (r.friction.status == fit::FitStatus::converged) {
+    put("mu_qs", r.friction.offset, r.friction.offset_ci);
+    put("mu_a", r.friction.amplitude, r.friction.amplitude_ci);
+    put("mu_b", r.friction.exponent, r.friction.exponent_ci);
+  }
+  if (r.porosity.status == fit::FitStatus::converged) {
+    put("phi_qs", r.porosity.offset, r.porosity.offset_ci);
+    put("phi_a", r.porosity.amplitude, r.porosity.amplitude_ci);
+    put("phi_b", r.porosity.exponent, r.porosity.exponent_ci);
+  }
+  if (r.c_N.status == fit::FitStatus::converged) put("c_N", r.c_N.value, r.c_N.ci);
+  t << "\n[fit]\nruns = " << r.runs << "\nchi2_dof = " << (r.friction.status == fit::FitStatus::converged ? r.friction.chi2_dof : 0.0)
+    << "\nchi2_dof_porosity = " << (r.porosity.status == fit::FitStatus::converged ? r.porosity.chi2_dof : 0.0)
+    << "\ninertial_number_range = [" << r.inertial_min << ", " << r.inertial_max << "]\n"
+    << "friction_status = \"" << fit::to_string(r.friction.status) << "\"\nporosity_status = \""
+    << fit::to_string(r.porosity.status) << "\"\nc_N_status = \"" << fit::to_string(r.c_N.status) << "\"\n";
+  return t.str();
+}
+
+int run_fit(const FitOptions& o) {
+  const FitReport r = fit_runs(o);
+  io::write_file_atomically(o.output, fit_file_text(r));
+  std::printf("fit %s: runs=%zu mu: %s", o.output.c_str(), r.runs, fit::to_string(r.friction.status));
+  if (r.friction.status == fit::FitStatus::converged)
+    std::printf(" mu_qs=%.4f a=%.3f b=%.3f chi2/dof=%.2f", r.friction.offset, r.friction.amplitude, r.friction.exponent,
+                r.friction.chi2_dof);
+  else std::printf(" (%s)", r.friction.message.c_str());
+  std::printf("; phi: %s", fit::to_string(r.porosity.status));
+  if (r.porosity.status == fit::FitStatus::converged)
+    std::printf(" phi_qs=%.5f a=%.3f b=%.3f", r.porosity.offset, r.porosity.amplitude, r.porosity.exponent);
+  else std::printf(" (%s)", r.porosity.message.c_str());
+  if (r.c_N.status == fit::FitStatus::converged) std::printf("; c_N=%.3f", r.c_N.value);
+  std::printf("\n");
+  const bool none = r.friction.status != fit::FitStatus::converged && r.porosity.status != fit::FitStatus::converged;
+  if (none) {
+    std::fprintf(stderr, "gouge fit: no law could be fitted (%s; %s)\n", r.friction.message.c_str(), r.porosity.message.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace gouge

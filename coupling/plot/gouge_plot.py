@@ -1,0 +1,121 @@
+#!/usr/bin/python3
+"""`gouge plot`: the paper's kinds of figure from gouge result files (DEM and continuum).
+
+Writes into the output folder:
+  velocity_profiles.png   mean v/V against y/H, with instantaneous DEM profiles (Figs. 2a-b, 3a-b)
+  com_velocity.png        centre-of-mass velocity / V against strain (Figs. 2c-d, 3c-d)
+  friction.png            mu against I for RBC and SBC, Eq. 5 and the fitted law (Figs. 2e, 3e)
+  porosity.png            phi against I, Eq. 8 and the fitted law (Fig. 6)
+  porosity_profiles.png   porosity against y/H (Fig. 7)
+  fluctuations.png        std of boundary shear stress / N against I (Fig. 5)
+Runs under /usr/bin/python3 (Debian's python3-matplotlib and python3-h5py)."""
+import argparse, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import h5py
+
+try:
+    import tomllib
+except ImportError:  # Debian 12's python is 3.11: tomllib is there; keep a tiny fallback
+    tomllib = None
+
+PAPER = dict(mu_qs=0.258, mu_a=0.85, mu_b=0.81, phi_qs=0.1858, phi_a=0.224, phi_b=0.85)
+
+
+def read(path):
+    f = h5py.File(path, "r")
+    s = dict(f["summary"].attrs)
+    toml = f["scene"].attrs["toml"]
+    toml = toml.decode() if isinstance(toml, bytes) else toml
+    mode = "stress" if 'mode = "stress"' in toml else "rate"
+    engine = f["scene"].attrs.get("engine", b"dem")
+    engine = engine.decode() if isinstance(engine, bytes) else engine
+    r = dict(path=path, name=os.path.splitext(os.path.basename(path))[0], mode=mode, engine=engine, summary=s,
+             y=f["profiles/y"][:], v=f["profiles/velocity_x"][:], phi=f["profiles/porosity"][:])
+    state = s.get("state", b"")
+    r["state"] = state.decode() if isinstance(state, bytes) else str(state)
+    if "snapshots/velocity_x" in f and f["snapshots/velocity_x"].shape[0] > 0:
+        r["snap_v"] = f["snapshots/velocity_x"][:]
+    if "series/strain" in f:
+        r["strain"] = f["series/strain"][:]
+        r["com"] = f["series/com_velocity_x"][:]
+    return r
+
+
+def laws_from(path):
+    if not path:
+        return None
+    with open(path, "rb") as fh:
+        data = tomllib.load(fh)
+    return data.get("laws", {})
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("files", nargs="+")
+    ap.add_argument("-o", "--output", default="figures")
+    ap.add_argument("--laws")
+    a = ap.parse_args()
+    os.makedirs(a.output, exist_ok=True)
+    runs = [read(p) for p in a.files]
+    fitted = laws_from(a.laws)
+    out = lambda n: os.path.join(a.output, n)
+
+    # Velocity profiles.
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for r in runs:
+        V, H = r["summary"]["wall_velocity"], r["summary"]["thickness"]
+        if "snap_v" in r:
+            for k in np.linspace(0, len(r["snap_v"]) - 1, min(6, len(r["snap_v"]))).astype(int):
+                ax.plot(r["snap_v"][k] / V, r["y"] / H, lw=0.6, alpha=0.5)
+        ax.plot(r["v"] / V, r["y"] / H, "--" if r["engine"] == "dem" else "-", lw=1.5, label=r["name"])
+    ax.set_xlabel("$v_x / V$"); ax.set_ylabel("$y / H$"); ax.set_xlim(-0.05, 1.05); ax.legend(fontsize=6)
+    fig.tight_layout(); fig.savefig(out("velocity_profiles.png"), dpi=130); plt.close(fig)
+
+    # Centre-of-mass velocity.
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    for r in runs:
+        if "com" in r and r["engine"] == "dem":
+            ax.plot(r["strain"], r["com"] / r["summary"]["wall_velocity"], lw=0.8, label=r["name"])
+    ax.set_xlabel("strain"); ax.set_ylabel("$v_x^{COM} / V$"); ax.legend(fontsize=6)
+    fig.tight_layout(); fig.savefig(out("com_velocity.png"), dpi=130); plt.close(fig)
+
+    dem = [r for r in runs if r["engine"] == "dem" and r["state"] == "steady"]
+    grid = np.logspace(-3.5, 0, 200)
+    for key, ylabel, fname, qs, aa, bb, errkey in [("friction", r"$\mu$", "friction.png", "mu_qs", "mu_a", "mu_b", "friction_err"),
+                                                   ("porosity", r"$\phi$", "porosity.png", "phi_qs", "phi_a", "phi_b", "porosity_err")]:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for mode, marker in [("rate", "o"), ("stress", "+")]:
+            sel = [r for r in dem if r["mode"] == mode]
+            if sel:
+                ax.errorbar([r["summary"]["inertial_number"] for r in sel], [r["summary"][key] for r in sel],
+                            yerr=[r["summary"].get(errkey, 0) for r in sel], fmt=marker, label=f"DEM {'RBC' if mode == 'rate' else 'SBC'}")
+        ax.plot(grid, PAPER[qs] + PAPER[aa] * grid ** PAPER[bb], "k--", lw=1, label="paper (Eq. %s)" % ("5" if key == "friction" else "8"))
+        if fitted and qs in fitted:
+            ax.plot(grid, fitted[qs] + fitted[aa] * grid ** fitted[bb], "r-", lw=1, label="fit")
+        ax.set_xscale("log"); ax.set_xlabel("$I$"); ax.set_ylabel(ylabel); ax.legend(fontsize=7)
+        fig.tight_layout(); fig.savefig(out(fname), dpi=130); plt.close(fig)
+
+    # Porosity profiles.
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for r in runs:
+        ax.plot(r["phi"], r["y"] / r["summary"]["thickness"], lw=1, label=r["name"])
+    ax.set_xlabel(r"$\phi$"); ax.set_ylabel("$y/H$"); ax.set_xlim(0.1, 0.4); ax.legend(fontsize=6)
+    fig.tight_layout(); fig.savefig(out("porosity_profiles.png"), dpi=130); plt.close(fig)
+
+    # Shear-stress fluctuations.
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for mode, marker in [("rate", "o"), ("stress", "s")]:
+        sel = [r for r in dem if r["mode"] == mode and "shear_stress_fluctuation" in r["summary"]]
+        if sel:
+            ax.loglog([r["summary"]["inertial_number"] for r in sel], [r["summary"]["shear_stress_fluctuation"] for r in sel],
+                      marker, mfc="none" if mode == "rate" else None, label="RBC" if mode == "rate" else "SBC")
+    ax.set_xlabel("$I$"); ax.set_ylabel(r"std$(\sigma_{xy}(H))/N$"); ax.legend(fontsize=7)
+    fig.tight_layout(); fig.savefig(out("fluctuations.png"), dpi=130); plt.close(fig)
+    print("plot: wrote 6 figures to", a.output)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

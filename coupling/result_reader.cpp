@@ -1,0 +1,52 @@
+#include "coupling/result_reader.hpp"
+
+#include <stdexcept>
+
+#include "coupling/hdf5_io.hpp"
+
+namespace gouge {
+
+double ResultFile::get(const std::string& key) const {
+  const auto it = summary.find(key);
+  if (it == summary.end()) throw std::invalid_argument(path + ": /summary has no attribute " + key);
+  return it->second;
+}
+
+ResultFile read_result(const std::string& path) {
+  using namespace io;
+  ResultFile r;
+  r.path = path;
+  H5Handle file = open_file(path);
+  if (!has_object(file, "/scene") || !has_object(file, "/summary") || !has_object(file, "/profiles"))
+    throw std::invalid_argument(path + ": not a gouge result file (needs /scene, /summary, /profiles)");
+  H5Handle scene = open_group(file, "scene");
+  r.scene_toml = read_string_attribute(scene, "toml");
+  r.engine = has_attribute(scene, "engine") ? read_string_attribute(scene, "engine") : "dem";
+  try {
+    r.scene = parse_scene(r.scene_toml, {}, path + ":/scene");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": its stored scene is not valid: " + e.what());
+  }
+  H5Handle summary = open_group(file, "summary");
+  r.state = read_string_attribute(summary, "state");
+  const int count = H5Aget_num_attrs(summary);
+  for (int k = 0; k < count; ++k) {
+    H5Handle attr(check(H5Aopen_idx(summary, static_cast<unsigned>(k)), "H5Aopen_idx"));
+    char name[256];
+    H5Aget_name(attr, sizeof name, name);
+    H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
+    if (H5Tget_class(type) == H5T_FLOAT) r.summary[name] = read_double_attribute(summary, name);
+  }
+  r.y = read_dataset(file, "/profiles/y");
+  r.velocity_x = read_dataset(file, "/profiles/velocity_x");
+  r.shear_rate = read_dataset(file, "/profiles/shear_rate");
+  r.porosity = read_dataset(file, "/profiles/porosity");
+  if (has_object(file, "/profiles/velocity_x_err")) r.velocity_x_err = read_dataset(file, "/profiles/velocity_x_err");
+  if (has_object(file, "/snapshots/velocity_x")) {
+    r.snapshot_velocity = read_dataset_2d(file, "/snapshots/velocity_x");
+    r.snapshot_porosity = read_dataset_2d(file, "/snapshots/porosity");
+  }
+  return r;
+}
+
+}  // namespace gouge

@@ -1,0 +1,65 @@
+// `compare` of a continuum result against itself, and `--model auto`'s choice.
+#include "coupling/compare_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "coupling/continuum_run.hpp"
+
+namespace gouge {
+namespace {
+
+TEST(Compare, ContinuumResultAgainstItselfGivesZeroError) {
+  Scene scene = parse_scene("[layer]\nthickness = 24\n[loading]\ninertial_number = 3e-2\n[model]\ncells = 128\n");
+  const ContinuumRun run = run_continuum(scene, std::nullopt, false);
+  ASSERT_EQ(run.state, "steady");
+  const std::string path = (std::filesystem::temp_directory_path() / "gouge-self.h5").string();
+  write_continuum_result(path, to_toml(scene), run);
+  CompareOptions o;
+  o.input = path;
+  const Comparison c = compare(o);
+  EXPECT_NEAR(c.profile_rms, 0.0, 1e-12);
+  EXPECT_NEAR(c.model_friction, c.reference_friction, 1e-12);
+  EXPECT_NEAR(c.model_tail[0].length, c.reference_tail[0].length, 1e-9);
+  EXPECT_EQ(c.reference_regime, "distributed");
+  std::filesystem::remove(path);
+}
+
+TEST(ModelAuto, CheaperChoiceIsWithinTheStatedAccuracyOfTheFullModel) {
+  // Thick layers at moderate I: auto picks the local law; check it against NGF, the full
+  // model, on the quantity asked (mu for RBC, V for SBC).
+  int cheaper = 0;
+  for (const char* drive : {"inertial_number = 5e-2", "inertial_number = 2e-2"}) {
+    for (double H : {200.0, 400.0}) {
+      Scene scene = parse_scene("[layer]\nthickness = " + std::to_string(H) + "\n[loading]\n" + drive +
+                                "\n[model]\nkind = \"auto\"\ncells = 400\nwall_condition = \"dirichlet\"\n");
+      const ContinuumRun chosen = run_continuum(scene, std::nullopt, false);
+      const ContinuumRun full = run_continuum(scene, continuum::ModelKind::ngf, false);
+      ASSERT_EQ(full.state, "steady");
+      if (chosen.model == continuum::ModelKind::local) {
+        ++cheaper;
+        EXPECT_NEAR(chosen.profile.friction / full.profile.friction, 1.0, scene.model.auto_accuracy) << chosen.reason;
+      }
+    }
+  }
+  for (double mu : {0.32, 0.40}) {
+    Scene scene = parse_scene("[layer]\nthickness = 300\n[loading]\nmode = \"stress\"\nstress_ratio = " + std::to_string(mu) +
+                              "\n[model]\nkind = \"auto\"\ncells = 600\n");
+    const ContinuumRun chosen = run_continuum(scene, std::nullopt, false);
+    const ContinuumRun full = run_continuum(scene, continuum::ModelKind::ngf, false);
+    if (chosen.model == continuum::ModelKind::local) {
+      ++cheaper;
+      EXPECT_NEAR(chosen.profile.wall_velocity / full.profile.wall_velocity, 1.0, scene.model.auto_accuracy) << chosen.reason;
+    }
+  }
+  EXPECT_GE(cheaper, 2);  // the test must exercise the cheap branch
+  // Below I_c auto takes the localizing model; near mu_qs under SBC it flags the DEM.
+  Scene slow = parse_scene("[layer]\nthickness = 48\n[loading]\ninertial_number = 1e-3\n[model]\nkind = \"auto\"\n");
+  EXPECT_EQ(run_continuum(slow, std::nullopt, false).model, continuum::ModelKind::localizing);
+  Scene near = parse_scene("[loading]\nmode = \"stress\"\nstress_ratio = 0.262\n[model]\nkind = \"auto\"\n");
+  EXPECT_NE(run_continuum(near, std::nullopt, false).reason.find("only the DEM"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gouge

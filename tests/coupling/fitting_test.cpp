@@ -1,0 +1,112 @@
+// Fitting: coverage of the confidence intervals, tail lengths, localization against a null.
+#include "coupling/fitting.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "coupling/localization.hpp"
+
+namespace gouge {
+namespace {
+
+TEST(Fitting, PowerLawIntervalsCoverTheTrueParametersNinetyFivePercentOfTheTime) {
+  // 400 synthetic data sets of Eq. 5 at 12 inertial numbers in [1e-3, 0.2] with Gaussian
+  // noise of the stated sigma: each 95% interval should contain the truth in ~95% of trials.
+  // Binomial spread for 400 trials: sqrt(0.95*0.05/400) = 1.1%, so accept 91-99%.
+  const double c = 0.258, a = 0.85, b = 0.81;
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int covered[3] = {0, 0, 0}, trials = 400;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> x, y, s;
+    for (int k = 0; k < 12; ++k) {
+      const double I = 1e-3 * std::pow(200.0, k / 11.0), sigma = 0.003 + 0.02 * I;
+      x.push_back(I);
+      s.push_back(sigma);
+      y.push_back(c + a * std::pow(I, b) + sigma * noise(rng));
+    }
+    const fit::PowerLawFit f = fit::fit_power_law(x, y, s, 0.25, 1.0, 0.8);
+    ASSERT_EQ(f.status, fit::FitStatus::converged) << f.message;
+    covered[0] += f.offset_ci.low <= c && c <= f.offset_ci.high;
+    covered[1] += f.amplitude_ci.low <= a && a <= f.amplitude_ci.high;
+    covered[2] += f.exponent_ci.low <= b && b <= f.exponent_ci.high;
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(covered[k], 0.91 * trials) << "parameter " << k;
+    EXPECT_LT(covered[k], 0.99 * trials) << "parameter " << k;
+  }
+}
+
+TEST(Fitting, TooFewPointsAndBadWeightsAreReported) {
+  EXPECT_EQ(fit::fit_power_law({1e-2, 2e-2}, {0.3, 0.31}, {1e-3, 1e-3}, 0.25, 1, 0.8).status, fit::FitStatus::too_few_points);
+  EXPECT_EQ(fit::fit_power_law({1e-2, 2e-2, 3e-2, 4e-2}, {0.3, 0.31, 0.32, 0.33}, {1e-3, 0, 1e-3, 1e-3}, 0.25, 1, 0.8).status,
+            fit::FitStatus::too_few_points);
+}
+
+TEST(Fitting, SbcShiftRecoversItsCoefficient) {
+  std::vector<double> mu, N, I, err;
+  for (double n : {1e-6, 1e-5, 1e-4, 1e-3})
+    for (double m : {0.27, 0.30, 0.34}) {
+      const double i0 = std::pow((m - 0.258) / 0.85, 1 / 0.81);
+      mu.push_back(m), N.push_back(n), I.push_back(i0 * (1 + 0.17 * std::pow(n, 0.3) / (m - 0.258))), err.push_back(1e-3 * I.back());
+    }
+  const fit::LinearFit f = fit::fit_sbc_shift(mu, N, I, err, 0.258, 0.85, 0.81, 0.3);
+  ASSERT_EQ(f.status, fit::FitStatus::converged);
+  EXPECT_NEAR(f.value, 0.17, 1e-9);  // exact data
+}
+
+TEST(Fitting, TailFitRecoversAKnownDecayLength) {
+  // gammadot = bulk + A exp(-y / xi) at the bottom, the mirror at the top, with 1% noise.
+  const double H = 60, xi = 3.5, bulk = 1e-4;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> y, rate;
+  for (int k = 0; k < 120; ++k) {
+    const double yk = (k + 0.5) * H / 120;
+    y.push_back(yk);
+    rate.push_back(bulk + 5e-4 * (std::exp(-yk / xi) + std::exp(-(H - yk) / xi)) * (1 + noise(rng)));
+  }
+  for (int wall : {0, 1}) {
+    const fit::TailFit t = fit::fit_tail(y, rate, H, wall, bulk, 0.4 * H);
+    ASSERT_EQ(t.status, fit::FitStatus::converged);
+    EXPECT_NEAR(t.length, xi, 3 * t.length_err + 0.02 * xi);  // within its error (and 2% for the floor cut)
+    EXPECT_LT(t.length_err, 0.1 * xi);
+  }
+  // Across runs: xi = A (mu - mu_qs)^-alpha.
+  std::vector<double> mus{0.27, 0.29, 0.32, 0.36}, lengths, errs;
+  for (double m : mus) lengths.push_back(0.7 * std::pow(m - 0.258, -0.45)), errs.push_back(0.02 * lengths.back());
+  const fit::ScalingFit s = fit::fit_tail_scaling(mus, lengths, errs, 0.258);
+  EXPECT_NEAR(s.alpha, 0.45, 1e-9);
+  EXPECT_NEAR(s.prefactor, 0.7, 1e-9);
+}
+
+TEST(Localization, SeparatesASyntheticBandFromALinearProfileAgainstTheNull) {
+  const double H = 48, V = 1.0;
+  std::vector<double> y;
+  for (int k = 0; k < 24; ++k) y.push_back(2.0 * k + 1.0);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::uniform_real_distribution<double> where(10, 38);
+  std::vector<std::vector<double>> band_frames, linear_frames, porosity;
+  for (int f = 0; f < 60; ++f) {
+    const double centre = where(rng);  // a migrating band 6 d wide
+    std::vector<double> b, l, p(y.size(), 0.19);
+    for (double yk : y) {
+      b.push_back(V / (1 + std::exp(-(yk - centre) / 1.5)) + noise(rng));
+      l.push_back(V * yk / H + noise(rng));
+    }
+    band_frames.push_back(b);
+    linear_frames.push_back(l);
+    porosity.push_back(p);
+  }
+  const LocalizationReport banded = analyse_localization(band_frames, porosity, y, V, H);
+  const LocalizationReport linear = analyse_localization(linear_frames, porosity, y, V, H);
+  EXPECT_GT(banded.banded_fraction, 0.9);
+  EXPECT_LT(linear.banded_fraction, 0.15);  // the null's 5% plus chance
+  EXPECT_GT(banded.centre_spread, 4.0);     // the band migrates
+}
+
+}  // namespace
+}  // namespace gouge
