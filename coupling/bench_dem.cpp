@@ -72,7 +72,7 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
     data << "gouge sample for LAMMPS\n\n" << g.size() << " atoms\n3 atom types\n\n";
     data << "0 " << s.box.length << " xlo xhi\n" << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
     for (std::size_t i = 0; i < g.size(); ++i) {
-      const int type = i < g.bottom_begin() ? 1 : (i < g.top_begin() ? 2 : 3);
+      const int type = i < g.bottom_begin() ? 3 : (i < g.top_begin() ? 1 : 2);  // free 3, bottom 1, top 2
       // sphere style: id type diameter density x y z; 2D LAMMPS takes density per area.
       data << i + 1 << " " << type << " " << 2 * g.radius[i] << " " << units::grain_density << " " << g.x[i] << " "
            << g.y[i] << " 0\n";
@@ -93,10 +93,10 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
        << " " << law.mu_g << " 0\npair_coeff * *\n"
        << "timestep " << s.dt << "\n"
        << "fix integrate free nve/sphere disc\n"
-       << "fix wall2d all enforce2d\n"
        << "velocity top set " << s.loading.wall_velocity << " 0 0\n"
        << "fix load top aveforce NULL " << -s.loading.normal_stress * s.box.length / g.top_count << " NULL\n"
        << "fix topwall top rigid single force * off on off torque * off off off\n"
+       << "fix wall2d all enforce2d\n"
        << "thermo 0\nrun " << steps << "\n";
   }
   const std::string cmd = "cd '" + dir + "' && lmp -in in.gouge -log log.lammps -screen none > /dev/null 2>&1";

@@ -6,10 +6,16 @@ namespace gouge::dem {
 
 namespace {
 
+// Per-grain loops run on the contact loop's threads for large systems; below ~4000 grains
+// the fork-join cost exceeds the work.
+constexpr std::size_t parallel_grains = 4000;
+
 void half_kick(System& s) {
   Grains& g = s.grains;
   const double h = 0.5 * s.dt;
-  for (std::size_t i = 0; i < g.free_count; ++i) {
+  const long n = static_cast<long>(g.free_count);
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1 && g.free_count > parallel_grains)
+  for (long i = 0; i < n; ++i) {
     g.vx[i] += h * g.fx[i] * g.inv_mass[i];
     g.vy[i] += h * g.fy[i] * g.inv_mass[i];
     g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
@@ -27,7 +33,9 @@ void half_kick(System& s) {
 
 void drift(System& s) {
   Grains& g = s.grains;
-  for (std::size_t i = 0; i < g.free_count; ++i) {
+  const long n = static_cast<long>(g.free_count);
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1 && g.free_count > parallel_grains)
+  for (long i = 0; i < n; ++i) {
     g.x[i] = s.box.wrap(g.x[i] + s.dt * g.vx[i]);
     g.y[i] += s.dt * g.vy[i];
   }

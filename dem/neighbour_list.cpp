@@ -10,12 +10,16 @@ bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& b
   const std::size_t n = grains.size();
   if (list.x_ref.size() != n) return true;
   const double limit_sq = 0.25 * list.skin * list.skin;
-  for (std::size_t i = 0; i < n; ++i) {
+  double worst = 0.0;
+  const long count = static_cast<long>(n);
+  const int threads = std::max(1, static_cast<int>(list.thread_rows.size()) - 1);
+#pragma omp parallel for num_threads(threads) reduction(max : worst) if (threads > 1 && n > 4000)
+  for (long i = 0; i < count; ++i) {
     const double dx = box.min_image(grains.x[i] - list.x_ref[i]);
     const double dy = grains.y[i] - list.y_ref[i];
-    if (dx * dx + dy * dy > limit_sq) return true;
+    worst = std::max(worst, dx * dx + dy * dy);
   }
-  return false;
+  return worst > limit_sq;
 }
 
 namespace {
