@@ -95,8 +95,10 @@ int run_dem(const DemOptions& o) {
     dem::run_shear(run, observer);
   } catch (const dem::BlowUp& e) {
     observer.progress().finish();
-    std::fprintf(stderr, "gouge dem: numerical blow-up at step %llu: %s; last checkpoint kept in %s\n",
-                 static_cast<unsigned long long>(e.step), e.what(), checkpoint.c_str());
+    const bool kept = std::filesystem::exists(checkpoint);
+    std::fprintf(stderr, "gouge dem: numerical blow-up at step %llu: %s; %s%s\n", static_cast<unsigned long long>(e.step),
+                 e.what(), kept ? "last checkpoint kept in " : "no checkpoint was written before it",
+                 kept ? checkpoint.c_str() : "");
     return 1;
   }
   observer.progress().finish();

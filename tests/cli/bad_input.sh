@@ -24,4 +24,11 @@ expect 2 "run.strain" "$gouge" dem "$dir/neg.toml" --set loading.normal_stress=1
 expect 2 "--threads" "$gouge" dem "$dir/neg.toml" --set loading.normal_stress=1e-4 --threads 0 -o "$dir/x.h5" --quiet
 expect 2 "" "$gouge" no-such-verb
 [[ -f "$dir/x.h5" ]] && { echo "FAIL: a refused run wrote a result file"; fail=1; }
+# A numerical blow-up (overlap above run.max_overlap) stops with the step and exits 1.
+printf '[layer]\nlength = 12\nthickness = 16\n[loading]\ninertial_number = 0.05\n[run]\nstrain = 0.5\nmax_overlap = 1e-4\n' > "$dir/blow.toml"
+expect 1 "blow-up at step" "$gouge" dem "$dir/blow.toml" -o "$dir/b.h5" --quiet --cache "$dir/cache"
+# A result file that is not ours is refused by fit and compare with exit 2.
+echo "not hdf5" > "$dir/foreign.h5"
+expect 2 "not an HDF5 file" "$gouge" fit "$dir/foreign.h5"
+expect 2 "not an HDF5 file" "$gouge" compare "$dir/missing.h5"
 exit $fail
