@@ -14,6 +14,7 @@ add_library(gouge_coupling
   localization.cpp
   progress.cpp
   scene_file.cpp
+  sweep_command.cpp
   trajectory_writer.cpp
   version.cpp
 )

@@ -13,6 +13,7 @@
 #include "coupling/compare_command.hpp"
 #include "coupling/continuum_run.hpp"
 #include "coupling/fit_command.hpp"
+#include "coupling/sweep_command.hpp"
 #include "coupling/dem_command.hpp"
 #include "coupling/version.hpp"
 
@@ -67,6 +68,11 @@ int run_command_line(int argc, char** argv) {
   plot_cmd->add_option("-o,--output", plot_dir, "folder for the PNGs")->capture_default_str();
   plot_cmd->add_option("--laws", plot_laws, "fit file to draw over the data");
 
+  SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "many scenes as a grid over keys (continuum in-process, DEM as a campaign)");
+  sweep_cmd->add_option("sweep", sweep.path, "sweep file (TOML)")->required();
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress on stderr");
+
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "performance figures");
   bench_cmd->add_option("what", bench.what, "dem | continuum")->check(CLI::IsMember({"dem", "continuum"}));
@@ -90,6 +96,10 @@ int run_command_line(int argc, char** argv) {
   if (*dem_cmd) return run_dem(dem);
   if (*bench_cmd) return run_bench(bench);
   if (*fit_cmd) return run_fit(fit);
+  if (*sweep_cmd) {
+    sweep.self = std::filesystem::canonical("/proc/self/exe").string();
+    return run_sweep(sweep);
+  }
   if (*compare_cmd) return run_compare(cmp);
   if (*plot_cmd) {
     for (const auto& f : plot_inputs)
