@@ -121,6 +121,24 @@ double band_fraction(const std::vector<double>& rate, double mean_rate) {
   return static_cast<double>(fast) / static_cast<double>(rate.size());
 }
 
+double band_edge_width(const std::vector<double>& y, const std::vector<double>& r) {
+  if (r.size() < 3) return 0.0;
+  const std::size_t peak = static_cast<std::size_t>(std::max_element(r.begin(), r.end()) - r.begin());
+  const double top = r[peak];
+  if (!(top > 0)) return 0.0;
+  const int dir = peak > r.size() / 2 ? -1 : 1;  // toward the larger static zone
+  auto crossing = [&](double level) {
+    for (long k = static_cast<long>(peak); k >= 0 && k < static_cast<long>(r.size()); k += dir)
+      if (r[k] < level * top) {
+        const long inner = k - dir;
+        const double f = (level * top - r[k]) / (r[inner] - r[k]);
+        return y[k] + f * (y[inner] - y[k]);
+      }
+    return dir > 0 ? y.back() : y.front();
+  };
+  return std::abs(crossing(0.9) - crossing(0.1));
+}
+
 BandMeasure narrowest_window(const std::vector<double>& y, const std::vector<double>& rate, double h, double share) {
   BandMeasure out;
   const std::size_t n = rate.size();

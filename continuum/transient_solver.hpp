@@ -65,6 +65,10 @@ struct BandMeasure {
 /// Share of the layer shearing faster than the mean rate V/H (the paper's "inside a band",
 /// Sect. 6): ~1 for uniform shear, w/H for a band of width w.
 double band_fraction(const std::vector<double>& shear_rate, double mean_rate);
+/// Width of a band's steepest edge: distance between the heights where the shear rate crosses
+/// 10% and 90% of its maximum, on the side facing the larger static zone. A local (A = 0) model
+/// with a softening law has edges one cell wide: the width halves with the grid.
+double band_edge_width(const std::vector<double>& y, const std::vector<double>& shear_rate);
 BandMeasure narrowest_window(const std::vector<double>& y, const std::vector<double>& shear_rate, double cell_width,
                              double share = 0.8);
 

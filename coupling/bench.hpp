@@ -9,10 +9,13 @@ struct BenchOptions {
   std::string what = "dem";
   bool quick = false;
   bool skip_reference = false;
+  std::string output;  ///< precision: CSV file
 };
 
 int run_bench(const BenchOptions& options);
 int run_dem_bench(const BenchOptions& options);
 int run_continuum_bench(const BenchOptions& options);
+int run_precision_bench(const BenchOptions& options);
+int run_stability_map(const BenchOptions& options);
 
 }  // namespace gouge

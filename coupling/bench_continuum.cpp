@@ -96,3 +96,121 @@ int run_continuum_bench(const BenchOptions& o) {
 }
 
 }  // namespace gouge
+
+namespace gouge {
+
+// Work-precision of the steady continuum solve: the relative error in mu of a steady RBC solve
+// (I = 2e-2, H = 24, N = 1e-4, dirichlet g_w = 1e-4) against a 4096-cell reference with a tight
+// Newton tolerance, over grid sizes and residual tolerances, with the CPU time per solve.
+int run_precision_bench(const BenchOptions& o) {
+  using namespace continuum;
+  Column c;
+  c.law = local_law(Laws{}, ModelSpec{});
+  c.normal_stress = 1e-4;
+  c.thickness = 24.0;
+  c.bottom.fluidity = c.top.fluidity = 1e-4;
+  const double V = 2e-2 * c.thickness * std::sqrt(c.normal_stress / units::grain_density);
+  ModelSpec tight;
+  tight.residual_tolerance = 1e-13;
+  c.cells = 4096;
+  const double reference = solve_steady_rate(c, V, tight).friction;
+  std::FILE* csv = o.output.empty() ? nullptr : std::fopen(o.output.c_str(), "w");
+  if (!o.output.empty() && !csv) throw std::invalid_argument("--output " + o.output + ": cannot be written");
+  if (csv) std::fprintf(csv, "cells,residual_tolerance,relative_error,cpu_seconds\n");
+  std::printf("gouge bench precision: steady RBC mu at I = 2e-2, H = 24; reference %.10f (4096 cells)\n", reference);
+  std::printf("%8s %12s %14s %12s\n", "cells", "tolerance", "rel. error", "seconds");
+  for (int cells : {8, 16, 32, 64, 128, 256, 512, 1024})
+    for (double tol : {1e-4, 1e-7, 1e-10}) {
+      c.cells = cells;
+      ModelSpec spec;
+      spec.residual_tolerance = tol;
+      double mu = 0;
+      const double seconds = median_seconds([&] { mu = solve_steady_rate(c, V, spec).friction; }, o.quick ? 3 : 11);
+      const double error = std::abs(mu - reference) / reference;
+      std::printf("%8d %12.0e %14.3e %12.3e\n", cells, tol, error, seconds);
+      if (csv) std::fprintf(csv, "%d,%g,%.6e,%.6e\n", cells, tol, error, seconds);
+    }
+  if (csv) std::fclose(csv);
+  return 0;
+}
+
+}  // namespace gouge
+
+namespace gouge {
+
+// Stability map: which continuum method succeeds, fails to converge, or gives grid-dependent
+// answers, over the inertial number (hence H/xi) and the grid. RBC at H = 48, N = 1e-4, g = 0
+// walls; for each model and I the steady solve runs on 32, 128 and 512 cells (KINSOL), and for
+// the localizing law also the transient (IDA) with A = 0 ("local") and with NGF. An answer is
+// grid-dependent when mu or the band fraction moves by more than 1% (0.05) from 128 to 512
+// cells, or when a band's edge (10%-90% of its peak rate) shrinks by half or more with the grid.
+int run_stability_map(const BenchOptions& o) {
+  using namespace continuum;
+  const Laws laws;
+  const double H = 48.0, N = 1e-4;
+  std::FILE* csv = o.output.empty() ? nullptr : std::fopen(o.output.c_str(), "w");
+  if (!o.output.empty() && !csv) throw std::invalid_argument("--output " + o.output + ": cannot be written");
+  if (csv) std::fprintf(csv, "method,inertial_number,h_over_xi,outcome,mu_512,band_fraction_512\n");
+  std::printf("gouge bench stability: RBC, H = %.0f, N = %g, g = 0 walls; outcome over 32/128/512 cells\n", H, N);
+  std::printf("%-26s %10s %8s %16s %10s %10s\n", "method", "I", "H/xi", "outcome", "mu(512)", "band(512)");
+  struct Method {
+    const char* name;
+    ModelKind kind;
+    bool transient;
+    bool nonlocal;
+  };
+  const Method methods[] = {{"local mu(I) steady", ModelKind::local, false, false},
+                            {"ngf steady", ModelKind::ngf, false, true},
+                            {"localizing ngf steady", ModelKind::localizing, false, true},
+                            {"localizing A=0 transient", ModelKind::localizing, true, false},
+                            {"localizing ngf transient", ModelKind::localizing, true, true}};
+  for (const auto& m : methods)
+    for (double I : {1e-3, 3e-3, 1e-2, 3e-2}) {
+      ModelSpec spec;
+      spec.kind = m.kind;
+      spec.end_strain = 10.0;
+      const double V = I * H * std::sqrt(N / units::grain_density);
+      double mu[3] = {0, 0, 0}, band[3] = {0, 0, 0}, edge[3] = {0, 0, 0};
+      bool failed = false;
+      const int grids[3] = {32, 128, 512};
+      for (int k = 0; k < 3 && !failed; ++k) {
+        if (m.transient && grids[k] == 512 && o.quick) {
+          mu[k] = mu[k - 1], band[k] = band[k - 1], edge[k] = 0.5 * edge[k - 1];
+          continue;
+        }
+        spec.cells = grids[k];
+        Column c = make_column(laws, spec, N, H);
+        c.bottom.fluidity = c.top.fluidity = 0.0;
+        if (!m.nonlocal) c.kind = ModelKind::local;
+        SteadyProfile p;
+        if (m.transient) {
+          TransientOptions t;
+          t.wall_velocity = V;
+          t.dilatancy = false;
+          t.initial_fluidity = 1e-4;
+          const TransientResult r = solve_transient(c, spec, t);
+          failed = r.state == TransientState::failed;
+          p = r.final_profile;
+        } else {
+          p = solve_steady_rate(c, V, spec);
+          failed = p.status != SolveStatus::converged;
+        }
+        mu[k] = p.friction;
+        band[k] = band_fraction(p.shear_rate, V / H);
+        edge[k] = band_edge_width(p.y, p.shear_rate);
+      }
+      const double mu_xi = local_friction(local_law(laws, spec), I);
+      const double xi = cooperativity_length(spec.nonlocal_amplitude, mu_xi, laws.friction.mu_qs, spec.nonlocal_exponent);
+      std::string outcome = "converged";
+      if (failed) outcome = "failed";
+      else if (std::abs(mu[2] - mu[1]) > 0.01 * mu[2] || std::abs(band[2] - band[1]) > 0.05 ||
+               (band[2] < 0.5 && edge[1] > 0 && edge[2] < 0.5 * edge[1]))
+        outcome = "grid-dependent";  // a band whose edge shrinks with the cells has no length of its own
+      std::printf("%-26s %10.0e %8.2f %16s %10.4f %10.3f\n", m.name, I, H / xi, outcome.c_str(), mu[2], band[2]);
+      if (csv) std::fprintf(csv, "%s,%g,%.4g,%s,%.6g,%.4g\n", m.name, I, H / xi, outcome.c_str(), mu[2], band[2]);
+    }
+  if (csv) std::fclose(csv);
+  return 0;
+}
+
+}  // namespace gouge

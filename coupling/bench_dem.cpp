@@ -141,6 +141,8 @@ int run_dem_bench(const BenchOptions& o) {
 
 int run_bench(const BenchOptions& o) {
   if (o.what == "continuum") return run_continuum_bench(o);
+  if (o.what == "precision") return run_precision_bench(o);
+  if (o.what == "stability") return run_stability_map(o);
   return run_dem_bench(o);
 }
 

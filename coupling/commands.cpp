@@ -67,6 +67,9 @@ int run_command_line(int argc, char** argv) {
   plot_cmd->add_option("results", plot_inputs, "result files (HDF5)")->required();
   plot_cmd->add_option("-o,--output", plot_dir, "folder for the PNGs")->capture_default_str();
   plot_cmd->add_option("--laws", plot_laws, "fit file to draw over the data");
+  std::string plot_precision, plot_stability;
+  plot_cmd->add_option("--precision", plot_precision, "CSV from `gouge bench precision --output` (work-precision chart)");
+  plot_cmd->add_option("--stability", plot_stability, "CSV from `gouge bench stability --output` (stability map)");
 
   SweepOptions sweep;
   auto* sweep_cmd = app.add_subcommand("sweep", "many scenes as a grid over keys (continuum in-process, DEM as a campaign)");
@@ -75,7 +78,9 @@ int run_command_line(int argc, char** argv) {
 
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "performance figures");
-  bench_cmd->add_option("what", bench.what, "dem | continuum")->check(CLI::IsMember({"dem", "continuum"}));
+  bench_cmd->add_option("what", bench.what, "dem | continuum | precision | stability")
+      ->check(CLI::IsMember({"dem", "continuum", "precision", "stability"}));
+  bench_cmd->add_option("--output", bench.output, "precision, stability: write the table as CSV");
   bench_cmd->add_flag("--quick", bench.quick, "fewer steps (a smoke run)");
   bench_cmd->add_flag("--no-reference", bench.skip_reference, "skip the LAMMPS / SciPy side-by-side run");
 
@@ -106,6 +111,8 @@ int run_command_line(int argc, char** argv) {
       if (!std::filesystem::exists(f)) throw std::invalid_argument(f + ": result file not found");
     std::string cmd = "/usr/bin/python3 '" + std::string(GOUGE_SOURCE_DIR) + "/coupling/plot/gouge_plot.py' -o '" + plot_dir + "'";
     if (!plot_laws.empty()) cmd += " --laws '" + plot_laws + "'";
+    if (!plot_precision.empty()) cmd += " --precision '" + plot_precision + "'";
+    if (!plot_stability.empty()) cmd += " --stability '" + plot_stability + "'";
     for (const auto& f : plot_inputs) cmd += " '" + f + "'";
     const int status = std::system(cmd.c_str());
     if (status != 0) throw std::runtime_error("plotting failed (needs /usr/bin/python3 with python3-matplotlib and python3-h5py)");

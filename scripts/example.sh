@@ -27,4 +27,7 @@ done
 "$gouge" fit "$out"/rbc_I*.h5 -o "$out/fit.toml"
 "$gouge" compare "$out/rbc_I2e-2.h5" --laws "$out/fit.toml" -o "$out/compare.h5"
 "$gouge" solve "$out/scene.toml" --set loading.inertial_number=2e-2 --laws "$out/fit.toml" -o "$out/solve_I2e-2.h5"
-"$gouge" plot "$out"/rbc_I*.h5 "$out/solve_I2e-2.h5" --laws "$out/fit.toml" -o docs/figures
+"$gouge" bench precision --output "$out/precision.csv"
+"$gouge" bench stability --output "$out/stability.csv"
+"$gouge" plot "$out"/rbc_I*.h5 "$out/solve_I2e-2.h5" --laws "$out/fit.toml" --precision "$out/precision.csv" \
+  --stability "$out/stability.csv" -o docs/figures

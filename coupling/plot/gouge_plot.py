@@ -57,6 +57,8 @@ def main():
     ap.add_argument("files", nargs="+")
     ap.add_argument("-o", "--output", default="figures")
     ap.add_argument("--laws")
+    ap.add_argument("--precision", help="CSV of `gouge bench precision --output`")
+    ap.add_argument("--stability", help="CSV of `gouge bench stability --output`")
     a = ap.parse_args()
     os.makedirs(a.output, exist_ok=True)
     runs = [read(p) for p in a.files]
@@ -114,7 +116,43 @@ def main():
                       marker, mfc="none" if mode == "rate" else None, label="RBC" if mode == "rate" else "SBC")
     ax.set_xlabel("$I$"); ax.set_ylabel(r"std$(\sigma_{xy}(H))/N$"); ax.legend(fontsize=7)
     fig.tight_layout(); fig.savefig(out("fluctuations.png"), dpi=130); plt.close(fig)
-    print("plot: wrote 6 figures to", a.output)
+    written = 6
+    if a.precision:
+        # Speed against accuracy for "mu at given I": continuum grid/tolerance sweep, DEM runs.
+        import csv
+        rows = list(csv.DictReader(open(a.precision)))
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for tol in sorted({r["residual_tolerance"] for r in rows}, key=float):
+            sel = [r for r in rows if r["residual_tolerance"] == tol]
+            ax.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["relative_error"]), 1e-12) for r in sel], "o-",
+                      ms=3, label="continuum NGF, Newton tol %s" % tol)
+        pts = [(r["summary"]["cpu_seconds"], r["summary"]["friction_err"] / r["summary"]["friction"]) for r in dem
+               if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0]
+        if pts:
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "s", color="k", label="DEM statistical error (1 SE)")
+        ax.set_xlabel("CPU seconds per answer"); ax.set_ylabel(r"relative error in $\mu$"); ax.legend(fontsize=6)
+        fig.tight_layout(); fig.savefig(out("work_precision.png"), dpi=130); plt.close(fig)
+        written += 1
+    if a.stability:
+        import csv
+        rows = list(csv.DictReader(open(a.stability)))
+        methods = list(dict.fromkeys(r["method"] for r in rows))
+        Is = sorted({float(r["inertial_number"]) for r in rows})
+        code = {"converged": 0, "grid-dependent": 1, "failed": 2}
+        M = np.full((len(methods), len(Is)), np.nan)
+        for r in rows:
+            M[methods.index(r["method"]), Is.index(float(r["inertial_number"]))] = code[r["outcome"]]
+        fig, ax = plt.subplots(figsize=(6, 3))
+        cmap = matplotlib.colors.ListedColormap(["#4c9f70", "#e0a030", "#c0392b"])
+        ax.imshow(M, cmap=cmap, vmin=-0.5, vmax=2.5, aspect="auto")
+        ax.set_xticks(range(len(Is))); ax.set_xticklabels(["%.0e" % i for i in Is])
+        ax.set_yticks(range(len(methods))); ax.set_yticklabels(methods, fontsize=7)
+        ax.set_xlabel("$I$ (RBC, H = 48)")
+        for (i, j), v in np.ndenumerate(M):
+            ax.text(j, i, ["ok", "grid-dep.", "failed"][int(v)], ha="center", va="center", fontsize=7)
+        fig.tight_layout(); fig.savefig(out("stability_map.png"), dpi=130); plt.close(fig)
+        written += 1
+    print("plot: wrote %d figures to %s" % (written, a.output))
 
 
 if __name__ == "__main__":

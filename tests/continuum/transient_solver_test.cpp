@@ -114,25 +114,7 @@ TEST(TransientSolver, StressBelowYieldComesToRest) {
 // Width of the narrowest window holding 80% of the velocity jump.
 double band_width(const SteadyProfile& p, double h) { return narrowest_window(p.y, p.shear_rate, h).width; }
 
-/// Width of the band's steepest edge: distance between the heights where the shear rate
-/// crosses 10% and 90% of its maximum, on the side of the band facing the larger static zone.
-double edge_width(const SteadyProfile& p) {
-  const auto& r = p.shear_rate;
-  const std::size_t peak = std::max_element(r.begin(), r.end()) - r.begin();
-  const double top = r[peak];
-  auto crossing = [&](double level, int direction) {
-    for (std::size_t k = peak; k < r.size() && k != static_cast<std::size_t>(-1); k += direction)
-      if (r[k] < level * top) {
-        const std::size_t inner = k - direction;
-        const double f = (level * top - r[k]) / (r[inner] - r[k]);
-        return p.y[k] + f * (p.y[inner] - p.y[k]);
-      }
-    return p.y[direction > 0 ? r.size() - 1 : 0];
-  };
-  const bool downward = peak > r.size() / 2;  // the static zone lies below the band
-  const int dir = downward ? -1 : 1;
-  return std::abs(crossing(0.9, dir) - crossing(0.1, dir));
-}
+double edge_width(const SteadyProfile& p) { return band_edge_width(p.y, p.shear_rate); }
 
 TEST(TransientSolver, NonMonotonicLawIsIllPosedLocallyAndRegularisedByNgf) {
   // The localizing law (Eq. 5 plus the dilatancy barrier) decreases on (0, I_c). Under RBC at
