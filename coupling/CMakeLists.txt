@@ -9,6 +9,7 @@ add_library(gouge_coupling
   dem_result.cpp
   fit_command.cpp
   fitting.cpp
+  result_layout.cpp
   result_reader.cpp
   hdf5_io.cpp
   localization.cpp

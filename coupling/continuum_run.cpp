@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "coupling/hdf5_io.hpp"
+#include "coupling/result_layout.hpp"
 #include "coupling/version.hpp"
 
 namespace gouge {
@@ -82,13 +83,7 @@ void write_continuum_result(const std::string& path, const std::string& toml, co
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     H5Handle file = create_file(tmp);
-    {
-      H5Handle g = create_group(file, "scene");
-      write_attribute(g, "toml", toml);
-      write_attribute(g, "gouge_version", version());
-      write_attribute(g, "created", now_iso8601());
-      write_attribute(g, "engine", std::string("continuum"));
-    }
+    write_scene_group(file, toml, std::string("continuum"));
     const auto& p = run.profile;
     {
       H5Handle g = create_group(file, "summary");

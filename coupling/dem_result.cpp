@@ -5,6 +5,7 @@
 
 #include "common/units.hpp"
 #include "coupling/hdf5_io.hpp"
+#include "coupling/result_layout.hpp"
 #include "coupling/version.hpp"
 
 namespace gouge::io {
@@ -14,13 +15,7 @@ void write_dem_result(const std::string& path, const std::string& scene_toml, co
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     H5Handle file = create_file(tmp);
-    {
-      H5Handle g = create_group(file, "scene");
-      write_attribute(g, "toml", scene_toml);
-      write_attribute(g, "gouge_version", version());
-      write_attribute(g, "created", now_iso8601());
-      write_attribute(g, "engine", std::string("dem"));
-    }
+    write_scene_group(file, scene_toml, std::string("dem"));
     {
       H5Handle g = create_group(file, "summary");
       write_attribute(g, "state", std::string(dem::to_string(s.state)));
