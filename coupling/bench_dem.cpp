@@ -53,9 +53,9 @@ double time_steps(dem::ShearRun run, int threads, std::uint64_t steps) {
   run.system.threads = threads;
   run.system.list.start.clear();
   dem::initialise_forces(run.system);
-  for (std::uint64_t k = 0; k < steps / 5; ++k) dem::step(run.system);
+  dem::advance(run.system, steps / 5);
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::uint64_t k = 0; k < steps; ++k) dem::step(run.system);
+  dem::advance(run.system, steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return seconds / static_cast<double>(steps);
 }

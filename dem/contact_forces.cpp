@@ -82,6 +82,45 @@ RowResult contact_rows(const LinearSpringDashpot& law, double dt, const Box& box
 
 }  // namespace
 
+ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
+                                   NeighbourList& list, ForceWorkspace& ws, int member) {
+  const std::size_t n = g.size();
+  const int parts = static_cast<int>(list.thread_rows.size()) - 1;
+  const auto up = static_cast<std::size_t>(member);
+#pragma omp single
+  {
+    ws.fx.resize(static_cast<std::size_t>(parts));
+    ws.fy.resize(static_cast<std::size_t>(parts));
+    ws.torque.resize(static_cast<std::size_t>(parts));
+  }
+  const std::size_t lo = n * up / parts, hi = n * (up + 1) / parts;
+  std::fill(g.fx.begin() + lo, g.fx.begin() + hi, 0.0);
+  std::fill(g.fy.begin() + lo, g.fy.begin() + hi, 0.0);
+  std::fill(g.torque.begin() + lo, g.torque.begin() + hi, 0.0);
+  double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
+  if (member > 0) {
+    ws.fx[up].assign(n, 0.0);
+    ws.fy[up].assign(n, 0.0);
+    ws.torque[up].assign(n, 0.0);
+    fx = ws.fx[up].data();
+    fy = ws.fy[up].data();
+    tq = ws.torque[up].data();
+  }
+#pragma omp barrier
+  const RowResult r = contact_rows<false>(law, dt, box, g, list, list.thread_rows[up], list.thread_rows[up + 1], fx, fy,
+                                          tq, nullptr);
+#pragma omp barrier
+  // Same split and order as the omp for (static) of compute_contact_forces.
+  for (std::size_t i = lo; i < hi; ++i)
+    for (int q = 1; q < parts; ++q) {
+      g.fx[i] += ws.fx[static_cast<std::size_t>(q)][i];
+      g.fy[i] += ws.fy[static_cast<std::size_t>(q)][i];
+      g.torque[i] += ws.torque[static_cast<std::size_t>(q)][i];
+    }
+#pragma omp barrier
+  return {r.max_overlap, r.contacts};
+}
+
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
                                       NeighbourList& list, ForceWorkspace& ws, int threads,
                                       ContactRecord* record) {

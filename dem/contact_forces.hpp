@@ -27,6 +27,13 @@ struct ContactSummary {
   std::size_t contacts = 0;
 };
 
+/// Inside a parallel team of list.thread_rows.size() - 1 threads (called by every member):
+/// zero, accumulate the member's rows (member 0 into the grains, the others into their
+/// buffers) and sum the buffers in, with barriers between; the same arithmetic, in the same
+/// order, as compute_contact_forces with that many threads.
+ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
+                                   NeighbourList& list, ForceWorkspace& workspace, int member);
+
 /// Zero the forces and torques, then add every contact's (Eqs. 1-2). Springs advance by dt.
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
                                       NeighbourList& list, ForceWorkspace& workspace, int threads,

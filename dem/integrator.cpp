@@ -1,6 +1,10 @@
 #include "dem/integrator.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace gouge::dem {
 
@@ -9,6 +13,19 @@ namespace {
 // Per-grain loops run on the contact loop's threads for large systems; below ~4000 grains
 // the fork-join cost exceeds the work.
 constexpr std::size_t parallel_grains = 4000;
+
+void top_wall_half_kick(System& s) {
+  const double h = 0.5 * s.dt;
+  TopWall& top = s.top;
+  if (s.grains.top_count == 0) return;
+  const double fy = top.contact_fy - s.loading.normal_stress * s.box.length;
+  top.vy += h * fy / top.mass;
+  if (s.loading.mode == LoadingMode::stress) {
+    top.vx += h * (top.contact_fx + s.loading.shear_stress * s.box.length) / top.mass;
+  } else {
+    top.vx = s.loading.wall_velocity;
+  }
+}
 
 void half_kick(System& s) {
   Grains& g = s.grains;
@@ -20,15 +37,7 @@ void half_kick(System& s) {
     g.vy[i] += h * g.fy[i] * g.inv_mass[i];
     g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
   }
-  TopWall& top = s.top;
-  if (g.top_count == 0) return;
-  const double fy = top.contact_fy - s.loading.normal_stress * s.box.length;
-  top.vy += h * fy / top.mass;
-  if (s.loading.mode == LoadingMode::stress) {
-    top.vx += h * (top.contact_fx + s.loading.shear_stress * s.box.length) / top.mass;
-  } else {
-    top.vx = s.loading.wall_velocity;
-  }
+  top_wall_half_kick(s);
 }
 
 void drift(System& s) {
@@ -97,6 +106,82 @@ void initialise_forces(System& s) {
   s.dt = 0.0;  // forces at the current state without advancing the springs
   compute_forces(s, nullptr);
   s.dt = dt;
+}
+
+void advance(System& s, std::uint64_t steps) {
+  if (s.threads <= 1 || steps == 0 || s.background_damping > 0.0) {
+    ContactSummary worst;
+    for (std::uint64_t k = 0; k < steps; ++k) {
+      step(s);
+      worst.max_overlap = std::max(worst.max_overlap, s.last_contacts.max_overlap);
+      worst.contacts = s.last_contacts.contacts;
+    }
+    if (steps) s.last_contacts = worst;
+    return;
+  }
+  if (needs_rebuild(s.list, s.grains, s.box) || s.list.thread_rows.size() != static_cast<std::size_t>(s.threads) + 1)
+    build_neighbour_list(s.list, s.grains, s.box, s.threads);
+  Grains& g = s.grains;
+  const int team = s.threads;
+  const double limit_sq = 0.25 * s.list.skin * s.list.skin;
+  std::vector<double> moved(static_cast<std::size_t>(team), 0.0);
+  std::vector<ContactSummary> summaries(static_cast<std::size_t>(team));
+  double max_overlap = 0.0;
+#pragma omp parallel num_threads(team)
+  {
+    const int me = omp_get_thread_num();
+    const std::size_t free_lo = g.free_count * me / team, free_hi = g.free_count * (me + 1) / team;
+    const std::size_t all_lo = g.size() * me / team, all_hi = g.size() * (me + 1) / team;
+    const double h = 0.5 * s.dt;
+    for (std::uint64_t k = 0; k < steps; ++k) {
+      for (std::size_t i = free_lo; i < free_hi; ++i) {  // half kick
+        g.vx[i] += h * g.fx[i] * g.inv_mass[i];
+        g.vy[i] += h * g.fy[i] * g.inv_mass[i];
+        g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
+      }
+      for (std::size_t i = free_lo; i < free_hi; ++i) {  // drift
+        g.x[i] = s.box.wrap(g.x[i] + s.dt * g.vx[i]);
+        g.y[i] += s.dt * g.vy[i];
+      }
+#pragma omp single
+      {
+        top_wall_half_kick(s);
+        s.top.displacement_x += s.dt * s.top.vx;
+        s.top.y += s.dt * s.top.vy;
+        sync_wall_grains(s);
+      }
+      double worst = 0.0;
+      for (std::size_t i = all_lo; i < all_hi; ++i) {
+        const double dx = s.box.min_image(g.x[i] - s.list.x_ref[i]), dy = g.y[i] - s.list.y_ref[i];
+        worst = std::max(worst, dx * dx + dy * dy);
+      }
+      moved[static_cast<std::size_t>(me)] = worst;
+#pragma omp barrier
+#pragma omp single
+      {
+        if (*std::max_element(moved.begin(), moved.end()) > limit_sq)
+          build_neighbour_list(s.list, s.grains, s.box, team);
+      }
+      summaries[static_cast<std::size_t>(me)] = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me);
+#pragma omp single
+      {
+        for (const auto& c : summaries) max_overlap = std::max(max_overlap, c.max_overlap);
+        apply_walls(s);
+        top_wall_half_kick(s);
+        s.time += s.dt;
+        ++s.step;
+      }
+      for (std::size_t i = free_lo; i < free_hi; ++i) {  // second half kick
+        g.vx[i] += h * g.fx[i] * g.inv_mass[i];
+        g.vy[i] += h * g.fy[i] * g.inv_mass[i];
+        g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
+      }
+#pragma omp barrier
+    }
+  }
+  std::size_t contacts = 0;
+  for (const auto& c : summaries) contacts += c.contacts;
+  s.last_contacts = {max_overlap, contacts};
 }
 
 void step(System& s, ContactRecord* record) {

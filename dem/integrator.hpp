@@ -21,6 +21,9 @@ void rebase_top_wall(System& s);
 void initialise_forces(System& s);
 /// Advance by one step.
 void step(System& s, ContactRecord* record = nullptr);
+/// Advance by `steps` steps; with several threads, inside one persistent OpenMP team (no
+/// fork-join per step). s.last_contacts then holds the largest overlap over all the steps.
+void advance(System& s, std::uint64_t steps);
 
 /// Translational + rotational kinetic energy of free grains plus the top wall's.
 double kinetic_energy(const System& s);

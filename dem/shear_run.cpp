@@ -118,14 +118,21 @@ void run_shear(ShearRun& run, RunObserver& observer) {
     cpu_mark = c;
     wall_mark = w;
   };
-  while (run.state == RunState::running) {
-    const bool sample = s.step + 1 == run.next_sample_step;
-    step(s, sample ? &record : nullptr);
+  auto check_overlap = [&] {
     if (s.last_contacts.max_overlap > spec.max_overlap)
       throw BlowUp("overlap " + std::to_string(s.last_contacts.max_overlap) + " of the contact distance exceeds run.max_overlap = " +
                        std::to_string(spec.max_overlap),
                    s.step);
-    if (!sample) continue;
+  };
+  while (run.state == RunState::running) {
+    // The steps between samples in one go (one OpenMP team with several threads), then the
+    // sample step with the contact forces recorded.
+    if (run.next_sample_step > s.step + 1) {
+      advance(s, run.next_sample_step - s.step - 1);
+      check_overlap();
+    }
+    step(s, &record);
+    check_overlap();
     if (!std::isfinite(s.top.y) || !std::isfinite(s.top.vx) || !std::isfinite(s.grains.x[0] + s.grains.vy[0]))
       throw BlowUp("non-finite wall or grain state", s.step);
     run.next_sample_step += run.sample_interval;
