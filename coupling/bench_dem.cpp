@@ -2,7 +2,9 @@
 // N = 1e-4) for the paper's scene (L = H = 96) and a small one (L = 48, H = 24), on 1 and 2
 // threads; then LAMMPS (gran/hooke/history, fix rigid top wall, the same grains) on the same
 // prepared sample, and the ratio.
+#include <algorithm>
 #include <chrono>
+#include <vector>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -117,7 +119,8 @@ int run_dem_bench(const BenchOptions& o) {
   const BenchScene scenes[] = {{"paper L=96 H=96", 96, 96, o.quick ? 300u : 4000u},
                                {"small L=48 H=24", 48, 24, o.quick ? 2000u : 30000u}};
   const bool lammps = !o.skip_reference && std::system("command -v lmp > /dev/null 2>&1") == 0;
-  std::printf("gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s)\n");
+  std::printf("gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s),\n"
+              "medians of %d alternating rounds\n", o.quick ? 1 : 5);
   std::printf("%-18s %7s %12s %12s %9s %12s %12s\n", "scene", "grains", "1 thread", "2 threads", "speedup", "LAMMPS 1 core",
               "gouge/LAMMPS");
   for (const auto& b : scenes) {
@@ -126,10 +129,20 @@ int run_dem_bench(const BenchOptions& o) {
     // Shear into flow before timing (the neighbour list and contacts of a flowing layer).
     for (std::uint64_t k = 0; k < b.steps; ++k) dem::step(run.system);
     const double n = static_cast<double>(run.system.grains.free_count);
-    const double one = n / time_steps(run, 1, b.steps);
-    const double two = n / time_steps(run, 2, b.steps);
-    double ref = -1.0;
-    if (lammps) ref = lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string());
+    // The machine is shared: alternate 1 thread, 2 threads and LAMMPS five times and quote
+    // medians, so that a slow spell hits all three alike.
+    const int rounds = o.quick ? 1 : 5;
+    std::vector<double> ones, twos, refs;
+    for (int r = 0; r < rounds; ++r) {
+      ones.push_back(n / time_steps(run, 1, b.steps));
+      twos.push_back(n / time_steps(run, 2, b.steps));
+      if (lammps) refs.push_back(lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string()));
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const double one = median(ones), two = median(twos), ref = refs.empty() ? -1.0 : median(refs);
     std::printf("%-18s %7.0f %12.3e %12.3e %9.2f ", b.name, n, one, two, two / one);
     if (ref > 0) std::printf("%12.3e %12.2f\n", ref, one / ref);
     else std::printf("%12s %12s\n", "n/a", "n/a");
