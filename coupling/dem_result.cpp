@@ -5,6 +5,7 @@
 
 #include "common/units.hpp"
 #include "coupling/hdf5_io.hpp"
+#include "coupling/localization.hpp"
 #include "coupling/result_layout.hpp"
 #include "coupling/version.hpp"
 
@@ -49,6 +50,14 @@ void write_dem_result(const std::string& path, const std::string& scene_toml, co
       write_attribute(g, "cpu_seconds", run.cpu_seconds);
       write_attribute(g, "wall_seconds", run.wall_seconds);
       write_attribute(g, "threads", static_cast<double>(run.system.threads));
+      // Localization from the snapshots against its null, and porosity inside / outside the
+      // fast zones (paper Sect. 6, Fig. 9b); see coupling/localization.hpp.
+      const LocalizationReport loc = analyse_localization(run.snapshots.velocity_x, run.snapshots.porosity, s.y,
+                                                          s.wall_velocity, run.thickness0);
+      write_attribute(g, "banded_fraction", loc.banded_fraction);
+      write_attribute(g, "band_centre_spread", loc.centre_spread);
+      write_attribute(g, "porosity_inside_band", loc.porosity_inside);
+      write_attribute(g, "porosity_outside_band", loc.porosity_outside);
     }
     {
       H5Handle g = create_group(file, "profiles");

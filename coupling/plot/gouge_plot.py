@@ -7,6 +7,7 @@ Writes into the output folder:
   friction.png            mu against I for RBC and SBC, Eq. 5 and the fitted law (Figs. 2e, 3e)
   porosity.png            phi against I, Eq. 8 and the fitted law (Fig. 6)
   porosity_profiles.png   porosity against y/H (Fig. 7)
+  porosity_bands.png      porosity inside / outside fast zones against I, with I_c (Fig. 9b)
   fluctuations.png        std of boundary shear stress / N against I (Fig. 5)
 Runs under /usr/bin/python3 (Debian's python3-matplotlib and python3-h5py)."""
 import argparse, os, sys
@@ -116,7 +117,25 @@ def main():
                       marker, mfc="none" if mode == "rate" else None, label="RBC" if mode == "rate" else "SBC")
     ax.set_xlabel("$I$"); ax.set_ylabel(r"std$(\sigma_{xy}(H))/N$"); ax.legend(fontsize=7)
     fig.tight_layout(); fig.savefig(out("fluctuations.png"), dpi=130); plt.close(fig)
+    # Porosity inside and outside fast zones against I, with Eq. 8 and I_c (Fig. 9b).
+    sel = [r for r in dem if r["mode"] == "rate" and "porosity_inside_band" in r["summary"] and r["summary"]["porosity_inside_band"] > 0]
     written = 6
+    if sel:
+        laws = dict(PAPER)
+        if fitted:
+            laws.update({k: v for k, v in fitted.items() if k in PAPER})
+        excess = (fitted or {}).get("critical_porosity_excess", 3.2e-3)
+        ic = (excess / laws["phi_a"]) ** (1 / laws["phi_b"])
+        fig, ax = plt.subplots(figsize=(5, 4))
+        I = [r["summary"]["inertial_number"] for r in sel]
+        ax.semilogx(I, [r["summary"]["porosity_inside_band"] for r in sel], "r*", label=r"inside ($\dot\gamma H/V > 1$)")
+        ax.semilogx(I, [r["summary"]["porosity_outside_band"] for r in sel], "bo", mfc="none", label="outside")
+        ax.semilogx(grid, laws["phi_qs"] + laws["phi_a"] * grid ** laws["phi_b"], "k--", lw=1, label="Eq. 8")
+        ax.axhline(laws["phi_qs"] + excess, color="r", lw=0.8, label=r"$\phi_c$ (Eq. 12)")
+        ax.axvline(ic, color="gray", lw=0.8, ls=":", label="$I_c$ = %.2g (Eq. 11)" % ic)
+        ax.set_xlabel("$I$"); ax.set_ylabel(r"$\phi$"); ax.set_ylim(0.17, 0.25); ax.legend(fontsize=6)
+        fig.tight_layout(); fig.savefig(out("porosity_bands.png"), dpi=130); plt.close(fig)
+        written += 1
     if a.precision:
         # Speed against accuracy for "mu at given I": continuum grid/tolerance sweep, DEM runs.
         import csv
