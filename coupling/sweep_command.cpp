@@ -124,15 +124,15 @@ int run_sweep(const SweepOptions& o) {
     }
   } else {
     // A pool of worker processes; finished scenes are skipped.
-    std::vector<std::size_t> todo;
+    std::vector<std::size_t> pending;
     for (std::size_t i = 0; i < rows.size(); ++i)
-      if (!std::filesystem::exists(out / (name_of(i) + ".done"))) todo.push_back(i);
+      if (!std::filesystem::exists(out / (name_of(i) + ".done"))) pending.push_back(i);
     std::map<pid_t, std::size_t> running;
     std::size_t next = 0;
     int failures = 0;
-    while (next < todo.size() || !running.empty()) {
-      while (next < todo.size() && static_cast<long>(running.size()) < processes) {
-        const std::size_t i = todo[next++];
+    while (next < pending.size() || !running.empty()) {
+      while (next < pending.size() && static_cast<long>(running.size()) < processes) {
+        const std::size_t i = pending[next++];
         std::vector<std::string> args{o.self, "dem", scene_path, "-o", (out / (name_of(i) + ".h5")).string(), "--resume", "--quiet"};
         for (const auto& s : sets[i]) args.insert(args.end(), {"--set", s});
         const pid_t pid = fork();
@@ -145,7 +145,7 @@ int run_sweep(const SweepOptions& o) {
         }
         if (pid < 0) throw std::runtime_error("sweep: fork failed");
         running[pid] = i;
-        if (!o.quiet) std::fprintf(stderr, "sweep: started %s (%zu of %zu)\n", name_of(i).c_str(), next, todo.size());
+        if (!o.quiet) std::fprintf(stderr, "sweep: started %s (%zu of %zu)\n", name_of(i).c_str(), next, pending.size());
       }
       int status = 0;
       const pid_t done = wait(&status);

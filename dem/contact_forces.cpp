@@ -83,7 +83,7 @@ RowResult contact_rows(const LinearSpringDashpot& law, double dt, const Box& box
 }  // namespace
 
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
-                                   NeighbourList& list, ForceWorkspace& ws, int member) {
+                                   NeighbourList& list, ForceWorkspace& ws, int member, ContactRecord* record) {
   const std::size_t n = g.size();
   const int parts = static_cast<int>(list.thread_rows.size()) - 1;
   const auto up = static_cast<std::size_t>(member);
@@ -107,10 +107,10 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
     tq = ws.torque[up].data();
   }
 #pragma omp barrier
-  const RowResult r = contact_rows<false>(law, dt, box, g, list, list.thread_rows[up], list.thread_rows[up + 1], fx, fy,
-                                          tq, nullptr);
+  const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
+  const RowResult r = record ? contact_rows<true>(law, dt, box, g, list, b, e, fx, fy, tq, record)
+                             : contact_rows<false>(law, dt, box, g, list, b, e, fx, fy, tq, nullptr);
 #pragma omp barrier
-  // Same split and order as the omp for (static) of compute_contact_forces.
   for (std::size_t i = lo; i < hi; ++i)
     for (int q = 1; q < parts; ++q) {
       g.fx[i] += ws.fx[static_cast<std::size_t>(q)][i];
@@ -140,36 +140,11 @@ ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt,
                                                      g.fx.data(), g.fy.data(), g.torque.data(), nullptr);
     return {r.max_overlap, r.contacts};
   }
-  ws.fx.resize(static_cast<std::size_t>(parts));
-  ws.fy.resize(static_cast<std::size_t>(parts));
-  ws.torque.resize(static_cast<std::size_t>(parts));
-  std::vector<RowResult> results(static_cast<std::size_t>(parts));
+  std::vector<ContactSummary> results(static_cast<std::size_t>(parts));
 #pragma omp parallel num_threads(parts)
   {
-    {
-      const int p = omp_get_thread_num();
-      const auto up = static_cast<std::size_t>(p);
-      double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
-      if (p > 0) {
-        ws.fx[up].assign(n, 0.0);
-        ws.fy[up].assign(n, 0.0);
-        ws.torque[up].assign(n, 0.0);
-        fx = ws.fx[up].data();
-        fy = ws.fy[up].data();
-        tq = ws.torque[up].data();
-      }
-      const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
-      results[up] = record ? contact_rows<true>(law, dt, box, g, list, b, e, fx, fy, tq, record)
-                           : contact_rows<false>(law, dt, box, g, list, b, e, fx, fy, tq, nullptr);
-    }
-#pragma omp barrier
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      for (int q = 1; q < parts; ++q) {
-        g.fx[i] += ws.fx[static_cast<std::size_t>(q)][i];
-        g.fy[i] += ws.fy[static_cast<std::size_t>(q)][i];
-        g.torque[i] += ws.torque[static_cast<std::size_t>(q)][i];
-      }
+    const int me = omp_get_thread_num();
+    results[static_cast<std::size_t>(me)] = team_contact_forces(law, dt, box, g, list, ws, me, record);
   }
   ContactSummary s;
   for (const auto& r : results) {

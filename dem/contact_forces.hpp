@@ -29,10 +29,11 @@ struct ContactSummary {
 
 /// Inside a parallel team of list.thread_rows.size() - 1 threads (called by every member):
 /// zero, accumulate the member's rows (member 0 into the grains, the others into their
-/// buffers) and sum the buffers in, with barriers between; the same arithmetic, in the same
-/// order, as compute_contact_forces with that many threads.
+/// buffers) and sum the buffers in, with barriers between. compute_contact_forces with
+/// several threads is one team calling this. A record must be sized beforehand.
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
-                                   NeighbourList& list, ForceWorkspace& workspace, int member);
+                                   NeighbourList& list, ForceWorkspace& workspace, int member,
+                                   ContactRecord* record = nullptr);
 
 /// Zero the forces and torques, then add every contact's (Eqs. 1-2). Springs advance by dt.
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,

@@ -54,6 +54,20 @@ TEST(ShearRun, TwoThreadsGiveTheSameForcesAsOne) {
   }
 }
 
+TEST(ShearRun, PersistentTeamStepsEqualSingleSteps) {
+  // advance() with a persistent OpenMP team does the same arithmetic in the same order as
+  // step() with the same thread count: bit-identical states.
+  DemScene scene = tiny_rbc();
+  ShearRun a = start_shear(scene, testing::small_layer(), 2), b = start_shear(scene, testing::small_layer(), 2);
+  for (int k = 0; k < 300; ++k) step(a.system);
+  advance(b.system, 300);
+  EXPECT_EQ(a.system.step, b.system.step);
+  EXPECT_EQ(a.system.grains.x, b.system.grains.x);
+  EXPECT_EQ(a.system.grains.vx, b.system.grains.vx);
+  EXPECT_EQ(a.system.list.spring, b.system.list.spring);
+  EXPECT_EQ(a.system.top.y, b.system.top.y);
+}
+
 TEST(ShearRun, StressBelowYieldStopsCleanly) {
   DemScene scene = tiny_rbc();
   scene.loading.inertial_number.reset();
