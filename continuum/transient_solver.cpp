@@ -223,6 +223,9 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   check(IDASVtolerances(mem.get(), spec.relative_tolerance, atol.get()), "IDASVtolerances");
   check(IDASetUserData(mem.get(), &p), "IDASetUserData");
   check(IDASetId(mem.get(), id.get()), "IDASetId");
+  // Index-1 DAE: keep the algebraic friction out of the local error test (it follows the
+  // differential variables exactly); this halves the steps with the same answers.
+  check(IDASetSuppressAlg(mem.get(), SUNTRUE), "IDASetSuppressAlg");
   check(IDASetConstraints(mem.get(), constraints.get()), "IDASetConstraints");
   check(IDASetMaxNumSteps(mem.get(), 200000), "IDASetMaxNumSteps");
   // Bandwidths: the momentum row reaches mu_{j+1} (+5); the porosity row reaches v_{j-1} (-7).
