@@ -42,6 +42,7 @@ def read(path):
     if "series/strain" in f:
         r["strain"] = f["series/strain"][:]
         r["com"] = f["series/com_velocity_x"][:]
+        r["fric"] = f["series/friction_boundary"][:]
     return r
 
 
@@ -149,6 +150,24 @@ def main():
                if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0]
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "s", color="k", label="DEM statistical error (1 SE)")
+        # DEM error against averaging strain: standard error of 16 batch means of the boundary
+        # friction over the first part of the kept series, at the CPU time that part cost.
+        for r in dem:
+            if r["mode"] != "rate" or "fric" not in r:
+                continue
+            st, fr = r["strain"], r["fric"]
+            keep = st >= r["summary"]["transient_strain"]
+            st, fr = st[keep], fr[keep]
+            if len(fr) < 64:
+                continue
+            xs, ys = [], []
+            for frac in np.linspace(0.15, 1.0, 8):
+                part = fr[: int(frac * len(fr))]
+                batches = np.array_split(part, 16)
+                se = np.std([b.mean() for b in batches], ddof=1) / np.sqrt(16)
+                xs.append(r["summary"]["cpu_seconds"] * st[len(part) - 1] / r["strain"][-1])
+                ys.append(se / part.mean())
+            ax.loglog(xs, ys, "k-", lw=0.6, alpha=0.6)
         ax.set_xlabel("CPU seconds per answer"); ax.set_ylabel(r"relative error in $\mu$"); ax.legend(fontsize=6)
         fig.tight_layout(); fig.savefig(out("work_precision.png"), dpi=130); plt.close(fig)
         written += 1
