@@ -29,5 +29,6 @@ done
 "$gouge" solve "$out/scene.toml" --set loading.inertial_number=2e-2 --laws "$out/fit.toml" -o "$out/solve_I2e-2.h5"
 "$gouge" bench precision --output "$out/precision.csv"
 "$gouge" bench stability --output "$out/stability.csv"
+"$gouge" sweep examples/sweep_thickness.toml
 "$gouge" plot "$out"/rbc_I*.h5 "$out/solve_I2e-2.h5" --laws "$out/fit.toml" --precision "$out/precision.csv" \
-  --stability "$out/stability.csv" -o docs/figures
+  --stability "$out/stability.csv" --sweep "$out/sweep_thickness/table.csv" -o docs/figures

@@ -8,6 +8,9 @@ Writes into the output folder:
   porosity.png            phi against I, Eq. 8 and the fitted law (Fig. 6)
   porosity_profiles.png   porosity against y/H (Fig. 7)
   porosity_bands.png      porosity inside / outside fast zones against I, with I_c (Fig. 9b)
+  work_precision.png      (--precision) error against CPU time, continuum and DEM
+  stability_map.png       (--stability) which method converges, fails or is grid-dependent
+  thickness_dependence.png (--sweep) SBC mu against I for several H from a continuum sweep (Fig. 8)
   fluctuations.png        std of boundary shear stress / N against I (Fig. 5)
 Runs under /usr/bin/python3 (Debian's python3-matplotlib and python3-h5py)."""
 import argparse, os, sys
@@ -61,6 +64,7 @@ def main():
     ap.add_argument("--laws")
     ap.add_argument("--precision", help="CSV of `gouge bench precision --output`")
     ap.add_argument("--stability", help="CSV of `gouge bench stability --output`")
+    ap.add_argument("--sweep", help="table.csv of a continuum sweep over layer.thickness (SBC): Fig. 8")
     a = ap.parse_args()
     os.makedirs(a.output, exist_ok=True)
     runs = [read(p) for p in a.files]
@@ -189,6 +193,18 @@ def main():
         for (i, j), v in np.ndenumerate(M):
             ax.text(j, i, ["ok", "grid-dep.", "failed"][int(v)], ha="center", va="center", fontsize=7)
         fig.tight_layout(); fig.savefig(out("stability_map.png"), dpi=130); plt.close(fig)
+        written += 1
+    if a.sweep:
+        import csv
+        rows = [r for r in csv.DictReader(open(a.sweep)) if r["state"] == "steady" and float(r["inertial_number"]) > 0]
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for H in sorted({float(r["layer.thickness"]) for r in rows}):
+            sel = sorted([r for r in rows if float(r["layer.thickness"]) == H], key=lambda r: float(r["friction"]))
+            ax.semilogx([float(r["inertial_number"]) for r in sel], [float(r["friction"]) for r in sel], "o-", ms=3, label="H = %g" % H)
+        ax.semilogx(grid, PAPER["mu_qs"] + PAPER["mu_a"] * grid ** PAPER["mu_b"], "k--", lw=1, label="Eq. 5")
+        ax.set_xlabel("$I$"); ax.set_ylabel(r"$\mu$"); ax.set_xlim(1e-4, 0.3); ax.set_ylim(0.25, 0.42); ax.legend(fontsize=6)
+        ax.set_title("SBC, NGF continuum: thickness dependence (cf. Fig. 8)", fontsize=8)
+        fig.tight_layout(); fig.savefig(out("thickness_dependence.png"), dpi=130); plt.close(fig)
         written += 1
     print("plot: wrote %d figures to %s" % (written, a.output))
 
