@@ -32,9 +32,12 @@ WallValue resolve_wall(const WallCondition& wall, const LocalLaw& law, double mu
   WallValue v;
   v.kind = wall.kind;
   v.robin_length = wall.robin_length;
-  if (wall.wall_friction) v.fluidity = local_fluidity(law.friction, *wall.wall_friction, pressure);
-  else if (wall.fluidity_ratio) v.fluidity = *wall.fluidity_ratio * local_fluidity(law.friction, std::abs(mu), pressure);
-  else v.fluidity = wall.fluidity;
+  if (wall.wall_friction)
+    v.fluidity = local_fluidity(law.friction, *wall.wall_friction, pressure);
+  else if (wall.fluidity_ratio)
+    v.fluidity = *wall.fluidity_ratio * local_fluidity(law.friction, std::abs(mu), pressure);
+  else
+    v.fluidity = wall.fluidity;
   return v;
 }
 

@@ -21,8 +21,8 @@ struct Column {
   LocalLaw law;
   ModelKind kind = ModelKind::ngf;
   FluidityForm form = FluidityForm::kamrin_koval;
-  double amplitude = 0.7;   ///< A
-  double alpha = 0.5;       ///< nonlocal exponent
+  double amplitude = 0.7;  ///< A
+  double alpha = 0.5;      ///< nonlocal exponent
   WallCondition bottom, top;
   double normal_stress = 1e-4;
   double thickness = 96.0;
@@ -42,8 +42,10 @@ WallValue resolve_wall(const WallCondition& wall, const LocalLaw& law, double mu
 /// Ghost-cell fluidity beyond a wall whose first cell holds g_inner.
 inline double ghost_fluidity(const WallValue& w, double g_inner, double h) {
   switch (w.kind) {
-    case WallKind::dirichlet: return 2.0 * w.fluidity - g_inner;
-    case WallKind::neumann: return g_inner;
+    case WallKind::dirichlet:
+      return 2.0 * w.fluidity - g_inner;
+    case WallKind::neumann:
+      return g_inner;
     case WallKind::robin: {
       // g_face - l dg/dn_in = g_w with g_face = (g_ghost + g_inner)/2, dg/dn_in = (g_inner - g_ghost)/h.
       const double r = w.robin_length / h;

@@ -25,7 +25,7 @@ namespace gouge::continuum {
 struct LocalLaw {
   FrictionLaw friction;
   DilatancyLaw dilatancy;
-  double barrier = 0.0;                  ///< B (0: plain Eq. 5)
+  double barrier = 0.0;  ///< B (0: plain Eq. 5)
   double critical_porosity_excess = 3.2e-3;
 
   double yield() const { return friction.mu_qs + barrier; }  ///< mu_loc(0)

@@ -13,15 +13,17 @@ ModelChoice choose_model(const Column& c, const Laws& laws, bool rate, double mu
   if (!rate && mu - mu_s < 0.01) {
     choice.kind = ModelKind::ngf;
     choice.dem_only = true;
-    std::snprintf(text, sizeof text,
-                  "SBC at mu - mu_qs = %.3g < 0.01: flow or arrest is sample-dependent here; NGF shown, trust only the DEM",
-                  mu - mu_s);
+    std::snprintf(
+        text, sizeof text,
+        "SBC at mu - mu_qs = %.3g < 0.01: flow or arrest is sample-dependent here; NGF shown, trust only the DEM",
+        mu - mu_s);
     choice.reason = text;
     return choice;
   }
   if (rate && inertial < ic) {
     choice.kind = ModelKind::localizing;
-    std::snprintf(text, sizeof text, "RBC at I = %.3g below I_c = %.3g (Eq. 11): shear bands, localizing model", inertial, ic);
+    std::snprintf(text, sizeof text, "RBC at I = %.3g below I_c = %.3g (Eq. 11): shear bands, localizing model",
+                  inertial, ic);
     choice.reason = text;
     return choice;
   }
@@ -37,12 +39,13 @@ ModelChoice choose_model(const Column& c, const Laws& laws, bool rate, double mu
   const double effect = rate ? c.law.friction.b * (mu - mu_s) / mu * tail_share : tail_share;
   if (effect < accuracy) {
     choice.kind = ModelKind::local;
-    std::snprintf(text, sizeof text, "tails negligible: xi = %.3g d, H = %.3g d, estimated effect %.2g < %.2g: local mu(I)",
-                  xi, c.thickness, effect, accuracy);
+    std::snprintf(text, sizeof text,
+                  "tails negligible: xi = %.3g d, H = %.3g d, estimated effect %.2g < %.2g: local mu(I)", xi,
+                  c.thickness, effect, accuracy);
   } else {
     choice.kind = ModelKind::ngf;
-    std::snprintf(text, sizeof text, "wall tails matter: xi = %.3g d, H = %.3g d, estimated effect %.2g >= %.2g: NGF", xi,
-                  c.thickness, effect, accuracy);
+    std::snprintf(text, sizeof text, "wall tails matter: xi = %.3g d, H = %.3g d, estimated effect %.2g >= %.2g: NGF",
+                  xi, c.thickness, effect, accuracy);
   }
   choice.reason = text;
   return choice;

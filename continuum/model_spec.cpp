@@ -8,19 +8,26 @@ namespace gouge::continuum {
 
 const char* to_string(ModelKind kind) {
   switch (kind) {
-    case ModelKind::local: return "local";
-    case ModelKind::ngf: return "ngf";
-    case ModelKind::localizing: return "localizing";
-    case ModelKind::automatic: return "auto";
+    case ModelKind::local:
+      return "local";
+    case ModelKind::ngf:
+      return "ngf";
+    case ModelKind::localizing:
+      return "localizing";
+    case ModelKind::automatic:
+      return "auto";
   }
   return "?";
 }
 
 const char* to_string(WallKind kind) {
   switch (kind) {
-    case WallKind::dirichlet: return "dirichlet";
-    case WallKind::neumann: return "neumann";
-    case WallKind::robin: return "robin";
+    case WallKind::dirichlet:
+      return "dirichlet";
+    case WallKind::neumann:
+      return "neumann";
+    case WallKind::robin:
+      return "robin";
   }
   return "?";
 }
@@ -51,12 +58,14 @@ void validate(const ModelSpec& m, const Laws& laws) {
   require(laws.critical_porosity_excess > 0, "laws.critical_porosity_excess", laws.critical_porosity_excess, "> 0");
   require(m.cells >= 3 && m.cells <= 1000000, "model.cells", m.cells, "[3, 1e6]");
   require(m.nonlocal_amplitude >= 0, "model.nonlocal_amplitude", m.nonlocal_amplitude, ">= 0");
-  require(m.nonlocal_exponent > 0 && m.nonlocal_exponent <= 2, "model.nonlocal_exponent", m.nonlocal_exponent, "(0, 2]");
+  require(m.nonlocal_exponent > 0 && m.nonlocal_exponent <= 2, "model.nonlocal_exponent", m.nonlocal_exponent,
+          "(0, 2]");
   require(m.dilatancy_barrier >= 0, "model.dilatancy_barrier", m.dilatancy_barrier, ">= 0");
   require(m.fluidity_time > 0, "model.fluidity_time", m.fluidity_time, "> 0");
   require(m.dilatancy_strain > 0, "model.dilatancy_strain", m.dilatancy_strain, "> 0");
   require(m.end_strain > 0, "model.end_strain", m.end_strain, "> 0");
-  require(m.relative_tolerance > 0 && m.relative_tolerance < 1, "model.relative_tolerance", m.relative_tolerance, "(0, 1)");
+  require(m.relative_tolerance > 0 && m.relative_tolerance < 1, "model.relative_tolerance", m.relative_tolerance,
+          "(0, 1)");
   require(m.absolute_tolerance > 0, "model.absolute_tolerance", m.absolute_tolerance, "> 0");
   require(m.residual_tolerance > 0, "model.residual_tolerance", m.residual_tolerance, "> 0");
   require(m.max_iterations >= 1, "model.max_iterations", m.max_iterations, ">= 1");

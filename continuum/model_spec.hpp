@@ -23,28 +23,28 @@ const char* to_string(WallKind kind);
 
 struct WallCondition {
   WallKind kind = WallKind::dirichlet;
-  double fluidity = 1e-4;                 ///< g_w in 1/t0 (dirichlet, robin)
-  std::optional<double> wall_friction;    ///< instead: g_w = g_loc(wall_friction, P)
-  std::optional<double> fluidity_ratio;   ///< instead: g_w = ratio * g_loc(mu, P)
-  double robin_length = 1.0;              ///< robin: g - l dg/dn_in = g_w, l in d
+  double fluidity = 1e-4;                ///< g_w in 1/t0 (dirichlet, robin)
+  std::optional<double> wall_friction;   ///< instead: g_w = g_loc(wall_friction, P)
+  std::optional<double> fluidity_ratio;  ///< instead: g_w = ratio * g_loc(mu, P)
+  double robin_length = 1.0;             ///< robin: g - l dg/dn_in = g_w, l in d
 };
 
 struct ModelSpec {
   ModelKind kind = ModelKind::ngf;
   int cells = 256;
-  double nonlocal_amplitude = 0.7;   ///< A in xi = A d / |mu - mu_s|^alpha
-  double nonlocal_exponent = 0.5;    ///< alpha (KK: 1/2; the paper sees 0.4-0.5)
+  double nonlocal_amplitude = 0.7;  ///< A in xi = A d / |mu - mu_s|^alpha
+  double nonlocal_exponent = 0.5;   ///< alpha (KK: 1/2; the paper sees 0.4-0.5)
   FluidityForm form = FluidityForm::kamrin_koval;
   WallCondition bottom, top;
   /// localizing: extra friction needed to shear material below the critical porosity,
   /// mu_loc(I) = mu(I) + barrier * max(0, 1 - (phi(I) - phi_qs) / (phi_c - phi_qs)).
   double dilatancy_barrier = 0.05;
   // Transients (IDA).
-  double fluidity_time = 1.0;       ///< t_g in the fluidity equation t_g dg/dt, in inertial times d sqrt(rho/N)
-  double dilatancy_strain = 0.05;   ///< porosity relaxes toward phi(I) over this local strain
-  double end_strain = 20.0;         ///< transient: stop after this wall strain (or at steady state)
+  double fluidity_time = 1.0;      ///< t_g in the fluidity equation t_g dg/dt, in inertial times d sqrt(rho/N)
+  double dilatancy_strain = 0.05;  ///< porosity relaxes toward phi(I) over this local strain
+  double end_strain = 20.0;        ///< transient: stop after this wall strain (or at steady state)
   double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-9;  ///< IDA, relative to each variable's scale
+  double absolute_tolerance = 1e-9;   ///< IDA, relative to each variable's scale
   double residual_tolerance = 1e-10;  ///< KINSOL scaled residual norm
   int max_iterations = 200;
   /// Accuracy `auto` must reach on the quantity asked (relative), see docs/continuum.md.

@@ -108,7 +108,8 @@ Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& s
   check(KINSetScaledStepTol(k.mem.get(), 1e-14), "KINSetScaledStepTol");
   check(KINSetNumMaxIters(k.mem.get(), spec.max_iterations), "KINSetNumMaxIters");
   check(KINSetMaxSetupCalls(k.mem.get(), 1), "KINSetMaxSetupCalls");  // exact Newton: fresh Jacobian each step
-  check(KINSetErrHandlerFn(k.mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
+  check(KINSetErrHandlerFn(
+            k.mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
         "KINSetErrHandlerFn");
   return k;
 }
@@ -124,7 +125,8 @@ bool newton_solve(Newton& k, const Vector& u, const Vector& uscale, const Vector
   out.flag = flag;
   if (flag >= 0) return true;
   out.message = std::string(what) + ": KINSol returned SUNDIALS flag " + std::to_string(flag) + " after " +
-                std::to_string(iterations) + " Newton iterations (scaled residual " + std::to_string(out.residual_norm) + ")";
+                std::to_string(iterations) + " Newton iterations (scaled residual " +
+                std::to_string(out.residual_norm) + ")";
   return false;
 }
 
@@ -152,7 +154,8 @@ double analytic_wall_velocity(const Column& c, double mu) {
   return mu * (g_loc * H + 2.0 * xi * (g_w - g_loc) * std::tanh(0.5 * H / xi));
 }
 
-SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& spec, const std::vector<double>* initial) {
+SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& spec,
+                                  const std::vector<double>* initial) {
   SteadyProfile out;
   const int n = c.cells;
   if (c.kind == ModelKind::local) {  // g = g_loc everywhere: uniform shear
@@ -184,7 +187,8 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
 
 namespace {
 
-SteadyProfile rate_attempt(const Column& c, double V, const ModelSpec& spec, const std::vector<double>& g0, double mu0) {
+SteadyProfile rate_attempt(const Column& c, double V, const ModelSpec& spec, const std::vector<double>& g0,
+                           double mu0) {
   SteadyProfile out;
   const int n = c.cells;
   const long size = 3L * n;
@@ -260,7 +264,7 @@ SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec
     double v = 16.0 * V;
     double mu = local_friction(c.law, inertial_number_of(v / c.thickness, c.normal_stress));
     std::vector<double> g(n, v / (c.thickness * mu));
-    for (; ; v = std::max(V, 0.5 * v)) {
+    for (;; v = std::max(V, 0.5 * v)) {
       out = rate_attempt(c, v, spec, g, mu);
       iterations += out.iterations;
       if (out.status != SolveStatus::converged) break;

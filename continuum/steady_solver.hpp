@@ -26,7 +26,7 @@ struct SteadyProfile {
   double residual_norm = 0;  ///< scaled, at the end
   std::string message;       ///< on failure: the call, flag and iteration
   double friction = 0, wall_velocity = 0, inertial_number = 0, thickness = 0, normal_stress = 0;
-  int roots = -1;            ///< RBC: number of friction values giving V (-1: not checked)
+  int roots = -1;  ///< RBC: number of friction values giving V (-1: not checked)
   std::vector<double> y, fluidity, shear_rate, velocity, porosity;  ///< cell centres
 };
 

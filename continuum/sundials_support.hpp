@@ -1,7 +1,7 @@
 #pragma once
 // RAII owners for SUNDIALS objects and the one check() every SUNDIALS return code goes through.
-#include <kinsol/kinsol.h>
 #include <ida/ida.h>
+#include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_band.h>

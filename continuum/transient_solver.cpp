@@ -12,10 +12,14 @@ namespace gouge::continuum {
 
 const char* to_string(TransientState state) {
   switch (state) {
-    case TransientState::steady: return "steady";
-    case TransientState::stopped: return "stopped";
-    case TransientState::transient: return "transient";
-    case TransientState::failed: return "failed";
+    case TransientState::steady:
+      return "steady";
+    case TransientState::stopped:
+      return "stopped";
+    case TransientState::transient:
+      return "transient";
+    case TransientState::failed:
+      return "failed";
   }
   return "?";
 }
@@ -31,7 +35,7 @@ struct Problem {
   double solid;          // h0 (1 - phi0): solid height per cell
   double face_mass;      // rho * solid
   double g_floor;
-  double ramp;           // t_ramp
+  double ramp;  // t_ramp
   double gamma_phi;
   double velocity_scale;
   double rate_floor;
@@ -39,9 +43,7 @@ struct Problem {
 
 double cell_height(const Problem& p, double phi) { return p.solid / (1.0 - phi); }
 
-double drive_velocity(const Problem& p, double t) {
-  return p.options.wall_velocity * (1.0 - std::exp(-t / p.ramp));
-}
+double drive_velocity(const Problem& p, double t) { return p.options.wall_velocity * (1.0 - std::exp(-t / p.ramp)); }
 
 void residual(const Problem& p, double t, const double* u, const double* up, double* r) {
   const Column& c = *p.column;
@@ -86,7 +88,8 @@ void residual(const Problem& p, double t, const double* u, const double* up, dou
       flux_above = (ghost_fluidity(top, g, h) - g) / h;
     }
     const double lap = (flux_above - flux_below) / h;
-    rj[2] = p.fluidity_time * xp[2] - (c.diffusivity() * lap - fluidity_source(c.form, c.law, c.alpha, g, std::abs(mu), N));
+    rj[2] =
+        p.fluidity_time * xp[2] - (c.diffusivity() * lap - fluidity_source(c.form, c.law, c.alpha, g, std::abs(mu), N));
     // Dilatancy.
     if (p.options.dilatancy) {
       // |gammadot| smoothed over 1e-9 of the inertial rate: the kink at rest otherwise stalls
@@ -172,21 +175,28 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   const double N = c.normal_stress;
   const double t_inertial = std::sqrt(units::grain_density / N);
   const double phi0 = o.initial_porosity >= 0 ? o.initial_porosity : c.law.dilatancy.phi_qs;
-  const double mu_target = o.drive == Drive::stress ? o.shear_stress / N
-                                                    : friction(c.law.friction, inertial_number_of(o.wall_velocity / c.thickness, N));
+  const double mu_target = o.drive == Drive::stress
+                               ? o.shear_stress / N
+                               : friction(c.law.friction, inertial_number_of(o.wall_velocity / c.thickness, N));
   const double g_scale = fluidity_scale(c, mu_target);
 
   if (!o.inertia && o.drive != Drive::stress)
     throw std::invalid_argument("transient: quasistatic momentum (no inertia) needs a stress drive");
-  Problem p{&c, o, spec.fluidity_time * t_inertial, c.cell_width() * (1.0 - phi0),
-            units::grain_density * c.cell_width() * (1.0 - phi0), 1e-12 * g_scale, o.ramp_time * t_inertial,
-            spec.dilatancy_strain, std::sqrt(N / units::grain_density), 1e-9 * std::sqrt(N / units::grain_density)};
+  Problem p{&c,
+            o,
+            spec.fluidity_time * t_inertial,
+            c.cell_width() * (1.0 - phi0),
+            units::grain_density * c.cell_width() * (1.0 - phi0),
+            1e-12 * g_scale,
+            o.ramp_time * t_inertial,
+            spec.dilatancy_strain,
+            std::sqrt(N / units::grain_density),
+            1e-9 * std::sqrt(N / units::grain_density)};
 
   Context ctx;
   Vector y = make_vector(size, ctx), yp = make_vector(size, ctx), id = make_vector(size, ctx),
          atol = make_vector(size, ctx), constraints = make_vector(size, ctx);
-  const double v_scale = o.drive == Drive::rate ? o.wall_velocity
-                                                : std::max(1e-8, mu_target * g_scale * c.thickness);
+  const double v_scale = o.drive == Drive::rate ? o.wall_velocity : std::max(1e-8, mu_target * g_scale * c.thickness);
   const double g0 = o.initial_fluidity > 0 ? o.initial_fluidity : 1e-3 * g_scale;
   for (int j = 0; j < n; ++j) {
     double* x = data(y) + fields * j;
@@ -218,7 +228,9 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
 
   IdaMemory mem(IDACreate(ctx));
   if (!mem) throw SolverError("IDACreate", -1);
-  check(IDASetErrHandlerFn(mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr), "IDASetErrHandlerFn");
+  check(IDASetErrHandlerFn(
+            mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
+        "IDASetErrHandlerFn");
   check(IDAInit(mem.get(), residual_callback, 0.0, y.get(), yp.get()), "IDAInit");
   check(IDASVtolerances(mem.get(), spec.relative_tolerance, atol.get()), "IDASVtolerances");
   check(IDASetUserData(mem.get(), &p), "IDASetUserData");
@@ -242,8 +254,10 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   }
   double t_end = o.max_time;
   if (t_end <= 0) {
-    if (o.drive == Drive::rate) t_end = spec.end_strain * c.thickness / o.wall_velocity + p.ramp;
-    else t_end = 1e6 * t_inertial;
+    if (o.drive == Drive::rate)
+      t_end = spec.end_strain * c.thickness / o.wall_velocity + p.ramp;
+    else
+      t_end = 1e6 * t_inertial;
   }
   auto record = [&](double t) {
     const double* u = data(y);
@@ -305,7 +319,8 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     }
     previous.assign(u, u + size);
     const double inertial_velocity = std::sqrt(N / units::grain_density);
-    if (o.drive == Drive::stress && t_reached > 10 * p.fluidity_time && std::abs(u[fields * (n - 1)]) < 1e-9 * inertial_velocity) {
+    if (o.drive == Drive::stress && t_reached > 10 * p.fluidity_time &&
+        std::abs(u[fields * (n - 1)]) < 1e-9 * inertial_velocity) {
       out.state = TransientState::stopped;
       break;
     }
@@ -325,7 +340,8 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     IDAGetNumJacEvals(mem.get(), &jac);
     IDAGetNumErrTestFails(mem.get(), &etf);
     IDAGetNumNonlinSolvConvFails(mem.get(), &ncf);
-    std::fprintf(stderr, "IDA: steps %ld residuals %ld jacobians %ld error-test fails %ld convergence fails %ld\n", steps, res, jac, etf, ncf);
+    std::fprintf(stderr, "IDA: steps %ld residuals %ld jacobians %ld error-test fails %ld convergence fails %ld\n",
+                 steps, res, jac, etf, ncf);
   }
   // Final profile on the material cells.
   const double* u = data(y);

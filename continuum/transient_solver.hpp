@@ -28,17 +28,17 @@ const char* to_string(TransientState state);
 
 struct TransientOptions {
   Drive drive = Drive::rate;
-  double wall_velocity = 1e-3;   ///< RBC
-  double shear_stress = 0.0;     ///< SBC: tau
-  double initial_fluidity = 0.0; ///< 0: 1e-3 of the fluidity scale
-  double initial_porosity = -1;  ///< < 0: phi_qs
-  bool dilatancy = true;         ///< porosity (and thickness) evolve
+  double wall_velocity = 1e-3;    ///< RBC
+  double shear_stress = 0.0;      ///< SBC: tau
+  double initial_fluidity = 0.0;  ///< 0: 1e-3 of the fluidity scale
+  double initial_porosity = -1;   ///< < 0: phi_qs
+  bool dilatancy = true;          ///< porosity (and thickness) evolve
   /// false (SBC only): quasistatic momentum, the stress is uniform and equal to tau at all
   /// times and v follows from gammadot = mu g (the fluidity start-up alone).
   bool inertia = true;
-  double wall_mass = 1.0;        ///< top wall mass per length (SBC)
-  double ramp_time = 5.0;        ///< RBC start-up ramp, in inertial times
-  double max_time = 0.0;         ///< 0: end_strain (RBC) or 1e6 inertial times (SBC)
+  double wall_mass = 1.0;  ///< top wall mass per length (SBC)
+  double ramp_time = 5.0;  ///< RBC start-up ramp, in inertial times
+  double max_time = 0.0;   ///< 0: end_strain (RBC) or 1e6 inertial times (SBC)
   int outputs_per_decade = 20;
   double steady_tolerance = 1e-7;  ///< relative change of v between outputs that counts as steady
 };

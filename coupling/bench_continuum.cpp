@@ -73,24 +73,27 @@ int run_continuum_bench(const BenchOptions& o) {
   // 1e4 SBC points over mu in [0.262, 0.40] (each from scratch, as a sweep would).
   const int points = o.quick ? 1000 : 10000;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < points; ++k) check += solve_steady_stress(c, 0.262 + (0.40 - 0.262) * k / (points - 1), spec).friction;
-  const double sweep =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e4 / points;
+  for (int k = 0; k < points; ++k)
+    check += solve_steady_stress(c, 0.262 + (0.40 - 0.262) * k / (points - 1), spec).friction;
+  const double sweep = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e4 / points;
 
   const auto ref = o.skip_reference ? std::map<std::string, double>{} : scipy_figures(o.quick);
   std::printf("gouge bench continuum: KK-NGF, Eq. 5, N=1e-4, H=96, A=0.7, g_w=1e-4, 256 cells (median s per solve)\n");
   std::printf("%-44s %12s %12s %10s %10s\n", "problem", "gouge", "SciPy", "speed-up", "target");
   auto row = [&](const char* name, const char* key, double ours, const char* target) {
     const auto it = ref.find(key);
-    if (it != ref.end()) std::printf("%-44s %12.3e %12.3e %10.1f %10s\n", name, ours, it->second, it->second / ours, target);
-    else std::printf("%-44s %12.3e %12s %10s %10s\n", name, ours, "n/a", "n/a", target);
+    if (it != ref.end())
+      std::printf("%-44s %12.3e %12.3e %10.1f %10s\n", name, ours, it->second, it->second / ours, target);
+    else
+      std::printf("%-44s %12.3e %12s %10s %10s\n", name, ours, "n/a", "n/a", target);
   };
   row("steady SBC (mu = 0.30)", "sbc", sbc, "2e-4 s");
   row("steady RBC (V = 1e-2, mu unknown)", "rbc", rbc, "1e-3 s");
   row("fluidity start-up alone (SBC, quasistatic)", "startup", startup_alone, "-");
   row("full start-up (momentum+fluidity+porosity)", "startup", startup_full, "2e-2 s");
   row("1e4-point SBC sweep", "sweep", sweep, "2 s");
-  if (ref.empty() && !o.skip_reference) std::printf("(SciPy baseline not run: needs /usr/bin/python3 with python3-scipy, from the repository root)\n");
+  if (ref.empty() && !o.skip_reference)
+    std::printf("(SciPy baseline not run: needs /usr/bin/python3 with python3-scipy, from the repository root)\n");
   if (check == 0.12345) std::printf("\n");
   return 0;
 }
@@ -200,9 +203,11 @@ int run_stability_map(const BenchOptions& o) {
         edge[k] = band_edge_width(p.y, p.shear_rate);
       }
       const double mu_xi = local_friction(local_law(laws, spec), I);
-      const double xi = cooperativity_length(spec.nonlocal_amplitude, mu_xi, laws.friction.mu_qs, spec.nonlocal_exponent);
+      const double xi =
+          cooperativity_length(spec.nonlocal_amplitude, mu_xi, laws.friction.mu_qs, spec.nonlocal_exponent);
       std::string outcome = "converged";
-      if (failed) outcome = "failed";
+      if (failed)
+        outcome = "failed";
       else if (std::abs(mu[2] - mu[1]) > 0.01 * mu[2] || std::abs(band[2] - band[1]) > 0.05 ||
                (band[2] < 0.5 && edge[1] > 0 && edge[2] < 0.5 * edge[1]))
         outcome = "grid-dependent";  // a band whose edge shrinks with the cells has no length of its own

@@ -4,7 +4,6 @@
 // prepared sample, and the ratio.
 #include <algorithm>
 #include <chrono>
-#include <vector>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +12,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "common/units.hpp"
 #include "coupling/bench.hpp"
@@ -72,7 +72,8 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
     data.precision(17);
     const double ylo = s.bottom_y - 2.0, yhi = s.top.y + 4.0;
     data << "gouge sample for LAMMPS\n\n" << g.size() << " atoms\n3 atom types\n\n";
-    data << "0 " << s.box.length << " xlo xhi\n" << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+    data << "0 " << s.box.length << " xlo xhi\n"
+         << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
     for (std::size_t i = 0; i < g.size(); ++i) {
       const int type = i < g.bottom_begin() ? 3 : (i < g.top_begin() ? 1 : 2);  // free 3, bottom 1, top 2
       // sphere style: id type diameter density x y z; 2D LAMMPS takes density per area.
@@ -90,9 +91,10 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
     in << "units lj\ndimension 2\natom_style sphere\nboundary p f p\ncomm_modify vel yes\n"
        << "read_data data.gouge\n"
        << "group bottom type 1\ngroup top type 2\ngroup free type 3\n"
-       << "neighbor 0.3 bin\nneigh_modify delay 0 every 1 check yes exclude type 1 1 exclude type 2 2 exclude type 1 2\n"
-       << "pair_style gran/hooke/history " << law.kn << " " << law.kt << " " << law.gamma_n << " " << law.gamma_t
-       << " " << law.mu_g << " 0\npair_coeff * *\n"
+       << "neighbor 0.3 bin\nneigh_modify delay 0 every 1 check yes exclude type 1 1 exclude type 2 2 exclude type 1 "
+          "2\n"
+       << "pair_style gran/hooke/history " << law.kn << " " << law.kt << " " << law.gamma_n << " " << law.gamma_t << " "
+       << law.mu_g << " 0\npair_coeff * *\n"
        << "timestep " << s.dt << "\n"
        << "fix integrate free nve/sphere disc\n"
        << "velocity top set " << s.loading.wall_velocity << " 0 0\n"
@@ -108,8 +110,7 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
   const std::regex loop(R"(Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms)");
   std::smatch m;
   while (std::getline(log, line))
-    if (std::regex_search(line, m, loop))
-      return static_cast<double>(g.free_count) * std::stod(m[3]) / std::stod(m[1]);
+    if (std::regex_search(line, m, loop)) return static_cast<double>(g.free_count) * std::stod(m[3]) / std::stod(m[1]);
   return -1.0;
 }
 
@@ -119,10 +120,12 @@ int run_dem_bench(const BenchOptions& o) {
   const BenchScene scenes[] = {{"paper L=96 H=96", 96, 96, o.quick ? 300u : 4000u},
                                {"small L=48 H=24", 48, 24, o.quick ? 2000u : 30000u}};
   const bool lammps = !o.skip_reference && std::system("command -v lmp > /dev/null 2>&1") == 0;
-  std::printf("gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s),\n"
-              "medians of %d alternating rounds\n", o.quick ? 1 : 5);
-  std::printf("%-18s %7s %12s %12s %9s %12s %12s\n", "scene", "grains", "1 thread", "2 threads", "speedup", "LAMMPS 1 core",
-              "gouge/LAMMPS");
+  std::printf(
+      "gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s),\n"
+      "medians of %d alternating rounds\n",
+      o.quick ? 1 : 5);
+  std::printf("%-18s %7s %12s %12s %9s %12s %12s\n", "scene", "grains", "1 thread", "2 threads", "speedup",
+              "LAMMPS 1 core", "gouge/LAMMPS");
   for (const auto& b : scenes) {
     const dem::DemScene scene = bench_scene(b);
     dem::ShearRun run = dem::start_shear(scene, prepared(scene), 1);
@@ -136,7 +139,9 @@ int run_dem_bench(const BenchOptions& o) {
     for (int r = 0; r < rounds; ++r) {
       ones.push_back(n / time_steps(run, 1, b.steps));
       twos.push_back(n / time_steps(run, 2, b.steps));
-      if (lammps) refs.push_back(lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string()));
+      if (lammps)
+        refs.push_back(
+            lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string()));
     }
     auto median = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());
@@ -144,8 +149,10 @@ int run_dem_bench(const BenchOptions& o) {
     };
     const double one = median(ones), two = median(twos), ref = refs.empty() ? -1.0 : median(refs);
     std::printf("%-18s %7.0f %12.3e %12.3e %9.2f ", b.name, n, one, two, two / one);
-    if (ref > 0) std::printf("%12.3e %12.2f\n", ref, one / ref);
-    else std::printf("%12s %12s\n", "n/a", "n/a");
+    if (ref > 0)
+      std::printf("%12.3e %12.2f\n", ref, one / ref);
+    else
+      std::printf("%12s %12s\n", "n/a", "n/a");
     std::fflush(stdout);
   }
   if (!lammps && !o.skip_reference) std::printf("(LAMMPS not found: `scripts/setup.sh --bench` installs it)\n");

@@ -282,10 +282,14 @@ std::string sample_cache_path(const dem::SampleSpec& spec, const std::string& ca
 
 std::string default_cache_dir() {
   std::filesystem::path dir;
-  if (const char* env = std::getenv("GOUGE_CACHE_DIR"); env && *env) dir = env;
-  else if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) dir = std::filesystem::path(xdg) / "gouge";
-  else if (const char* home = std::getenv("HOME"); home && *home) dir = std::filesystem::path(home) / ".cache" / "gouge";
-  else dir = ".gouge-cache";
+  if (const char* env = std::getenv("GOUGE_CACHE_DIR"); env && *env)
+    dir = env;
+  else if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    dir = std::filesystem::path(xdg) / "gouge";
+  else if (const char* home = std::getenv("HOME"); home && *home)
+    dir = std::filesystem::path(home) / ".cache" / "gouge";
+  else
+    dir = ".gouge-cache";
   std::filesystem::create_directories(dir);
   return dir.string();
 }

@@ -1,7 +1,6 @@
 #include "coupling/commands.hpp"
 
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,9 +11,9 @@
 #include "coupling/bench.hpp"
 #include "coupling/compare_command.hpp"
 #include "coupling/continuum_run.hpp"
+#include "coupling/dem_command.hpp"
 #include "coupling/fit_command.hpp"
 #include "coupling/sweep_command.hpp"
-#include "coupling/dem_command.hpp"
 #include "coupling/version.hpp"
 
 namespace gouge {
@@ -69,11 +68,13 @@ int run_command_line(int argc, char** argv) {
   plot_cmd->add_option("--laws", plot_laws, "fit file to draw over the data");
   std::string plot_precision, plot_stability, plot_sweep;
   plot_cmd->add_option("--sweep", plot_sweep, "table.csv of a continuum sweep over layer.thickness (SBC; cf. Fig. 8)");
-  plot_cmd->add_option("--precision", plot_precision, "CSV from `gouge bench precision --output` (work-precision chart)");
+  plot_cmd->add_option("--precision", plot_precision,
+                       "CSV from `gouge bench precision --output` (work-precision chart)");
   plot_cmd->add_option("--stability", plot_stability, "CSV from `gouge bench stability --output` (stability map)");
 
   SweepOptions sweep;
-  auto* sweep_cmd = app.add_subcommand("sweep", "many scenes as a grid over keys (continuum in-process, DEM as a campaign)");
+  auto* sweep_cmd =
+      app.add_subcommand("sweep", "many scenes as a grid over keys (continuum in-process, DEM as a campaign)");
   sweep_cmd->add_option("sweep", sweep.path, "sweep file (TOML)")->required();
   sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress on stderr");
 
@@ -110,25 +111,32 @@ int run_command_line(int argc, char** argv) {
   if (*plot_cmd) {
     for (const auto& f : plot_inputs)
       if (!std::filesystem::exists(f)) throw std::invalid_argument(f + ": result file not found");
-    std::string cmd = "/usr/bin/python3 '" + std::string(GOUGE_SOURCE_DIR) + "/coupling/plot/gouge_plot.py' -o '" + plot_dir + "'";
+    std::string cmd =
+        "/usr/bin/python3 '" + std::string(GOUGE_SOURCE_DIR) + "/coupling/plot/gouge_plot.py' -o '" + plot_dir + "'";
     if (!plot_laws.empty()) cmd += " --laws '" + plot_laws + "'";
     if (!plot_precision.empty()) cmd += " --precision '" + plot_precision + "'";
     if (!plot_stability.empty()) cmd += " --stability '" + plot_stability + "'";
     if (!plot_sweep.empty()) cmd += " --sweep '" + plot_sweep + "'";
     for (const auto& f : plot_inputs) cmd += " '" + f + "'";
     const int status = std::system(cmd.c_str());
-    if (status != 0) throw std::runtime_error("plotting failed (needs /usr/bin/python3 with python3-matplotlib and python3-h5py)");
+    if (status != 0)
+      throw std::runtime_error("plotting failed (needs /usr/bin/python3 with python3-matplotlib and python3-h5py)");
     return 0;
   }
   if (*solve_cmd) {
     Scene scene = load_scene(solve_scene, solve_sets);
     if (!solve_laws.empty()) apply_fit_file(scene, solve_laws);
     std::optional<continuum::ModelKind> kind;
-    if (solve_model == "local") kind = continuum::ModelKind::local;
-    else if (solve_model == "ngf") kind = continuum::ModelKind::ngf;
-    else if (solve_model == "localizing") kind = continuum::ModelKind::localizing;
-    else if (solve_model == "auto") kind = continuum::ModelKind::automatic;
-    if (!solve_quiet) std::fprintf(stderr, "gouge %s  solve %s -> %s\n", version().c_str(), solve_scene.c_str(), solve_output.c_str());
+    if (solve_model == "local")
+      kind = continuum::ModelKind::local;
+    else if (solve_model == "ngf")
+      kind = continuum::ModelKind::ngf;
+    else if (solve_model == "localizing")
+      kind = continuum::ModelKind::localizing;
+    else if (solve_model == "auto")
+      kind = continuum::ModelKind::automatic;
+    if (!solve_quiet)
+      std::fprintf(stderr, "gouge %s  solve %s -> %s\n", version().c_str(), solve_scene.c_str(), solve_output.c_str());
     const ContinuumRun run = run_continuum(scene, kind, solve_transient);
     if (!solve_quiet && run.reason != "requested") std::fprintf(stderr, "model auto: %s\n", run.reason.c_str());
     if (run.state == "failed") {
@@ -136,18 +144,20 @@ int run_command_line(int argc, char** argv) {
       return 1;
     }
     write_continuum_result(solve_output, to_toml(scene), run);
-    std::printf("solve %s: model=%s state=%s I=%.4g mu=%.4f V=%.4g phi=%.5f I_c=%.4g regime=%s band_fraction=%.3f cpu=%.3gs\n",
-                solve_output.c_str(), continuum::to_string(run.model), run.state.c_str(), run.profile.inertial_number,
-                run.profile.friction, run.profile.wall_velocity, run.porosity, run.critical_inertial_number,
-                run.regime.c_str(), run.band_fraction, run.cpu_seconds);
+    std::printf(
+        "solve %s: model=%s state=%s I=%.4g mu=%.4f V=%.4g phi=%.5f I_c=%.4g regime=%s band_fraction=%.3f cpu=%.3gs\n",
+        solve_output.c_str(), continuum::to_string(run.model), run.state.c_str(), run.profile.inertial_number,
+        run.profile.friction, run.profile.wall_velocity, run.porosity, run.critical_inertial_number, run.regime.c_str(),
+        run.band_fraction, run.cpu_seconds);
     return 0;
   }
   if (*units_cmd) {
     const units::SiScales si;
     std::printf("gouge units (paper Sect. 3): length d, mass m, force kn*d; time t0 = sqrt(m/kn); rho = 4/pi\n");
-    std::printf("quartz example: d = %g m, E = %g Pa, rho = %g kg/m^3 -> t0 = %.4g s, velocity unit %.4g m/s, "
-                "stress unit %.4g Pa\n",
-                si.diameter_m, si.youngs_modulus_pa, si.density_kg_m3, si.time_s(), si.velocity_m_s(), si.stress_pa());
+    std::printf(
+        "quartz example: d = %g m, E = %g Pa, rho = %g kg/m^3 -> t0 = %.4g s, velocity unit %.4g m/s, "
+        "stress unit %.4g Pa\n",
+        si.diameter_m, si.youngs_modulus_pa, si.density_kg_m3, si.time_s(), si.velocity_m_s(), si.stress_pa());
     return 0;
   }
   return 0;

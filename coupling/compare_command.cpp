@@ -1,10 +1,11 @@
 #include "coupling/compare_command.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 #include "coupling/continuum_run.hpp"
 #include "coupling/hdf5_io.hpp"
@@ -49,10 +50,14 @@ Comparison compare(const CompareOptions& o) {
     scene.dem.loading.wall_velocity = ref.get("wall_velocity");
   }
   std::optional<continuum::ModelKind> kind;
-  if (o.model == "local") kind = continuum::ModelKind::local;
-  else if (o.model == "localizing") kind = continuum::ModelKind::localizing;
-  else if (o.model == "auto") kind = continuum::ModelKind::automatic;
-  else if (o.model == "ngf") kind = continuum::ModelKind::ngf;
+  if (o.model == "local")
+    kind = continuum::ModelKind::local;
+  else if (o.model == "localizing")
+    kind = continuum::ModelKind::localizing;
+  else if (o.model == "auto")
+    kind = continuum::ModelKind::automatic;
+  else if (o.model == "ngf")
+    kind = continuum::ModelKind::ngf;
   const ContinuumRun model = run_continuum(scene, kind, false);
   if (model.state == "failed") throw std::runtime_error("continuum solve failed: " + model.profile.message);
   c.model = continuum::to_string(model.model);
@@ -73,7 +78,8 @@ Comparison compare(const CompareOptions& o) {
   }
   c.profile_rms = used ? std::sqrt(sum / used) : 0.0;
   // Tails at each wall, by the same routine on both profiles.
-  const double ref_bulk = central_rate(ref.y, ref.shear_rate, H), model_bulk = central_rate(p.y, p.shear_rate, p.thickness);
+  const double ref_bulk = central_rate(ref.y, ref.shear_rate, H),
+               model_bulk = central_rate(p.y, p.shear_rate, p.thickness);
   for (int wall = 0; wall < 2; ++wall) {
     c.reference_tail[wall] = fit::fit_tail(ref.y, ref.shear_rate, H, wall, ref_bulk, 0.4 * H);
     c.model_tail[wall] = fit::fit_tail(p.y, p.shear_rate, p.thickness, wall, model_bulk, 0.4 * p.thickness);
@@ -96,7 +102,8 @@ Comparison compare(const CompareOptions& o) {
   }
   if (c.rate_controlled) {
     const ContinuumRun loc_model = run_continuum(scene, continuum::ModelKind::localizing, false);
-    c.localizing_regime = loc_model.state == "failed" ? "failed" : (loc_model.band_fraction < 0.5 ? "localized" : "distributed");
+    c.localizing_regime =
+        loc_model.state == "failed" ? "failed" : (loc_model.band_fraction < 0.5 ? "localized" : "distributed");
   } else {
     c.localizing_regime = "n/a (SBC)";
   }
@@ -108,19 +115,24 @@ Comparison compare(const CompareOptions& o) {
 int run_compare(const CompareOptions& o) {
   const Comparison c = compare(o);
   std::printf("compare %s against %s:\n", o.input.c_str(), c.model.c_str());
-  std::printf("  velocity profile: RMS(v/V) difference %.4f, largest at y/H = %.3f\n", c.profile_rms, c.profile_worst_y);
+  std::printf("  velocity profile: RMS(v/V) difference %.4f, largest at y/H = %.3f\n", c.profile_rms,
+              c.profile_worst_y);
   const char* wall_name[2] = {"bottom", "top"};
   for (int w = 0; w < 2; ++w)
-    std::printf("  tail decay length at the %s wall: reference %.3g +- %.2g d (%s), model %.3g +- %.2g d (%s)\n", wall_name[w],
-                c.reference_tail[w].length, c.reference_tail[w].length_err, fit::to_string(c.reference_tail[w].status),
-                c.model_tail[w].length, c.model_tail[w].length_err, fit::to_string(c.model_tail[w].status));
-  if (c.rate_controlled) std::printf("  RBC: mu reference %.4f, model %.4f\n", c.reference_friction, c.model_friction);
+    std::printf("  tail decay length at the %s wall: reference %.3g +- %.2g d (%s), model %.3g +- %.2g d (%s)\n",
+                wall_name[w], c.reference_tail[w].length, c.reference_tail[w].length_err,
+                fit::to_string(c.reference_tail[w].status), c.model_tail[w].length, c.model_tail[w].length_err,
+                fit::to_string(c.model_tail[w].status));
+  if (c.rate_controlled)
+    std::printf("  RBC: mu reference %.4f, model %.4f\n", c.reference_friction, c.model_friction);
   else
     std::printf("  SBC: I reference %.4g, model %.4g, Eq. 6 (N shift) %.4g\n", c.reference_inertial, c.model_inertial,
                 c.eq6_inertial);
   std::printf("  regime: reference %s", c.reference_regime.c_str());
-  if (c.reference_banded_fraction >= 0) std::printf(" (%.0f%% of frames banded against the null)", 100 * c.reference_banded_fraction);
-  std::printf(", criterion I vs I_c %s, localizing model %s\n", c.criterion_regime.c_str(), c.localizing_regime.c_str());
+  if (c.reference_banded_fraction >= 0)
+    std::printf(" (%.0f%% of frames banded against the null)", 100 * c.reference_banded_fraction);
+  std::printf(", criterion I vs I_c %s, localizing model %s\n", c.criterion_regime.c_str(),
+              c.localizing_regime.c_str());
   std::printf("  cost: reference %.3g CPU s, model %.3g CPU s (ratio %.3g)\n", c.reference_cpu, c.model_cpu,
               c.model_cpu > 0 ? c.reference_cpu / c.model_cpu : 0.0);
   if (!o.output.empty()) {

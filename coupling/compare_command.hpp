@@ -16,8 +16,8 @@ struct CompareOptions {
 };
 
 struct Comparison {
-  double profile_rms = 0;           ///< RMS of v/V difference over y/H
-  double profile_worst_y = 0;       ///< y/H where the difference is largest
+  double profile_rms = 0;                         ///< RMS of v/V difference over y/H
+  double profile_worst_y = 0;                     ///< y/H where the difference is largest
   fit::TailFit reference_tail[2], model_tail[2];  ///< bottom, top
   bool rate_controlled = true;
   double reference_friction = 0, model_friction = 0;

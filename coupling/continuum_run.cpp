@@ -1,9 +1,10 @@
 #include "coupling/continuum_run.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <ctime>
 #include <filesystem>
-#include <unistd.h>
 
 #include "coupling/hdf5_io.hpp"
 #include "coupling/result_layout.hpp"
@@ -62,13 +63,15 @@ ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKin
   } else {
     out.profile = rate ? solve_steady_rate(column, V, spec) : solve_steady_stress(column, mu_applied, spec);
     out.state = out.profile.status == SolveStatus::converged ? "steady" : "failed";
-    if (!rate && out.profile.status == SolveStatus::converged && out.profile.wall_velocity <= 0.0) out.state = "stopped";
+    if (!rate && out.profile.status == SolveStatus::converged && out.profile.wall_velocity <= 0.0)
+      out.state = "stopped";
     out.steps = out.profile.iterations;
   }
   out.porosity = global_porosity(out.profile, 6.0);
   out.critical_inertial_number = critical_inertial_number(scene.laws);
   out.regime = out.profile.inertial_number < out.critical_inertial_number ? "localized" : "distributed";
-  out.band_fraction = band_fraction(out.profile.shear_rate, out.profile.wall_velocity / std::max(out.profile.thickness, 1e-300));
+  out.band_fraction =
+      band_fraction(out.profile.shear_rate, out.profile.wall_velocity / std::max(out.profile.thickness, 1e-300));
   out.cpu_seconds = static_cast<double>(std::clock() - clock0) / CLOCKS_PER_SEC;
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;
@@ -78,7 +81,8 @@ void write_continuum_result(const std::string& path, const std::string& toml, co
   using namespace io;
   if (run.state == "failed") {
     for (double v : run.profile.velocity)
-      if (!std::isfinite(v)) throw std::runtime_error("continuum solve failed with non-finite values: " + run.profile.message);
+      if (!std::isfinite(v))
+        throw std::runtime_error("continuum solve failed with non-finite values: " + run.profile.message);
   }
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {

@@ -15,12 +15,12 @@ struct ContinuumRun {
   continuum::SteadyProfile profile;  ///< steady, or the transient's final state
   std::optional<continuum::TransientResult> transient;
   continuum::ModelKind model = continuum::ModelKind::ngf;
-  std::string reason;                ///< why this model (auto) or "requested"
-  std::string state;                 ///< steady | stopped | transient | failed
-  double porosity = 0.0;             ///< global, 6 d excluded at each wall
+  std::string reason;     ///< why this model (auto) or "requested"
+  std::string state;      ///< steady | stopped | transient | failed
+  double porosity = 0.0;  ///< global, 6 d excluded at each wall
   double critical_inertial_number = 0.0;
-  std::string regime;                ///< localized | distributed (I against I_c, Eq. 11)
-  double band_fraction = 0.0;        ///< share of the layer shearing faster than V/H
+  std::string regime;          ///< localized | distributed (I against I_c, Eq. 11)
+  double band_fraction = 0.0;  ///< share of the layer shearing faster than V/H
   double cpu_seconds = 0.0, wall_seconds = 0.0;
   long steps = 0;
 };

@@ -80,7 +80,9 @@ int run_dem(const DemOptions& o) {
     if (std::filesystem::exists(sample_path)) {
       sample = io::load_sample(sample_path);
     } else {
-      if (!o.quiet) std::fprintf(stderr, "preparing sample (seed %llu) ...\n", static_cast<unsigned long long>(scene.dem.sample.seed));
+      if (!o.quiet)
+        std::fprintf(stderr, "preparing sample (seed %llu) ...\n",
+                     static_cast<unsigned long long>(scene.dem.sample.seed));
       dem::PreparationOptions prep;
       prep.threads = o.threads;
       sample = dem::prepare_sample(scene.dem.sample, prep);
@@ -96,8 +98,9 @@ int run_dem(const DemOptions& o) {
   } catch (const dem::BlowUp& e) {
     observer.progress().finish();
     const bool kept = std::filesystem::exists(checkpoint);
-    std::fprintf(stderr, "gouge dem: numerical blow-up at step %llu: %s; %s%s\n", static_cast<unsigned long long>(e.step),
-                 e.what(), kept ? "last checkpoint kept in " : "no checkpoint was written before it",
+    std::fprintf(stderr, "gouge dem: numerical blow-up at step %llu: %s; %s%s\n",
+                 static_cast<unsigned long long>(e.step), e.what(),
+                 kept ? "last checkpoint kept in " : "no checkpoint was written before it",
                  kept ? checkpoint.c_str() : "");
     return 1;
   }

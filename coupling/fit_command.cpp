@@ -17,7 +17,8 @@ FitReport fit_runs(const FitOptions& o) {
   std::vector<double> sbc_mu, sbc_N, sbc_I, sbc_I_err;
   for (const auto& path : o.inputs) {
     const ResultFile r = read_result(path);
-    if (r.engine != "dem") throw std::invalid_argument(path + ": a " + r.engine + " result; gouge fit takes DEM results");
+    if (r.engine != "dem")
+      throw std::invalid_argument(path + ": a " + r.engine + " result; gouge fit takes DEM results");
     if (r.state != "steady") {
       std::fprintf(stderr, "gouge fit: skipping %s (state %s)\n", path.c_str(), r.state.c_str());
       continue;
@@ -39,12 +40,14 @@ FitReport fit_runs(const FitOptions& o) {
       sbc_I_err.push_back(0.05 * I);
     }
   }
-  if (report.runs == 0) throw std::invalid_argument("gouge fit: none of the files holds a steady run (the fit set is empty)");
+  if (report.runs == 0)
+    throw std::invalid_argument("gouge fit: none of the files holds a steady run (the fit set is empty)");
   report.inertial_min = *std::min_element(I_all.begin(), I_all.end());
   report.inertial_max = *std::max_element(I_all.begin(), I_all.end());
   auto power = [&](const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& s, double c,
                    double a, double b) {
-    return o.bootstrap > 0 ? fit::fit_power_law_bootstrap(x, y, s, c, a, b, o.bootstrap, 1) : fit::fit_power_law(x, y, s, c, a, b);
+    return o.bootstrap > 0 ? fit::fit_power_law_bootstrap(x, y, s, c, a, b, o.bootstrap, 1)
+                           : fit::fit_power_law(x, y, s, c, a, b);
   };
   report.friction = power(I_rbc, mu_rbc, mu_err, 0.258, 0.85, 0.81);
   report.porosity = power(I_all, phi, phi_err, 0.1858, 0.224, 0.85);
@@ -73,7 +76,8 @@ std::string fit_file_text(const FitReport& r) {
     put("phi_b", r.porosity.exponent, r.porosity.exponent_ci);
   }
   if (r.c_N.status == fit::FitStatus::converged) put("c_N", r.c_N.value, r.c_N.ci);
-  t << "\n[fit]\nruns = " << r.runs << "\nchi2_dof = " << (r.friction.status == fit::FitStatus::converged ? r.friction.chi2_dof : 0.0)
+  t << "\n[fit]\nruns = " << r.runs
+    << "\nchi2_dof = " << (r.friction.status == fit::FitStatus::converged ? r.friction.chi2_dof : 0.0)
     << "\nchi2_dof_porosity = " << (r.porosity.status == fit::FitStatus::converged ? r.porosity.chi2_dof : 0.0)
     << "\ninertial_number_range = [" << r.inertial_min << ", " << r.inertial_max << "]\n"
     << "friction_status = \"" << fit::to_string(r.friction.status) << "\"\nporosity_status = \""
@@ -88,16 +92,19 @@ int run_fit(const FitOptions& o) {
   if (r.friction.status == fit::FitStatus::converged)
     std::printf(" mu_qs=%.4f a=%.3f b=%.3f chi2/dof=%.2f", r.friction.offset, r.friction.amplitude, r.friction.exponent,
                 r.friction.chi2_dof);
-  else std::printf(" (%s)", r.friction.message.c_str());
+  else
+    std::printf(" (%s)", r.friction.message.c_str());
   std::printf("; phi: %s", fit::to_string(r.porosity.status));
   if (r.porosity.status == fit::FitStatus::converged)
     std::printf(" phi_qs=%.5f a=%.3f b=%.3f", r.porosity.offset, r.porosity.amplitude, r.porosity.exponent);
-  else std::printf(" (%s)", r.porosity.message.c_str());
+  else
+    std::printf(" (%s)", r.porosity.message.c_str());
   if (r.c_N.status == fit::FitStatus::converged) std::printf("; c_N=%.3f", r.c_N.value);
   std::printf("\n");
   const bool none = r.friction.status != fit::FitStatus::converged && r.porosity.status != fit::FitStatus::converged;
   if (none) {
-    std::fprintf(stderr, "gouge fit: no law could be fitted (%s; %s)\n", r.friction.message.c_str(), r.porosity.message.c_str());
+    std::fprintf(stderr, "gouge fit: no law could be fitted (%s; %s)\n", r.friction.message.c_str(),
+                 r.porosity.message.c_str());
     return 1;
   }
   return 0;

@@ -14,9 +14,12 @@ namespace gouge::fit {
 
 const char* to_string(FitStatus status) {
   switch (status) {
-    case FitStatus::converged: return "converged";
-    case FitStatus::not_converged: return "not_converged";
-    case FitStatus::too_few_points: return "too_few_points";
+    case FitStatus::converged:
+      return "converged";
+    case FitStatus::not_converged:
+      return "not_converged";
+    case FitStatus::too_few_points:
+      return "too_few_points";
   }
   return "?";
 }

@@ -18,7 +18,7 @@ struct Interval {
 struct PowerLawFit {
   FitStatus status = FitStatus::too_few_points;
   double offset = 0, amplitude = 0, exponent = 0;  ///< y = offset + amplitude x^exponent
-  Interval offset_ci, amplitude_ci, exponent_ci;  ///< 95%
+  Interval offset_ci, amplitude_ci, exponent_ci;   ///< 95%
   double chi2_dof = 0;
   std::size_t points = 0;
   std::string message;

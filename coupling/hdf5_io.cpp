@@ -8,14 +8,29 @@ namespace {
 void close_id(hid_t id) {
   if (id < 0) return;
   switch (H5Iget_type(id)) {
-    case H5I_FILE: H5Fclose(id); break;
-    case H5I_GROUP: H5Gclose(id); break;
-    case H5I_DATASET: H5Dclose(id); break;
-    case H5I_DATASPACE: H5Sclose(id); break;
-    case H5I_DATATYPE: H5Tclose(id); break;
-    case H5I_ATTR: H5Aclose(id); break;
-    case H5I_GENPROP_LST: H5Pclose(id); break;
-    default: break;
+    case H5I_FILE:
+      H5Fclose(id);
+      break;
+    case H5I_GROUP:
+      H5Gclose(id);
+      break;
+    case H5I_DATASET:
+      H5Dclose(id);
+      break;
+    case H5I_DATASPACE:
+      H5Sclose(id);
+      break;
+    case H5I_DATATYPE:
+      H5Tclose(id);
+      break;
+    case H5I_ATTR:
+      H5Aclose(id);
+      break;
+    case H5I_GENPROP_LST:
+      H5Pclose(id);
+      break;
+    default:
+      break;
   }
 }
 
@@ -60,7 +75,8 @@ H5Handle open_file(const std::string& path) {
 }
 
 H5Handle create_group(hid_t parent, const std::string& name) {
-  return H5Handle(check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate(" + name + ")"));
+  return H5Handle(
+      check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate(" + name + ")"));
 }
 
 H5Handle open_group(hid_t parent, const std::string& name) {
@@ -97,7 +113,8 @@ void write_attribute(hid_t object, const std::string& name, const std::string& v
   check(H5Tset_size(type, value.empty() ? 1 : value.size()), "H5Tset_size");
   check(H5Tset_cset(type, H5T_CSET_UTF8), "H5Tset_cset");
   H5Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
-  H5Handle attr(check(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "H5Acreate(" + name + ")"));
+  H5Handle attr(
+      check(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "H5Acreate(" + name + ")"));
   const std::string padded = value.empty() ? std::string(1, '\0') : value;
   check(H5Awrite(attr, type, padded.data()), "H5Awrite(" + name + ")");
 }
@@ -107,7 +124,8 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<doub
   H5Handle space(check(H5Screate_simple(1, dims, nullptr), "H5Screate_simple"));
   H5Handle set(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      "H5Dcreate(" + name + ")"));
-  if (!values.empty()) check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dwrite(" + name + ")");
+  if (!values.empty())
+    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dwrite(" + name + ")");
 }
 
 void write_dataset(hid_t parent, const std::string& name, const std::vector<std::vector<double>>& rows) {
@@ -122,7 +140,8 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<std:
   H5Handle space(check(H5Screate_simple(2, dims, nullptr), "H5Screate_simple"));
   H5Handle set(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      "H5Dcreate(" + name + ")"));
-  if (!flat.empty()) check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "H5Dwrite(" + name + ")");
+  if (!flat.empty())
+    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "H5Dwrite(" + name + ")");
 }
 
 bool has_attribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
@@ -161,7 +180,8 @@ std::vector<double> read_dataset(hid_t parent, const std::string& name) {
   H5Handle space(check(H5Dget_space(set), "H5Dget_space"));
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   std::vector<double> values(static_cast<std::size_t>(n));
-  if (n > 0) check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dread(" + name + ")");
+  if (n > 0)
+    check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dread(" + name + ")");
   return values;
 }
 
@@ -173,7 +193,8 @@ std::vector<std::vector<double>> read_dataset_2d(hid_t parent, const std::string
   if (H5Sget_simple_extent_ndims(space) != 2) throw std::invalid_argument("dataset " + name + " is not 2D");
   H5Sget_simple_extent_dims(space, dims, nullptr);
   std::vector<double> flat(dims[0] * dims[1]);
-  if (!flat.empty()) check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "H5Dread(" + name + ")");
+  if (!flat.empty())
+    check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "H5Dread(" + name + ")");
   std::vector<std::vector<double>> rows(dims[0]);
   for (hsize_t r = 0; r < dims[0]; ++r) rows[r].assign(flat.begin() + r * dims[1], flat.begin() + (r + 1) * dims[1]);
   return rows;

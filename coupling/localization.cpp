@@ -4,7 +4,6 @@
 #include <cmath>
 #include <random>
 
-
 namespace gouge {
 
 double localization_index(const std::vector<double>& v, const std::vector<double>& y, double H, double* centre) {
@@ -80,8 +79,10 @@ LocalizationReport analyse_localization(const std::vector<std::vector<double>>& 
     for (std::size_t k = 1; k + 1 < slabs; ++k) {
       if (y[k] < 6.0 || y[k] > H - 6.0) continue;
       const double rate = (velocity[f][k + 1] - velocity[f][k - 1]) / (y[k + 1] - y[k - 1]);
-      if (rate > mean_rate) in += porosity[f][k], ++n_in;
-      else out_sum += porosity[f][k], ++n_out;
+      if (rate > mean_rate)
+        in += porosity[f][k], ++n_in;
+      else
+        out_sum += porosity[f][k], ++n_out;
     }
   out.porosity_inside = n_in ? in / n_in : 0.0;
   out.porosity_outside = n_out ? out_sum / n_out : 0.0;

@@ -14,10 +14,10 @@
 namespace gouge {
 
 struct LocalizationReport {
-  std::vector<double> index, centre;  ///< per frame (share of H; height)
-  double null_threshold = 0;          ///< 5th percentile of the null's index
-  double banded_fraction = 0;         ///< frames below the threshold
-  double centre_spread = 0;           ///< std of band centres over banded frames (migration)
+  std::vector<double> index, centre;                 ///< per frame (share of H; height)
+  double null_threshold = 0;                         ///< 5th percentile of the null's index
+  double banded_fraction = 0;                        ///< frames below the threshold
+  double centre_spread = 0;                          ///< std of band centres over banded frames (migration)
   double porosity_inside = 0, porosity_outside = 0;  ///< over all frames, gammadot H/V >< 1
   std::size_t frames = 0;
 };

@@ -1,7 +1,6 @@
 // gouge: the command line. Each verb fills its options and calls one function; errors end
 // here: bad input exits 2, a failed run exits 1 (see README, "Command line").
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <stdexcept>
 

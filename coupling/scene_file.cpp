@@ -1,10 +1,11 @@
 #include "coupling/scene_file.hpp"
 
+#include <toml++/toml.h>
+
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <toml++/toml.h>
 
 namespace gouge {
 
@@ -45,7 +46,8 @@ void read_number(const toml::table* t, const std::string& prefix, const std::str
   throw std::invalid_argument(prefix + key + ": expected a number");
 }
 
-void read_optional(const toml::table* t, const std::string& prefix, const std::string& key, std::optional<double>& out) {
+void read_optional(const toml::table* t, const std::string& prefix, const std::string& key,
+                   std::optional<double>& out) {
   if (!t || !t->get(key)) return;
   double v = 0;
   read_number(t, prefix, key, v);
@@ -134,8 +136,9 @@ Scene scene_from_table(const toml::table& root) {
 
   const toml::table* grains = subtable(root, "grains");
   if (grains)
-    check_keys(*grains, "grains.",
-               {"kn", "kt", "gamma_n", "gamma_t", "mu_g", "size_spread", "size_width", "allow_attraction", "restitution"});
+    check_keys(
+        *grains, "grains.",
+        {"kn", "kt", "gamma_n", "gamma_t", "mu_g", "size_spread", "size_width", "allow_attraction", "restitution"});
   read_number(grains, "grains.", "kn", sample.law.kn);
   read_number(grains, "grains.", "kt", sample.law.kt);
   read_number(grains, "grains.", "gamma_n", sample.law.gamma_n);
@@ -153,7 +156,9 @@ Scene scene_from_table(const toml::table& root) {
   }
 
   const toml::table* layer = subtable(root, "layer");
-  if (layer) check_keys(*layer, "layer.", {"length", "thickness", "preparation_stress", "preshear_strain", "preshear_inertial_number"});
+  if (layer)
+    check_keys(*layer, "layer.",
+               {"length", "thickness", "preparation_stress", "preshear_strain", "preshear_inertial_number"});
   read_number(layer, "layer.", "length", sample.layer.length);
   read_number(layer, "layer.", "thickness", sample.layer.thickness);
   read_number(layer, "layer.", "preparation_stress", sample.preparation_stress);
@@ -166,7 +171,8 @@ Scene scene_from_table(const toml::table& root) {
     if (const toml::node* node = walls->get("spacing")) {
       if (auto text = node->value<std::string>()) {
         if (*text != "touching")
-          throw std::invalid_argument("walls.spacing = \"" + *text + "\": allowed a number in [0.5, 3.0] or \"touching\"");
+          throw std::invalid_argument("walls.spacing = \"" + *text +
+                                      "\": allowed a number in [0.5, 3.0] or \"touching\"");
         sample.walls.touching = true;
       } else {
         read_number(walls, "walls.", "spacing", sample.walls.spacing);
@@ -179,16 +185,22 @@ Scene scene_from_table(const toml::table& root) {
     check_keys(*loading, "loading.", {"mode", "normal_stress", "wall_velocity", "stress_ratio", "inertial_number"});
   std::string mode = "rate";
   read_string(loading, "loading.", "mode", mode);
-  if (mode == "rate") scene.dem.loading.mode = dem::LoadingMode::rate;
-  else if (mode == "stress") scene.dem.loading.mode = dem::LoadingMode::stress;
-  else throw std::invalid_argument("loading.mode = \"" + mode + "\": allowed \"rate\" or \"stress\"");
+  if (mode == "rate")
+    scene.dem.loading.mode = dem::LoadingMode::rate;
+  else if (mode == "stress")
+    scene.dem.loading.mode = dem::LoadingMode::stress;
+  else
+    throw std::invalid_argument("loading.mode = \"" + mode + "\": allowed \"rate\" or \"stress\"");
   read_number(loading, "loading.", "normal_stress", scene.dem.loading.normal_stress);
   read_optional(loading, "loading.", "wall_velocity", scene.dem.loading.wall_velocity);
   read_optional(loading, "loading.", "inertial_number", scene.dem.loading.inertial_number);
   read_optional(loading, "loading.", "stress_ratio", scene.dem.loading.stress_ratio);
-  if (!loading || (!loading->get("wall_velocity") && !loading->get("inertial_number") && !loading->get("stress_ratio"))) {
-    if (scene.dem.loading.mode == dem::LoadingMode::rate) scene.dem.loading.wall_velocity = 1e-3;
-    else scene.dem.loading.stress_ratio = 0.28;
+  if (!loading ||
+      (!loading->get("wall_velocity") && !loading->get("inertial_number") && !loading->get("stress_ratio"))) {
+    if (scene.dem.loading.mode == dem::LoadingMode::rate)
+      scene.dem.loading.wall_velocity = 1e-3;
+    else
+      scene.dem.loading.stress_ratio = 0.28;
   }
 
   const toml::table* run = subtable(root, "run");
@@ -196,8 +208,8 @@ Scene scene_from_table(const toml::table& root) {
   if (run)
     check_keys(*run, "run.",
                {"strain", "seed", "checkpoint_every", "time_step", "skin", "sample_every", "snapshot_every",
-                "samples_per_block", "wall_exclusion", "max_overlap", "stop_inertial_number", "stop_window",
-                "max_time", "trajectory_every", "initial_velocity"});
+                "samples_per_block", "wall_exclusion", "max_overlap", "stop_inertial_number", "stop_window", "max_time",
+                "trajectory_every", "initial_velocity"});
   read_number(run, "run.", "strain", r.strain);
   double seed = static_cast<double>(sample.seed);
   read_count(run, "run.", "seed", seed);
@@ -222,8 +234,9 @@ Scene scene_from_table(const toml::table& root) {
 
   const toml::table* laws = subtable(root, "laws");
   if (laws)
-    check_keys(*laws, "laws.",
-               {"mu_qs", "mu_a", "mu_b", "phi_qs", "phi_a", "phi_b", "c_N", "sbc_exponent", "critical_porosity_excess"});
+    check_keys(
+        *laws, "laws.",
+        {"mu_qs", "mu_a", "mu_b", "phi_qs", "phi_a", "phi_b", "c_N", "sbc_exponent", "critical_porosity_excess"});
   read_number(laws, "laws.", "mu_qs", scene.laws.friction.mu_qs);
   read_number(laws, "laws.", "mu_a", scene.laws.friction.a);
   read_number(laws, "laws.", "mu_b", scene.laws.friction.b);
@@ -237,29 +250,51 @@ Scene scene_from_table(const toml::table& root) {
   const toml::table* model = subtable(root, "model");
   auto& m = scene.model;
   if (model) {
-    Keys allowed = {"kind", "cells", "nonlocal_amplitude", "nonlocal_exponent", "fluidity_form", "dilatancy_barrier",
-                    "fluidity_time", "dilatancy_strain", "end_strain", "relative_tolerance", "absolute_tolerance",
-                    "residual_tolerance", "max_iterations", "auto_accuracy", "top", "bottom"};
+    Keys allowed = {"kind",
+                    "cells",
+                    "nonlocal_amplitude",
+                    "nonlocal_exponent",
+                    "fluidity_form",
+                    "dilatancy_barrier",
+                    "fluidity_time",
+                    "dilatancy_strain",
+                    "end_strain",
+                    "relative_tolerance",
+                    "absolute_tolerance",
+                    "residual_tolerance",
+                    "max_iterations",
+                    "auto_accuracy",
+                    "top",
+                    "bottom"};
     allowed.insert(wall_keys.begin(), wall_keys.end());
     check_keys(*model, "model.", allowed);
     std::string kind = "ngf";
     read_string(model, "model.", "kind", kind);
-    if (kind == "local") m.kind = continuum::ModelKind::local;
-    else if (kind == "ngf") m.kind = continuum::ModelKind::ngf;
-    else if (kind == "localizing") m.kind = continuum::ModelKind::localizing;
-    else if (kind == "auto") m.kind = continuum::ModelKind::automatic;
-    else throw std::invalid_argument("model.kind = \"" + kind + "\": allowed local, ngf, localizing, auto");
+    if (kind == "local")
+      m.kind = continuum::ModelKind::local;
+    else if (kind == "ngf")
+      m.kind = continuum::ModelKind::ngf;
+    else if (kind == "localizing")
+      m.kind = continuum::ModelKind::localizing;
+    else if (kind == "auto")
+      m.kind = continuum::ModelKind::automatic;
+    else
+      throw std::invalid_argument("model.kind = \"" + kind + "\": allowed local, ngf, localizing, auto");
     double cells = m.cells;
     read_count(model, "model.", "cells", cells);
-    if (cells < 3 || cells > 1e6) throw std::invalid_argument("model.cells = " + std::to_string(cells) + ": allowed range [3, 1e6]");
+    if (cells < 3 || cells > 1e6)
+      throw std::invalid_argument("model.cells = " + std::to_string(cells) + ": allowed range [3, 1e6]");
     m.cells = static_cast<int>(cells);
     read_number(model, "model.", "nonlocal_amplitude", m.nonlocal_amplitude);
     read_number(model, "model.", "nonlocal_exponent", m.nonlocal_exponent);
     std::string form = "kamrin_koval";
     read_string(model, "model.", "fluidity_form", form);
-    if (form == "kamrin_koval") m.form = continuum::FluidityForm::kamrin_koval;
-    else if (form == "henann_kamrin") m.form = continuum::FluidityForm::henann_kamrin;
-    else throw std::invalid_argument("model.fluidity_form = \"" + form + "\": allowed kamrin_koval, henann_kamrin");
+    if (form == "kamrin_koval")
+      m.form = continuum::FluidityForm::kamrin_koval;
+    else if (form == "henann_kamrin")
+      m.form = continuum::FluidityForm::henann_kamrin;
+    else
+      throw std::invalid_argument("model.fluidity_form = \"" + form + "\": allowed kamrin_koval, henann_kamrin");
     read_number(model, "model.", "dilatancy_barrier", m.dilatancy_barrier);
     read_number(model, "model.", "fluidity_time", m.fluidity_time);
     read_number(model, "model.", "dilatancy_strain", m.dilatancy_strain);
@@ -312,18 +347,24 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 
 std::string to_toml(const Scene& s) {
   const auto& sample = s.dem.sample;
-  toml::table grains{{"kn", sample.law.kn},           {"kt", sample.law.kt},
-                     {"gamma_n", sample.law.gamma_n}, {"gamma_t", sample.law.gamma_t},
-                     {"mu_g", sample.law.mu_g},       {"size_spread", sample.sizes.spread},
-                     {"size_width", sample.sizes.width}, {"allow_attraction", sample.law.allow_attraction}};
+  toml::table grains{{"kn", sample.law.kn},
+                     {"kt", sample.law.kt},
+                     {"gamma_n", sample.law.gamma_n},
+                     {"gamma_t", sample.law.gamma_t},
+                     {"mu_g", sample.law.mu_g},
+                     {"size_spread", sample.sizes.spread},
+                     {"size_width", sample.sizes.width},
+                     {"allow_attraction", sample.law.allow_attraction}};
   toml::table layer{{"length", sample.layer.length},
                     {"thickness", sample.layer.thickness},
                     {"preparation_stress", sample.preparation_stress},
                     {"preshear_strain", sample.preshear_strain},
                     {"preshear_inertial_number", sample.preshear_inertial_number}};
   toml::table walls;
-  if (sample.walls.touching) walls.insert("spacing", "touching");
-  else walls.insert("spacing", sample.walls.spacing);
+  if (sample.walls.touching)
+    walls.insert("spacing", "touching");
+  else
+    walls.insert("spacing", sample.walls.spacing);
   toml::table loading{{"mode", s.dem.loading.mode == dem::LoadingMode::rate ? "rate" : "stress"},
                       {"normal_stress", s.dem.loading.normal_stress}};
   if (s.dem.loading.wall_velocity) loading.insert("wall_velocity", *s.dem.loading.wall_velocity);
@@ -355,28 +396,31 @@ std::string to_toml(const Scene& s) {
                    {"sbc_exponent", s.laws.sbc_exponent},
                    {"critical_porosity_excess", s.laws.critical_porosity_excess}};
   auto wall_table = [](const continuum::WallCondition& w) {
-    toml::table t{{"wall_condition", continuum::to_string(w.kind)}, {"wall_fluidity", w.fluidity}, {"robin_length", w.robin_length}};
+    toml::table t{{"wall_condition", continuum::to_string(w.kind)},
+                  {"wall_fluidity", w.fluidity},
+                  {"robin_length", w.robin_length}};
     if (w.wall_friction) t.insert("wall_friction", *w.wall_friction);
     if (w.fluidity_ratio) t.insert("wall_fluidity_ratio", *w.fluidity_ratio);
     return t;
   };
   const auto& m = s.model;
-  toml::table model{{"kind", continuum::to_string(m.kind)},
-                    {"cells", m.cells},
-                    {"nonlocal_amplitude", m.nonlocal_amplitude},
-                    {"nonlocal_exponent", m.nonlocal_exponent},
-                    {"fluidity_form", m.form == continuum::FluidityForm::kamrin_koval ? "kamrin_koval" : "henann_kamrin"},
-                    {"dilatancy_barrier", m.dilatancy_barrier},
-                    {"fluidity_time", m.fluidity_time},
-                    {"dilatancy_strain", m.dilatancy_strain},
-                    {"end_strain", m.end_strain},
-                    {"relative_tolerance", m.relative_tolerance},
-                    {"absolute_tolerance", m.absolute_tolerance},
-                    {"residual_tolerance", m.residual_tolerance},
-                    {"max_iterations", m.max_iterations},
-                    {"auto_accuracy", m.auto_accuracy},
-                    {"bottom", wall_table(m.bottom)},
-                    {"top", wall_table(m.top)}};
+  toml::table model{
+      {"kind", continuum::to_string(m.kind)},
+      {"cells", m.cells},
+      {"nonlocal_amplitude", m.nonlocal_amplitude},
+      {"nonlocal_exponent", m.nonlocal_exponent},
+      {"fluidity_form", m.form == continuum::FluidityForm::kamrin_koval ? "kamrin_koval" : "henann_kamrin"},
+      {"dilatancy_barrier", m.dilatancy_barrier},
+      {"fluidity_time", m.fluidity_time},
+      {"dilatancy_strain", m.dilatancy_strain},
+      {"end_strain", m.end_strain},
+      {"relative_tolerance", m.relative_tolerance},
+      {"absolute_tolerance", m.absolute_tolerance},
+      {"residual_tolerance", m.residual_tolerance},
+      {"max_iterations", m.max_iterations},
+      {"auto_accuracy", m.auto_accuracy},
+      {"bottom", wall_table(m.bottom)},
+      {"top", wall_table(m.top)}};
   toml::table root{{"grains", grains}, {"layer", layer}, {"walls", walls}, {"loading", loading},
                    {"run", run},       {"laws", laws},   {"model", model}};
   std::ostringstream out;

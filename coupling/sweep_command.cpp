@@ -1,6 +1,7 @@
 #include "coupling/sweep_command.hpp"
 
 #include <sys/wait.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,7 +10,6 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "coupling/checkpoint.hpp"
@@ -67,7 +67,8 @@ int run_sweep(const SweepOptions& o) {
   for (auto&& [k, v] : sweep) {
     const std::string key(k.str());
     if (key != "scene" && key != "engine" && key != "output" && key != "processes" && key != "model" && key != "grid")
-      throw std::invalid_argument("unknown key " + key + " in " + o.path + " (allowed: scene, engine, output, processes, model, grid)");
+      throw std::invalid_argument("unknown key " + key + " in " + o.path +
+                                  " (allowed: scene, engine, output, processes, model, grid)");
   }
   const std::filesystem::path base_dir = std::filesystem::path(o.path).parent_path();
   const auto scene_rel = sweep["scene"].value<std::string>();
@@ -78,7 +79,8 @@ int run_sweep(const SweepOptions& o) {
     throw std::invalid_argument("engine = \"" + engine + "\": allowed continuum or dem");
   const std::filesystem::path out = base_dir / sweep["output"].value_or<std::string>("sweep");
   const long processes = sweep["processes"].value_or<long>(1);
-  if (processes < 1 || processes > 256) throw std::invalid_argument("processes = " + std::to_string(processes) + ": allowed range [1, 256]");
+  if (processes < 1 || processes > 256)
+    throw std::invalid_argument("processes = " + std::to_string(processes) + ": allowed range [1, 256]");
   const toml::table* grid = sweep["grid"].as_table();
   if (!grid || grid->empty()) throw std::invalid_argument(o.path + ": [grid] is missing or empty");
   std::vector<Axis> axes;
@@ -108,19 +110,24 @@ int run_sweep(const SweepOptions& o) {
     const auto model_name = sweep["model"].value<std::string>();
     std::optional<continuum::ModelKind> kind;
     if (model_name) {
-      if (*model_name == "local") kind = continuum::ModelKind::local;
-      else if (*model_name == "ngf") kind = continuum::ModelKind::ngf;
-      else if (*model_name == "localizing") kind = continuum::ModelKind::localizing;
-      else if (*model_name == "auto") kind = continuum::ModelKind::automatic;
-      else throw std::invalid_argument("model = \"" + *model_name + "\": allowed local, ngf, localizing, auto");
+      if (*model_name == "local")
+        kind = continuum::ModelKind::local;
+      else if (*model_name == "ngf")
+        kind = continuum::ModelKind::ngf;
+      else if (*model_name == "localizing")
+        kind = continuum::ModelKind::localizing;
+      else if (*model_name == "auto")
+        kind = continuum::ModelKind::automatic;
+      else
+        throw std::invalid_argument("model = \"" + *model_name + "\": allowed local, ngf, localizing, auto");
     }
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Scene scene = load_scene(scene_path, sets[i]);
       const ContinuumRun r = run_continuum(scene, kind, false);
       table << name_of(i);
       for (const auto& v : rows[i]) table << "," << v;
-      table << "," << r.state << "," << r.profile.inertial_number << "," << r.profile.friction << "," << r.porosity << ","
-            << r.profile.wall_velocity << "," << r.profile.thickness << "," << r.cpu_seconds << "\n";
+      table << "," << r.state << "," << r.profile.inertial_number << "," << r.profile.friction << "," << r.porosity
+            << "," << r.profile.wall_velocity << "," << r.profile.thickness << "," << r.cpu_seconds << "\n";
     }
   } else {
     // A pool of worker processes; finished scenes are skipped.
@@ -133,7 +140,8 @@ int run_sweep(const SweepOptions& o) {
     while (next < pending.size() || !running.empty()) {
       while (next < pending.size() && static_cast<long>(running.size()) < processes) {
         const std::size_t i = pending[next++];
-        std::vector<std::string> args{o.self, "dem", scene_path, "-o", (out / (name_of(i) + ".h5")).string(), "--resume", "--quiet"};
+        std::vector<std::string> args{o.self,     "dem",    scene_path, "-o", (out / (name_of(i) + ".h5")).string(),
+                                      "--resume", "--quiet"};
         for (const auto& s : sets[i]) args.insert(args.end(), {"--set", s});
         const pid_t pid = fork();
         if (pid == 0) {
@@ -145,7 +153,8 @@ int run_sweep(const SweepOptions& o) {
         }
         if (pid < 0) throw std::runtime_error("sweep: fork failed");
         running[pid] = i;
-        if (!o.quiet) std::fprintf(stderr, "sweep: started %s (%zu of %zu)\n", name_of(i).c_str(), next, pending.size());
+        if (!o.quiet)
+          std::fprintf(stderr, "sweep: started %s (%zu of %zu)\n", name_of(i).c_str(), next, pending.size());
       }
       int status = 0;
       const pid_t done = wait(&status);
@@ -156,7 +165,8 @@ int run_sweep(const SweepOptions& o) {
         std::ofstream(out / (name_of(i) + ".done")) << "ok\n";
       } else {
         ++failures;
-        std::fprintf(stderr, "sweep: %s failed (status %d); rerun the sweep to resume it\n", name_of(i).c_str(), status);
+        std::fprintf(stderr, "sweep: %s failed (status %d); rerun the sweep to resume it\n", name_of(i).c_str(),
+                     status);
       }
     }
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -168,8 +178,8 @@ int run_sweep(const SweepOptions& o) {
         continue;
       }
       const ResultFile r = read_result(path.string());
-      table << "," << r.state << "," << r.get("inertial_number") << "," << r.get("friction") << "," << r.get("porosity") << ","
-            << r.get("wall_velocity") << "," << r.get("thickness") << "," << r.get("cpu_seconds") << "\n";
+      table << "," << r.state << "," << r.get("inertial_number") << "," << r.get("friction") << "," << r.get("porosity")
+            << "," << r.get("wall_velocity") << "," << r.get("thickness") << "," << r.get("cpu_seconds") << "\n";
     }
     if (failures) {
       io::write_file_atomically((out / "table.csv").string(), table.str());
@@ -178,7 +188,8 @@ int run_sweep(const SweepOptions& o) {
     }
   }
   io::write_file_atomically((out / "table.csv").string(), table.str());
-  std::printf("sweep %s: %zu scenes (%s) -> %s\n", o.path.c_str(), rows.size(), engine.c_str(), (out / "table.csv").c_str());
+  std::printf("sweep %s: %zu scenes (%s) -> %s\n", o.path.c_str(), rows.size(), engine.c_str(),
+              (out / "table.csv").c_str());
   return 0;
 }
 

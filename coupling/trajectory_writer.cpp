@@ -38,8 +38,10 @@ void append_row(hid_t set, const void* row, hid_t memtype, const std::vector<hsi
   }
   check(H5Dset_extent(set, size.data()), "H5Dset_extent");
   H5Handle file_space(check(H5Dget_space(set), "H5Dget_space"));
-  check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), "H5Sselect_hyperslab");
-  H5Handle mem_space(check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), "H5Screate_simple"));
+  check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+        "H5Sselect_hyperslab");
+  H5Handle mem_space(
+      check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), "H5Screate_simple"));
   check(H5Dwrite(set, memtype, mem_space, file_space, H5P_DEFAULT, row), "H5Dwrite");
   check(H5Dflush(set), "H5Dflush");
 }
@@ -62,7 +64,8 @@ void string_array_attribute(hid_t object, const char* name, const std::vector<st
 struct TrajectoryWriter::Impl {
   std::string path, xdmf_path;
   H5Handle file;
-  H5Handle position, position_step, position_time, velocity, velocity_step, velocity_time, omega, omega_step, omega_time;
+  H5Handle position, position_step, position_time, velocity, velocity_step, velocity_time, omega, omega_step,
+      omega_time;
   hsize_t particles = 0;
   std::uint64_t frames = 0;
   std::vector<double> times;
@@ -70,7 +73,8 @@ struct TrajectoryWriter::Impl {
   void write_xdmf() const {
     std::ostringstream x;
     const std::string h5 = std::filesystem::path(path).filename().string();
-    x << "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    x << "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"grains\" GridType=\"Collection\" "
+         "CollectionType=\"Temporal\">\n";
     for (std::uint64_t f = 0; f < frames; ++f) {
       x << "<Grid Name=\"frame" << f << "\"><Time Value=\"" << times[f] << "\"/>\n"
         << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << particles << "\"/>\n"
@@ -78,9 +82,10 @@ struct TrajectoryWriter::Impl {
         << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << f << " 0 0 1 1 1 1 " << particles << " 2</DataItem>"
         << "<DataItem Dimensions=\"" << frames << " " << particles << " 2\" Format=\"HDF\">" << h5
         << ":/particles/all/position/value</DataItem></DataItem></Geometry>\n"
-        << "<Attribute Name=\"radius\" Center=\"Node\"><DataItem Dimensions=\"" << particles << "\" Format=\"HDF\">" << h5
-        << ":/particles/all/radius</DataItem></Attribute>\n"
-        << "<Attribute Name=\"velocity\" Center=\"Node\" AttributeType=\"Vector\"><DataItem ItemType=\"HyperSlab\" Dimensions=\""
+        << "<Attribute Name=\"radius\" Center=\"Node\"><DataItem Dimensions=\"" << particles << "\" Format=\"HDF\">"
+        << h5 << ":/particles/all/radius</DataItem></Attribute>\n"
+        << "<Attribute Name=\"velocity\" Center=\"Node\" AttributeType=\"Vector\"><DataItem ItemType=\"HyperSlab\" "
+           "Dimensions=\""
         << particles << " 2\"><DataItem Dimensions=\"3 3\" Format=\"XML\">" << f << " 0 0 1 1 1 1 " << particles
         << " 2</DataItem><DataItem Dimensions=\"" << frames << " " << particles << " 2\" Format=\"HDF\">" << h5
         << ":/particles/all/velocity/value</DataItem></DataItem></Attribute>\n</Grid>\n";
@@ -153,9 +158,11 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const dem::ShearRun&
     const std::vector<double> radius = run.system.grains.radius;
     write_dataset(all, "radius", radius);
     std::vector<double> species(n);
-    for (hsize_t i = 0; i < n; ++i) species[i] = run.system.grains.is_wall(i) ? (i < run.system.grains.top_begin() ? 1 : 2) : 0;
+    for (hsize_t i = 0; i < n; ++i)
+      species[i] = run.system.grains.is_wall(i) ? (i < run.system.grains.top_begin() ? 1 : 2) : 0;
     write_dataset(all, "species", species);  // 0 free, 1 bottom wall, 2 top wall
-    auto element = [&](const char* name, const std::vector<hsize_t>& inner, H5Handle& value, H5Handle& step, H5Handle& time) {
+    auto element = [&](const char* name, const std::vector<hsize_t>& inner, H5Handle& value, H5Handle& step,
+                       H5Handle& time) {
       H5Handle g = create_group(all, name);
       value = create_series(g, "value", H5T_IEEE_F64LE, inner);
       step = create_series(g, "step", H5T_STD_I64LE, {});

@@ -1,9 +1,9 @@
 #include "dem/contact_forces.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <omp.h>
 
 namespace gouge::dem {
 
@@ -15,9 +15,9 @@ struct RowResult {
 };
 
 template <bool Record>
-RowResult contact_rows(const LinearSpringDashpot& law, double dt, const Box& box, const Grains& g,
-                       NeighbourList& list, std::uint32_t row_begin, std::uint32_t row_end, double* fx,
-                       double* fy, double* torque, ContactRecord* record) {
+RowResult contact_rows(const LinearSpringDashpot& law, double dt, const Box& box, const Grains& g, NeighbourList& list,
+                       std::uint32_t row_begin, std::uint32_t row_end, double* fx, double* fy, double* torque,
+                       ContactRecord* record) {
   RowResult result;
   const double* x = g.x.data();
   const double* y = g.y.data();
@@ -33,8 +33,10 @@ RowResult contact_rows(const LinearSpringDashpot& law, double dt, const Box& box
     for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) {
       const std::uint32_t j = list.partner[k];
       double dx = x[j] - xi;
-      if (dx > half_length) dx -= box.length;
-      else if (dx < -half_length) dx += box.length;
+      if (dx > half_length)
+        dx -= box.length;
+      else if (dx < -half_length)
+        dx += box.length;
       const double dy = y[j] - yi;
       const double reach = ri + rad[j];
       const double dist_sq = dx * dx + dy * dy;
@@ -122,8 +124,7 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
 }
 
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
-                                      NeighbourList& list, ForceWorkspace& ws, int threads,
-                                      ContactRecord* record) {
+                                      NeighbourList& list, ForceWorkspace& ws, int threads, ContactRecord* record) {
   const std::size_t n = g.size();
   std::fill(g.fx.begin(), g.fx.end(), 0.0);
   std::fill(g.fy.begin(), g.fy.end(), 0.0);

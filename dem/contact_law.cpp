@@ -10,7 +10,8 @@ double contact_angular_frequency(const LinearSpringDashpot& law, double m_eff) {
   const double omega0_sq = law.kn / m_eff;
   const double beta = 0.5 * law.gamma_n;
   const double omega_sq = omega0_sq - beta * beta;
-  if (omega_sq <= 0.0) throw std::invalid_argument("grains.gamma_n: overdamped contact, need gamma_n < 2 sqrt(kn/m_eff)");
+  if (omega_sq <= 0.0)
+    throw std::invalid_argument("grains.gamma_n: overdamped contact, need gamma_n < 2 sqrt(kn/m_eff)");
   return std::sqrt(omega_sq);
 }
 

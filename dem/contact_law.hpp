@@ -29,11 +29,11 @@ namespace gouge::dem {
 
 /// Contact parameters (Table 1 defaults).
 struct LinearSpringDashpot {
-  double kn = 1.0;        ///< normal stiffness, kn
-  double kt = 0.5;        ///< tangential stiffness, kn
-  double gamma_n = 0.5;   ///< normal damping rate, 1/t0 (multiplies m_eff)
-  double gamma_t = 0.0;   ///< tangential damping rate, 1/t0
-  double mu_g = 0.5;      ///< grain surface friction coefficient
+  double kn = 1.0;                ///< normal stiffness, kn
+  double kt = 0.5;                ///< tangential stiffness, kn
+  double gamma_n = 0.5;           ///< normal damping rate, 1/t0 (multiplies m_eff)
+  double gamma_t = 0.0;           ///< tangential damping rate, 1/t0
+  double mu_g = 0.5;              ///< grain surface friction coefficient
   bool allow_attraction = false;  ///< Eq. 1 as written (dashpot may pull during separation)
 };
 
@@ -53,9 +53,8 @@ struct TangentialContact {
 };
 
 /// Eq. 2 with the Coulomb cap: advance lambda by v_t dt and return the capped force.
-inline TangentialContact tangential_force(const LinearSpringDashpot& law, double displacement,
-                                          double tangential_speed, double dt, double normal_force_magnitude,
-                                          double m_eff) {
+inline TangentialContact tangential_force(const LinearSpringDashpot& law, double displacement, double tangential_speed,
+                                          double dt, double normal_force_magnitude, double m_eff) {
   const double lambda = displacement + tangential_speed * dt;
   const double trial = law.kt * lambda + law.gamma_t * m_eff * tangential_speed;
   const double cap = law.mu_g * (normal_force_magnitude > 0.0 ? normal_force_magnitude : 0.0);
@@ -78,8 +77,7 @@ double restitution(const LinearSpringDashpot& law, double m_eff);
 /// The physical parameterisation: kn and gamma_n that give restitution e and collision time
 /// t_c (Eq. 1 as written, no clamping) for reduced mass m_eff; other fields from `base`.
 /// Throws std::invalid_argument when e is outside (0, 1] or t_c or m_eff is not positive.
-LinearSpringDashpot from_restitution(double e, double contact_time, double m_eff,
-                                     LinearSpringDashpot base = {});
+LinearSpringDashpot from_restitution(double e, double contact_time, double m_eff, LinearSpringDashpot base = {});
 
 /// Largest stable velocity-Verlet step for contacts between grains of the given smallest
 /// mass: 2 / omega_max over the normal mode (m_eff = m_min / 2, and m_min against a fixed

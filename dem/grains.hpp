@@ -27,8 +27,8 @@ struct Grains {
   bool is_wall(std::size_t i) const { return i >= free_count; }
 
   void resize(std::size_t n) {
-    for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia,
-                    &inv_contact_mass})
+    for (auto* v :
+         {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia, &inv_contact_mass})
       v->assign(n, 0.0);
   }
 };

@@ -197,8 +197,7 @@ double kinetic_energy(const System& s) {
   const Grains& g = s.grains;
   double e = 0.0;
   for (std::size_t i = 0; i < g.free_count; ++i)
-    e += 0.5 * g.mass[i] * (g.vx[i] * g.vx[i] + g.vy[i] * g.vy[i]) +
-         0.5 * g.omega[i] * g.omega[i] / g.inv_inertia[i];
+    e += 0.5 * g.mass[i] * (g.vx[i] * g.vx[i] + g.vy[i] * g.vy[i]) + 0.5 * g.omega[i] * g.omega[i] / g.inv_inertia[i];
   return e + 0.5 * s.top.mass * (s.top.vx * s.top.vx + s.top.vy * s.top.vy);
 }
 
@@ -210,8 +209,7 @@ double elastic_energy(const System& s) {
       const std::size_t j = s.list.partner[k];
       const double dx = s.box.min_image(g.x[j] - g.x[i]), dy = g.y[j] - g.y[i];
       const double overlap = g.radius[i] + g.radius[j] - std::sqrt(dx * dx + dy * dy);
-      if (overlap > 0.0)
-        e += 0.5 * s.law.kn * overlap * overlap + 0.5 * s.law.kt * s.list.spring[k] * s.list.spring[k];
+      if (overlap > 0.0) e += 0.5 * s.law.kn * overlap * overlap + 0.5 * s.law.kt * s.list.spring[k] * s.list.spring[k];
     }
   return e;
 }

@@ -65,8 +65,8 @@ SeriesSample measure_series(const System& s, double strain, double wall_exclusio
   out.first_layer_top_vx = top_n ? top_v / static_cast<double>(top_n) : 0.0;
   double kinetic = 0.0;
   for (std::size_t i = 0; i < g.free_count; ++i)
-    kinetic += 0.5 * g.mass[i] * (g.vx[i] * g.vx[i] + g.vy[i] * g.vy[i]) +
-               0.5 * g.omega[i] * g.omega[i] / g.inv_inertia[i];
+    kinetic +=
+        0.5 * g.mass[i] * (g.vx[i] * g.vx[i] + g.vy[i] * g.vy[i]) + 0.5 * g.omega[i] * g.omega[i] / g.inv_inertia[i];
   out.kinetic_energy = kinetic;
   return out;
 }

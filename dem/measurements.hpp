@@ -18,14 +18,14 @@ namespace gouge::dem {
 
 struct SeriesSample {
   double time = 0.0;
-  double strain = 0.0;               ///< top-wall displacement / H
+  double strain = 0.0;  ///< top-wall displacement / H
   double top_velocity_x = 0.0;
-  double thickness = 0.0;            ///< H
+  double thickness = 0.0;               ///< H
   double shear_stress_boundary = 0.0;   ///< sigma_xy(H) = -F_x(contacts on top wall) / L
   double normal_stress_boundary = 0.0;  ///< sigma_yy(H) = F_y(contacts on top wall) / L
-  double friction_boundary = 0.0;    ///< sigma_xy(H) / N
-  double porosity = 0.0;             ///< global, excluding `wall_exclusion` d near each wall
-  double com_velocity_x = 0.0;       ///< mass-weighted mean x velocity of free grains
+  double friction_boundary = 0.0;       ///< sigma_xy(H) / N
+  double porosity = 0.0;                ///< global, excluding `wall_exclusion` d near each wall
+  double com_velocity_x = 0.0;          ///< mass-weighted mean x velocity of free grains
   double kinetic_energy = 0.0;
   double first_layer_bottom_vx = 0.0;  ///< mean vx of free grains centred within 1.5 d of the bottom line
   double first_layer_top_vx = 0.0;     ///< the same at the top wall
@@ -42,11 +42,11 @@ SlabGrid make_slab_grid(double bottom, double thickness, double target_width = 2
 
 /// One instantaneous profile, per slab.
 struct SlabSample {
-  std::vector<double> solid_area;     ///< area of all grains (walls included) inside the slab
-  std::vector<double> free_area;      ///< area of free grains inside the slab
-  std::vector<double> area_velocity;  ///< sum of (area inside slab) x vx over free grains
+  std::vector<double> solid_area;            ///< area of all grains (walls included) inside the slab
+  std::vector<double> free_area;             ///< area of free grains inside the slab
+  std::vector<double> area_velocity;         ///< sum of (area inside slab) x vx over free grains
   std::vector<double> stress_xy, stress_yy;  ///< per slab area
-  std::vector<double> velocity() const;  ///< area-weighted vx
+  std::vector<double> velocity() const;      ///< area-weighted vx
   std::vector<double> porosity(double slab_area) const;
 };
 

@@ -134,8 +134,7 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
   list.thread_rows[static_cast<std::size_t>(parts)] = static_cast<std::uint32_t>(n);
 }
 
-std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Grains& g, const Box& box,
-                                                                       double skin) {
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Grains& g, const Box& box, double skin) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (std::uint32_t i = 0; i < g.size(); ++i)
     for (std::uint32_t j = i + 1; j < g.size(); ++j)

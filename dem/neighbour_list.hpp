@@ -13,11 +13,11 @@
 namespace gouge::dem {
 
 struct NeighbourList {
-  double skin = 0.3;                    ///< extra distance beyond contact, d
-  std::vector<std::uint32_t> start;     ///< row starts, size n + 1
-  std::vector<std::uint32_t> partner;   ///< j for each entry (j > i)
-  std::vector<double> spring;           ///< lambda for each entry; 0 when not in contact
-  std::vector<double> x_ref, y_ref;     ///< positions at the last build
+  double skin = 0.3;                       ///< extra distance beyond contact, d
+  std::vector<std::uint32_t> start;        ///< row starts, size n + 1
+  std::vector<std::uint32_t> partner;      ///< j for each entry (j > i)
+  std::vector<double> spring;              ///< lambda for each entry; 0 when not in contact
+  std::vector<double> x_ref, y_ref;        ///< positions at the last build
   std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance entries over threads
   std::uint64_t builds = 0;
 };

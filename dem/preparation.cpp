@@ -90,7 +90,8 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   const double rows = std::ceil(static_cast<double>(n_free) / static_cast<double>(columns));
   s.bottom_y = 0.0;
   s.top.y = (rows + 1.0) * pitch;
-  for (std::size_t k = 0; k < g.bottom_count; ++k) set_grain(g, g.bottom_begin() + k, bottom.x[k], 0.0, bottom.diameter[k]);
+  for (std::size_t k = 0; k < g.bottom_count; ++k)
+    set_grain(g, g.bottom_begin() + k, bottom.x[k], 0.0, bottom.diameter[k]);
   s.top.offset_x = top.x;
   s.top.mass = 0.0;
   for (std::size_t k = 0; k < g.top_count; ++k) {
@@ -141,7 +142,8 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   if (spec.preshear_strain > 0) {
     const double thickness = s.thickness();
     s.loading.normal_stress = spec.preparation_stress;
-    s.loading.wall_velocity = units::wall_velocity_for(spec.preshear_inertial_number, thickness, spec.preparation_stress);
+    s.loading.wall_velocity =
+        units::wall_velocity_for(spec.preshear_inertial_number, thickness, spec.preparation_stress);
     // Start from the linear velocity profile, or the shear stays near the top wall for many
     // strains while momentum diffuses down.
     for (std::size_t i = 0; i < s.grains.free_count; ++i)

@@ -34,10 +34,9 @@ void validate(const DemScene& scene) {
   require(layer.thickness >= 4 && std::isfinite(layer.thickness), "layer.thickness", layer.thickness, "[4, inf)");
   const auto& walls = scene.sample.walls;
   if (!walls.touching)
-    require(walls.spacing >= 0.5 && walls.spacing <= 3.0, "walls.spacing", walls.spacing,
-            "[0.5, 3.0] or \"touching\"");
-  require(scene.sample.preparation_stress > 0 && scene.sample.preparation_stress <= 1e-2,
-          "layer.preparation_stress", scene.sample.preparation_stress, "(0, 1e-2]");
+    require(walls.spacing >= 0.5 && walls.spacing <= 3.0, "walls.spacing", walls.spacing, "[0.5, 3.0] or \"touching\"");
+  require(scene.sample.preparation_stress > 0 && scene.sample.preparation_stress <= 1e-2, "layer.preparation_stress",
+          scene.sample.preparation_stress, "(0, 1e-2]");
   require(scene.sample.preshear_strain >= 0 && scene.sample.preshear_strain <= 100, "layer.preshear_strain",
           scene.sample.preshear_strain, "[0, 100]");
   require(scene.sample.preshear_inertial_number > 0 && scene.sample.preshear_inertial_number <= 0.3,
@@ -52,7 +51,8 @@ void validate(const DemScene& scene) {
       throw std::invalid_argument(
           "loading.wall_velocity and loading.inertial_number: give exactly one of them for mode = \"rate\"");
     if (!load.wall_velocity && !load.inertial_number)
-      throw std::invalid_argument("loading.wall_velocity: missing; mode = \"rate\" needs wall_velocity or inertial_number");
+      throw std::invalid_argument(
+          "loading.wall_velocity: missing; mode = \"rate\" needs wall_velocity or inertial_number");
     if (load.wall_velocity)
       require(*load.wall_velocity > 0 && *load.wall_velocity <= 0.1, "loading.wall_velocity", *load.wall_velocity,
               "(0, 0.1]");
@@ -64,8 +64,7 @@ void validate(const DemScene& scene) {
     if (load.inertial_number)
       refuse("loading.inertial_number", *load.inertial_number, "not allowed with mode = \"stress\"");
     if (!load.stress_ratio) throw std::invalid_argument("loading.stress_ratio: missing; mode = \"stress\" needs it");
-    require(*load.stress_ratio >= 0 && *load.stress_ratio <= 2.0, "loading.stress_ratio", *load.stress_ratio,
-            "[0, 2]");
+    require(*load.stress_ratio >= 0 && *load.stress_ratio <= 2.0, "loading.stress_ratio", *load.stress_ratio, "[0, 2]");
   }
   const auto& run = scene.run;
   require(run.strain > 0 && std::isfinite(run.strain), "run.strain", run.strain, "(0, inf)");
@@ -74,13 +73,14 @@ void validate(const DemScene& scene) {
   require(run.sample_every > 0 && run.sample_every <= 1.0, "run.sample_every", run.sample_every, "(0, 1]");
   require(run.snapshot_every > 0, "run.snapshot_every", run.snapshot_every, "> 0");
   require(run.samples_per_block >= 1, "run.samples_per_block", static_cast<double>(run.samples_per_block), ">= 1");
-  require(run.wall_exclusion >= 0 && 2 * run.wall_exclusion < layer.thickness, "run.wall_exclusion",
-          run.wall_exclusion, "[0, thickness/2)");
+  require(run.wall_exclusion >= 0 && 2 * run.wall_exclusion < layer.thickness, "run.wall_exclusion", run.wall_exclusion,
+          "[0, thickness/2)");
   require(run.max_overlap > 0 && run.max_overlap < 0.5, "run.max_overlap", run.max_overlap, "(0, 0.5)");
   require(run.stop_inertial_number > 0, "run.stop_inertial_number", run.stop_inertial_number, "> 0");
   require(run.stop_window > 0, "run.stop_window", run.stop_window, "> 0");
   require(run.max_time >= 0, "run.max_time", run.max_time, ">= 0 (0: no limit)");
-  require(std::isfinite(run.initial_velocity), "run.initial_velocity", run.initial_velocity, "finite (< 0: the imposed V)");
+  require(std::isfinite(run.initial_velocity), "run.initial_velocity", run.initial_velocity,
+          "finite (< 0: the imposed V)");
   require(run.trajectory_every >= 0, "run.trajectory_every", run.trajectory_every, ">= 0 (0: none)");
   const double smallest_mass = units::disk_mass(sizes.smallest());
   const double bound = stable_time_step(law, smallest_mass);
@@ -93,7 +93,8 @@ void validate(const DemScene& scene) {
 
 double resolved_wall_velocity(const LoadingSpec& loading, double thickness) {
   if (loading.wall_velocity) return *loading.wall_velocity;
-  if (loading.inertial_number) return units::wall_velocity_for(*loading.inertial_number, thickness, loading.normal_stress);
+  if (loading.inertial_number)
+    return units::wall_velocity_for(*loading.inertial_number, thickness, loading.normal_stress);
   return 0.0;
 }
 

@@ -39,19 +39,19 @@ struct LoadingSpec {
 };
 
 struct RunSpec {
-  double strain = 10.0;             ///< total shear strain
-  double checkpoint_every = 1.0;    ///< strain between checkpoints (and result-file rewrites)
-  double time_step = 0.0;           ///< 0: default_time_step()
-  double skin = 0.3;                ///< Verlet skin, d
-  double sample_every = 0.005;      ///< strain between samples (RBC); SBC samples every 0.5 t_inertial
-  double snapshot_every = 0.25;     ///< strain between stored instantaneous profiles
+  double strain = 10.0;           ///< total shear strain
+  double checkpoint_every = 1.0;  ///< strain between checkpoints (and result-file rewrites)
+  double time_step = 0.0;         ///< 0: default_time_step()
+  double skin = 0.3;              ///< Verlet skin, d
+  double sample_every = 0.005;    ///< strain between samples (RBC); SBC samples every 0.5 t_inertial
+  double snapshot_every = 0.25;   ///< strain between stored instantaneous profiles
   std::size_t samples_per_block = 20;
-  double wall_exclusion = 6.0;      ///< d excluded near each wall from the global porosity
-  double max_overlap = 0.05;        ///< blow-up threshold on delta / (R_i + R_j)
+  double wall_exclusion = 6.0;         ///< d excluded near each wall from the global porosity
+  double max_overlap = 0.05;           ///< blow-up threshold on delta / (R_i + R_j)
   double stop_inertial_number = 1e-5;  ///< SBC: flow has stopped below this mean I ...
   double stop_window = 20.0;           ///< ... over this many inertial times d sqrt(rho/N)
-  double max_time = 0.0;            ///< 0: no limit; else stop (state transient) at this time
-  double trajectory_every = 0.0;    ///< strain between trajectory frames; 0: none
+  double max_time = 0.0;               ///< 0: no limit; else stop (state transient) at this time
+  double trajectory_every = 0.0;       ///< strain between trajectory frames; 0: none
   /// Free grains start with the linear profile v_x = V y / H of this wall velocity (RBC: the
   /// imposed V when negative, the default). Starting from rest instead (0) costs a momentum
   /// diffusion transient of ~H^2 / (N dmu/dgammadot / rho), tens of strains at I = 0.1.

@@ -14,11 +14,16 @@ namespace gouge::dem {
 
 const char* to_string(RunState state) {
   switch (state) {
-    case RunState::running: return "running";
-    case RunState::steady: return "steady";
-    case RunState::stopped: return "stopped";
-    case RunState::transient: return "transient";
-    case RunState::failed: return "failed";
+    case RunState::running:
+      return "running";
+    case RunState::steady:
+      return "steady";
+    case RunState::stopped:
+      return "stopped";
+    case RunState::transient:
+      return "transient";
+    case RunState::failed:
+      return "failed";
   }
   return "unknown";
 }
@@ -77,7 +82,8 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
   s.loading.wall_velocity = 0.0;
   s.loading.normal_stress = scene.loading.normal_stress;
   initialise_forces(s);
-  const auto settle_steps = static_cast<std::uint64_t>(std::ceil(5.0 * inertial_time(scene.loading.normal_stress) / s.dt));
+  const auto settle_steps =
+      static_cast<std::uint64_t>(std::ceil(5.0 * inertial_time(scene.loading.normal_stress) / s.dt));
   relax(s, 0.05, std::min<std::uint64_t>(settle_steps, 20000));
   for (auto* v : {&s.grains.vx, &s.grains.vy, &s.grains.omega}) std::fill(v->begin(), v->end(), 0.0);
   s.top.vx = s.top.vy = 0.0;
@@ -120,8 +126,8 @@ void run_shear(ShearRun& run, RunObserver& observer) {
   };
   auto check_overlap = [&] {
     if (s.last_contacts.max_overlap > spec.max_overlap)
-      throw BlowUp("overlap " + std::to_string(s.last_contacts.max_overlap) + " of the contact distance exceeds run.max_overlap = " +
-                       std::to_string(spec.max_overlap),
+      throw BlowUp("overlap " + std::to_string(s.last_contacts.max_overlap) +
+                       " of the contact distance exceeds run.max_overlap = " + std::to_string(spec.max_overlap),
                    s.step);
   };
   while (run.state == RunState::running) {
@@ -210,9 +216,10 @@ RunSummary summarise(const ShearRun& run) {
     porosity_blocks[b] = p / spb;
     com_blocks[b] = v / spb;
   }
-  out.first_block = std::max({mser_truncation(friction_blocks), mser_truncation(porosity_blocks),
-                              mser_truncation(com_blocks)});
-  if (run.state == RunState::steady && (blocks < 4 || out.first_block + 1 >= blocks / 2)) out.state = RunState::transient;
+  out.first_block =
+      std::max({mser_truncation(friction_blocks), mser_truncation(porosity_blocks), mser_truncation(com_blocks)});
+  if (run.state == RunState::steady && (blocks < 4 || out.first_block + 1 >= blocks / 2))
+    out.state = RunState::transient;
   const std::size_t first = std::min(out.first_block * spb, series.empty() ? 0 : series.size() - 1);
   out.transient_strain = series.empty() ? 0.0 : series[first].strain;
 
@@ -246,7 +253,8 @@ RunSummary summarise(const ShearRun& run) {
       standard_deviation(column([](const SeriesSample& q) { return q.shear_stress_boundary; }), first) / normal_stress;
   const double v_ref = velocity.mean != 0.0 ? velocity.mean : 1.0;
   const auto sb = batch_mean(column([](const SeriesSample& q) { return q.first_layer_bottom_vx; }), first);
-  const auto st = batch_mean(column([&](const SeriesSample& q) { return q.top_velocity_x - q.first_layer_top_vx; }), first);
+  const auto st =
+      batch_mean(column([&](const SeriesSample& q) { return q.top_velocity_x - q.first_layer_top_vx; }), first);
   out.slip_bottom = sb.mean / v_ref;
   out.slip_bottom_err = sb.error / std::abs(v_ref);
   out.slip_top = st.mean / v_ref;

@@ -32,7 +32,7 @@ struct ShearRun {
   DemScene scene;
   System system;
   SlabGrid grid;
-  double thickness0 = 0.0;       ///< H when shear started (strain = displacement / H0)
+  double thickness0 = 0.0;            ///< H when shear started (strain = displacement / H0)
   std::uint64_t sample_interval = 1;  ///< steps between samples
   std::uint64_t next_sample_step = 0;
   double next_snapshot_strain = 0.0;
@@ -76,21 +76,21 @@ void run_shear(ShearRun& run, RunObserver& observer);
 /// Steady-state results of a finished run (paper's measurements).
 struct RunSummary {
   RunState state = RunState::running;
-  std::size_t first_block = 0;     ///< blocks before it are transient
+  std::size_t first_block = 0;  ///< blocks before it are transient
   double transient_strain = 0.0;
   double inertial_number = 0.0, wall_velocity = 0.0, thickness = 0.0, normal_stress = 0.0;
-  double friction = 0.0, friction_err = 0.0;           ///< sigma_xy(H)/N (RBC) or tau/N (SBC)
+  double friction = 0.0, friction_err = 0.0;                ///< sigma_xy(H)/N (RBC) or tau/N (SBC)
   double friction_stress = 0.0, friction_stress_err = 0.0;  ///< from the averaged stress tensor
   double friction_boundary = 0.0, friction_boundary_err = 0.0;
   double porosity = 0.0, porosity_err = 0.0;
-  double shear_stress_fluctuation = 0.0;  ///< std(sigma_xy(H)) / N
+  double shear_stress_fluctuation = 0.0;                                                ///< std(sigma_xy(H)) / N
   double slip_bottom = 0.0, slip_bottom_err = 0.0, slip_top = 0.0, slip_top_err = 0.0;  ///< / V
-  double bulk_shear_rate = 0.0, bulk_shear_rate_err = 0.0;  ///< centre of the layer, 1/t0
-  double nominal_shear_rate = 0.0;  ///< V / H
+  double bulk_shear_rate = 0.0, bulk_shear_rate_err = 0.0;                              ///< centre of the layer, 1/t0
+  double nominal_shear_rate = 0.0;                                                      ///< V / H
   double stop_time = 0.0, stop_strain = 0.0;
   // Profiles over slabs.
-  std::vector<double> y, velocity_x, velocity_x_err, shear_rate, porosity_profile, porosity_profile_err,
-      stress_xy, stress_yy;
+  std::vector<double> y, velocity_x, velocity_x_err, shear_rate, porosity_profile, porosity_profile_err, stress_xy,
+      stress_yy;
 };
 
 RunSummary summarise(const ShearRun& run);

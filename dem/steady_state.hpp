@@ -6,8 +6,8 @@
 // minimises the marginal standard error  sum_{k>d} (z_k - mean_{>d})^2 / (n - d)^2  over
 // d < n/2. It balances bias (keeping transient) against variance (keeping too little).
 // gouge applies it to the block means of the boundary friction, the global porosity and the
-// centre-of-mass velocity, and discards the latest of the three truncations. If the minimum lies at the search limit the run
-// never settled: its state is `transient`.
+// centre-of-mass velocity, and discards the latest of the three truncations. If the minimum lies at the search limit
+// the run never settled: its state is `transient`.
 #include <cstddef>
 #include <vector>
 

@@ -24,11 +24,11 @@ struct Loading {
 
 /// The top wall: one rigid body made of glued grains, translating only.
 struct TopWall {
-  double displacement_x = 0.0;    ///< x travelled since the shear started (unwrapped)
-  double y = 0.0;                 ///< height of its grains' centre line
-  double vx = 0.0, vy = 0.0;      ///< body velocity
-  double mass = 0.0;              ///< sum of its grains' masses
-  std::vector<double> offset_x;   ///< each grain's x at displacement 0
+  double displacement_x = 0.0;                ///< x travelled since the shear started (unwrapped)
+  double y = 0.0;                             ///< height of its grains' centre line
+  double vx = 0.0, vy = 0.0;                  ///< body velocity
+  double mass = 0.0;                          ///< sum of its grains' masses
+  std::vector<double> offset_x;               ///< each grain's x at displacement 0
   double contact_fx = 0.0, contact_fy = 0.0;  ///< force from contacts with the layer
 };
 
@@ -40,7 +40,7 @@ struct System {
   ForceWorkspace workspace;
   Loading loading;
   TopWall top;
-  double bottom_y = 0.0;       ///< height of the bottom wall's centre line
+  double bottom_y = 0.0;  ///< height of the bottom wall's centre line
   double dt = 0.08;
   double time = 0.0;
   std::uint64_t step = 0;

@@ -77,7 +77,8 @@ TEST(SteadySolver, BelowYieldFlowIsWallLocalizedWithClosedFormVelocity) {
   // Localized at the walls: the middle shears cosh((y_mid - H/2)/xi) / cosh((y_0 - H/2)/xi) ~ 0.045
   // times as fast as the first cell.
   const int mid = c.cells / 2;
-  const double expected_ratio = std::cosh((p.y[mid] - c.thickness / 2) / xi) / std::cosh((p.y[0] - c.thickness / 2) / xi);
+  const double expected_ratio =
+      std::cosh((p.y[mid] - c.thickness / 2) / xi) / std::cosh((p.y[0] - c.thickness / 2) / xi);
   EXPECT_NEAR(p.shear_rate[mid] / p.shear_rate[0] / expected_ratio, 1.0, 1e-3);
 }
 
@@ -106,7 +107,9 @@ TEST(SteadySolver, TailDecayLengthFollowsInverseSquareRootOfMuMinusMuS) {
     }
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     const int m = static_cast<int>(log_excess.size());
-    for (int k = 0; k < m; ++k) sx += log_excess[k], sy += log_lengths[k], sxx += log_excess[k] * log_excess[k], sxy += log_excess[k] * log_lengths[k];
+    for (int k = 0; k < m; ++k)
+      sx += log_excess[k], sy += log_lengths[k], sxx += log_excess[k] * log_excess[k],
+          sxy += log_excess[k] * log_lengths[k];
     const double exponent = (m * sxy - sx * sy) / (m * sxx - sx * sx);
     // Exact for the continuum (xi = A/|mu-mu_s|^alpha); the fit window and grid cost < 0.02.
     EXPECT_NEAR(exponent, -alpha, 0.02) << "alpha " << alpha;

@@ -93,8 +93,10 @@ TEST(TransientSolver, ZeroFluidityIsUnstableIffMuMinusMuSExceedsThreshold) {
     const TransientResult r = solve_transient(c, spec, o);
     ASSERT_NE(r.state, TransientState::failed) << r.message;
     const double g_mid = r.final_profile.fluidity[c.cells / 2];
-    if (factor < 1) EXPECT_LT(g_mid, 1e-8) << "stable below threshold";
-    else EXPECT_GT(g_mid, 1e-6) << "unstable above threshold";
+    if (factor < 1)
+      EXPECT_LT(g_mid, 1e-8) << "stable below threshold";
+    else
+      EXPECT_GT(g_mid, 1e-6) << "unstable above threshold";
   }
 }
 
@@ -169,12 +171,15 @@ TEST(SteadyLocalizing, BandBelowCriticalInertialNumberAndNoneAbove) {
     ASSERT_EQ(p.status, SolveStatus::converged) << p.message;
     const double share = narrowest_window(p.y, p.shear_rate, c.cell_width()).width / H;
     const double fast = band_fraction(p.shear_rate, V / H);
-    std::printf("I/I_c = %.2f: 80%% of the velocity jump within %.3f H, %.3f of H shears faster than V/H, friction %.4f\n",
-                ratio, share, fast, p.friction);
+    std::printf(
+        "I/I_c = %.2f: 80%% of the velocity jump within %.3f H, %.3f of H shears faster than V/H, friction %.4f\n",
+        ratio, share, fast, p.friction);
     // Band: a minority of the layer carries the shear (lever rule ~ I / I_band); distributed:
     // most of it shears faster than the mean (all but the slower cells at the g = 0 walls).
-    if (ratio < 1) EXPECT_LT(fast, 0.4);
-    else EXPECT_GT(fast, 0.6);
+    if (ratio < 1)
+      EXPECT_LT(fast, 0.4);
+    else
+      EXPECT_GT(fast, 0.6);
   }
 }
 

@@ -101,11 +101,26 @@ TEST(ResultFile, HoldsTheContractLayout) {
   const std::string path = temp_path("result.h5");
   io::write_dem_result(path, "toml text", run, dem::summarise(run));
   io::H5Handle file = io::open_file(path);
-  for (const char* name : {"/scene", "/summary", "/profiles/y", "/profiles/velocity_x", "/profiles/shear_rate",
-                           "/profiles/porosity", "/profiles/stress_xy", "/profiles/stress_yy", "/profiles/velocity_x_err",
-                           "/profiles/porosity_err", "/series/time", "/series/strain", "/series/top_velocity_x",
-                           "/series/thickness", "/series/friction_boundary", "/series/porosity",
-                           "/series/com_velocity_x", "/snapshots/velocity_x", "/snapshots/porosity", "/snapshots/time"})
+  for (const char* name : {"/scene",
+                           "/summary",
+                           "/profiles/y",
+                           "/profiles/velocity_x",
+                           "/profiles/shear_rate",
+                           "/profiles/porosity",
+                           "/profiles/stress_xy",
+                           "/profiles/stress_yy",
+                           "/profiles/velocity_x_err",
+                           "/profiles/porosity_err",
+                           "/series/time",
+                           "/series/strain",
+                           "/series/top_velocity_x",
+                           "/series/thickness",
+                           "/series/friction_boundary",
+                           "/series/porosity",
+                           "/series/com_velocity_x",
+                           "/snapshots/velocity_x",
+                           "/snapshots/porosity",
+                           "/snapshots/time"})
     EXPECT_TRUE(io::has_object(file, name)) << name;
   io::H5Handle summary = io::open_group(file, "summary");
   for (const char* attr : {"inertial_number", "friction", "porosity", "normal_stress", "wall_velocity", "thickness",

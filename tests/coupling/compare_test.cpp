@@ -1,10 +1,9 @@
 // `compare` of a continuum result against itself, and `--model auto`'s choice.
-#include "coupling/compare_command.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
+#include "coupling/compare_command.hpp"
 #include "coupling/continuum_run.hpp"
 
 namespace gouge {
@@ -44,13 +43,15 @@ TEST(ModelAuto, CheaperChoiceIsWithinTheStatedAccuracyOfTheFullModel) {
     }
   }
   for (double mu : {0.32, 0.40}) {
-    Scene scene = parse_scene("[layer]\nthickness = 300\n[loading]\nmode = \"stress\"\nstress_ratio = " + std::to_string(mu) +
-                              "\n[model]\nkind = \"auto\"\ncells = 600\n");
+    Scene scene =
+        parse_scene("[layer]\nthickness = 300\n[loading]\nmode = \"stress\"\nstress_ratio = " + std::to_string(mu) +
+                    "\n[model]\nkind = \"auto\"\ncells = 600\n");
     const ContinuumRun chosen = run_continuum(scene, std::nullopt, false);
     const ContinuumRun full = run_continuum(scene, continuum::ModelKind::ngf, false);
     if (chosen.model == continuum::ModelKind::local) {
       ++cheaper;
-      EXPECT_NEAR(chosen.profile.wall_velocity / full.profile.wall_velocity, 1.0, scene.model.auto_accuracy) << chosen.reason;
+      EXPECT_NEAR(chosen.profile.wall_velocity / full.profile.wall_velocity, 1.0, scene.model.auto_accuracy)
+          << chosen.reason;
     }
   }
   EXPECT_GE(cheaper, 2);  // the test must exercise the cheap branch

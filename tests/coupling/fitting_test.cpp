@@ -40,9 +40,11 @@ TEST(Fitting, PowerLawIntervalsCoverTheTrueParametersNinetyFivePercentOfTheTime)
 }
 
 TEST(Fitting, TooFewPointsAndBadWeightsAreReported) {
-  EXPECT_EQ(fit::fit_power_law({1e-2, 2e-2}, {0.3, 0.31}, {1e-3, 1e-3}, 0.25, 1, 0.8).status, fit::FitStatus::too_few_points);
-  EXPECT_EQ(fit::fit_power_law({1e-2, 2e-2, 3e-2, 4e-2}, {0.3, 0.31, 0.32, 0.33}, {1e-3, 0, 1e-3, 1e-3}, 0.25, 1, 0.8).status,
+  EXPECT_EQ(fit::fit_power_law({1e-2, 2e-2}, {0.3, 0.31}, {1e-3, 1e-3}, 0.25, 1, 0.8).status,
             fit::FitStatus::too_few_points);
+  EXPECT_EQ(
+      fit::fit_power_law({1e-2, 2e-2, 3e-2, 4e-2}, {0.3, 0.31, 0.32, 0.33}, {1e-3, 0, 1e-3, 1e-3}, 0.25, 1, 0.8).status,
+      fit::FitStatus::too_few_points);
 }
 
 TEST(Fitting, SbcShiftRecoversItsCoefficient) {
@@ -50,7 +52,8 @@ TEST(Fitting, SbcShiftRecoversItsCoefficient) {
   for (double n : {1e-6, 1e-5, 1e-4, 1e-3})
     for (double m : {0.27, 0.30, 0.34}) {
       const double i0 = std::pow((m - 0.258) / 0.85, 1 / 0.81);
-      mu.push_back(m), N.push_back(n), I.push_back(i0 * (1 + 0.17 * std::pow(n, 0.3) / (m - 0.258))), err.push_back(1e-3 * I.back());
+      mu.push_back(m), N.push_back(n), I.push_back(i0 * (1 + 0.17 * std::pow(n, 0.3) / (m - 0.258))),
+          err.push_back(1e-3 * I.back());
     }
   const fit::LinearFit f = fit::fit_sbc_shift(mu, N, I, err, 0.258, 0.85, 0.81, 0.3);
   ASSERT_EQ(f.status, fit::FitStatus::converged);

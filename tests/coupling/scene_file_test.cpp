@@ -30,8 +30,9 @@ TEST(SceneFile, DefaultsAreThePapers) {
 }
 
 TEST(SceneFile, OverridesAndRoundTrip) {
-  const Scene s = parse_scene("[loading]\nnormal_stress = 1e-4\nwall_velocity = 1e-3\n",
-                              {"loading.normal_stress=1e-3", "walls.spacing=touching", "model.top.wall_condition=neumann"});
+  const Scene s =
+      parse_scene("[loading]\nnormal_stress = 1e-4\nwall_velocity = 1e-3\n",
+                  {"loading.normal_stress=1e-3", "walls.spacing=touching", "model.top.wall_condition=neumann"});
   EXPECT_DOUBLE_EQ(s.dem.loading.normal_stress, 1e-3);
   EXPECT_TRUE(s.dem.sample.walls.touching);
   EXPECT_EQ(s.model.top.kind, continuum::WallKind::neumann);
@@ -52,7 +53,8 @@ TEST(SceneFile, BadInputIsRefusedWithTheKeyNamed) {
       {"[loading]\nnormal_stress = -1e-4\nwall_velocity = 1e-3\n", "loading.normal_stress"},
       {"[loading]\nmode = \"rate\"\nwall_velocity = 1e-3\nstress_ratio = 0.3\n", "loading.stress_ratio"},
       {"[loading]\nmode = \"stress\"\nwall_velocity = 1e-3\nstress_ratio = 0.3\n", "loading.wall_velocity"},
-      {"[loading]\nwall_velocity = 1e-3\ninertial_number = 1e-2\n", "loading.wall_velocity and loading.inertial_number"},
+      {"[loading]\nwall_velocity = 1e-3\ninertial_number = 1e-2\n",
+       "loading.wall_velocity and loading.inertial_number"},
       {"[run]\nstrain = 0\n", "run.strain"},
       {"[run]\nstrain = -3\n", "run.strain"},
       {"[grains]\nsize_spread = 1.0\n", "grains.size_spread"},

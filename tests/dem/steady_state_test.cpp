@@ -16,7 +16,8 @@ TEST(SteadyState, MserCutsAnExponentialStartUp) {
   int good = 0;
   for (int trial = 0; trial < 50; ++trial) {
     std::vector<double> z(200);
-    for (std::size_t k = 0; k < z.size(); ++k) z[k] = 0.3 + 0.01 * noise(rng) + 0.1 * std::exp(-static_cast<double>(k) / 10.0);
+    for (std::size_t k = 0; k < z.size(); ++k)
+      z[k] = 0.3 + 0.01 * noise(rng) + 0.1 * std::exp(-static_cast<double>(k) / 10.0);
     const std::size_t d = mser_truncation(z);
     // The bias exp(-d/10) * 0.1 falls below the noise 0.01 for d > 23; MSER stops near there.
     if (d >= 15 && d <= 60) ++good;

@@ -12,8 +12,7 @@ struct Disk {
   double x, y, diameter, vx = 0.0, vy = 0.0, omega = 0.0;
 };
 
-inline System free_disks(const std::vector<Disk>& disks, double box_length, const LinearSpringDashpot& law,
-                         double dt) {
+inline System free_disks(const std::vector<Disk>& disks, double box_length, const LinearSpringDashpot& law, double dt) {
   System s;
   s.box.length = box_length;
   s.law = law;
