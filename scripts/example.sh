@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# End-to-end example: four small DEM runs (RBC, N = 1e-4, L = 48, H = 24, rough walls with
-# spacing 1.5) -> gouge fit -> gouge compare -> gouge plot into docs/figures. About 3 minutes.
+# End-to-end example: six small DEM runs (RBC, N = 1e-4, L = 48, H = 24, rough walls with
+# spacing 1.5; I = 2e-3 .. 0.1, the two slowest in data/lowI) -> gouge fit -> gouge compare ->
+# gouge solve -> gouge plot into docs/figures. About 8 minutes on one core.
 # Usage: scripts/example.sh [GOUGE] [OUTDIR]   (finished runs are kept and not rerun)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,11 +25,12 @@ TOML
 for I in 1e-2 2e-2 5e-2 1e-1; do
   [[ -f "$out/rbc_I$I.done" ]] || { "$gouge" dem "$out/scene.toml" -o "$out/rbc_I$I.h5" --resume --quiet --set loading.inertial_number=$I && touch "$out/rbc_I$I.done"; }
 done
-"$gouge" fit "$out"/rbc_I*.h5 -o "$out/fit.toml"
+bash data/lowI/run.sh "$(realpath "$gouge")"
+"$gouge" fit "$out"/rbc_I*.h5 data/lowI/rbc_I*.h5 -o "$out/fit.toml"
 "$gouge" compare "$out/rbc_I2e-2.h5" --laws "$out/fit.toml" -o "$out/compare.h5"
 "$gouge" solve "$out/scene.toml" --set loading.inertial_number=2e-2 --laws "$out/fit.toml" -o "$out/solve_I2e-2.h5"
 "$gouge" bench precision --output "$out/precision.csv"
 "$gouge" bench stability --output "$out/stability.csv"
 "$gouge" sweep examples/sweep_thickness.toml
-"$gouge" plot "$out"/rbc_I*.h5 "$out/solve_I2e-2.h5" --laws "$out/fit.toml" --precision "$out/precision.csv" \
+"$gouge" plot data/lowI/rbc_I*.h5 "$out"/rbc_I*.h5 "$out/solve_I2e-2.h5" --laws "$out/fit.toml" --precision "$out/precision.csv" \
   --stability "$out/stability.csv" --sweep "$out/sweep_thickness/table.csv" -o docs/figures
