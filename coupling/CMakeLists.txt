@@ -24,7 +24,7 @@ target_compile_definitions(gouge_coupling PRIVATE GOUGE_VERSION="${PROJECT_VERSI
 target_include_directories(gouge_coupling PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gouge_coupling
   PUBLIC gouge_dem gouge_continuum
-  PRIVATE ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt GSL::gsl)
+  PRIVATE ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus CLI11::CLI11 GSL::gsl)
 
 add_executable(gouge main.cpp)
 target_link_libraries(gouge PRIVATE gouge_coupling CLI11::CLI11)

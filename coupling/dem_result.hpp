@@ -8,10 +8,6 @@
 
 namespace gouge::io {
 
-struct CostInfo {
-  double preparation_seconds = 0.0;
-};
-
 void write_dem_result(const std::string& path, const std::string& scene_toml, const dem::ShearRun& run,
                       const dem::RunSummary& summary);
 
