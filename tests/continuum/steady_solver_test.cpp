@@ -5,18 +5,12 @@
 
 #include <cmath>
 
+#include "test_columns.hpp"
+
 namespace gouge::continuum {
 namespace {
 
-Column ngf_column(int cells, double H = 40.0) {
-  Column c;
-  c.law = local_law(Laws{}, ModelSpec{});
-  c.normal_stress = 1e-4;
-  c.thickness = H;
-  c.cells = cells;
-  c.bottom.fluidity = c.top.fluidity = 2e-4;
-  return c;
-}
+Column ngf_column(int cells, double H = 40.0) { return testing::ngf_column(cells, H); }
 
 double max_profile_error(const Column& c, double mu) {
   const SteadyProfile p = solve_steady_stress(c, mu, ModelSpec{});

@@ -6,18 +6,12 @@
 
 #include <cmath>
 
+#include "test_columns.hpp"
+
 namespace gouge::continuum {
 namespace {
 
-Column column(int cells, double H = 24.0) {
-  Column c;
-  c.law = local_law(Laws{}, ModelSpec{});
-  c.normal_stress = 1e-4;
-  c.thickness = H;
-  c.cells = cells;
-  c.bottom.fluidity = c.top.fluidity = 2e-4;
-  return c;
-}
+Column column(int cells, double H = 24.0) { return testing::ngf_column(cells, H); }
 
 double max_relative_difference(const std::vector<double>& a, const std::vector<double>& b, double scale) {
   double d = 0;
