@@ -150,12 +150,7 @@ void advance(System& s, std::uint64_t steps) {
         s.top.y += s.dt * s.top.vy;
         sync_wall_grains(s);
       }
-      double worst = 0.0;
-      for (std::size_t i = all_lo; i < all_hi; ++i) {
-        const double dx = s.box.min_image(g.x[i] - s.list.x_ref[i]), dy = g.y[i] - s.list.y_ref[i];
-        worst = std::max(worst, dx * dx + dy * dy);
-      }
-      moved[static_cast<std::size_t>(me)] = worst;
+      moved[static_cast<std::size_t>(me)] = largest_move_sq(s.list, g, s.box, all_lo, all_hi);
 #pragma omp barrier
 #pragma omp single
       {

@@ -1,5 +1,7 @@
 #include "dem/neighbour_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -10,14 +12,13 @@ bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& b
   const std::size_t n = grains.size();
   if (list.x_ref.size() != n) return true;
   const double limit_sq = 0.25 * list.skin * list.skin;
-  double worst = 0.0;
-  const long count = static_cast<long>(n);
   const int threads = std::max(1, static_cast<int>(list.thread_rows.size()) - 1);
-#pragma omp parallel for num_threads(threads) reduction(max : worst) if (threads > 1 && n > 4000)
-  for (long i = 0; i < count; ++i) {
-    const double dx = box.min_image(grains.x[i] - list.x_ref[i]);
-    const double dy = grains.y[i] - list.y_ref[i];
-    worst = std::max(worst, dx * dx + dy * dy);
+  double worst = 0.0;
+#pragma omp parallel num_threads(threads) reduction(max : worst) if (threads > 1 && n > 4000)
+  {
+    const auto parts = static_cast<std::size_t>(omp_get_num_threads()),
+               me = static_cast<std::size_t>(omp_get_thread_num());
+    worst = largest_move_sq(list, grains, box, n * me / parts, n * (me + 1) / parts);
   }
   return worst > limit_sq;
 }

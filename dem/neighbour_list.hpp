@@ -22,6 +22,17 @@ struct NeighbourList {
   std::uint64_t builds = 0;
 };
 
+/// Largest squared displacement since the last build over grains [begin, end).
+inline double largest_move_sq(const NeighbourList& list, const Grains& grains, const Box& box, std::size_t begin,
+                              std::size_t end) {
+  double worst = 0.0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double dx = box.min_image(grains.x[i] - list.x_ref[i]), dy = grains.y[i] - list.y_ref[i];
+    worst = dx * dx + dy * dy > worst ? dx * dx + dy * dy : worst;
+  }
+  return worst;
+}
+
 /// True when some grain has moved more than skin/2 since the last build (or none was made).
 bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& box);
 
