@@ -25,6 +25,11 @@ set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+# Optional: DEM sweeps over MPI ranks (`gouge sweep --mpi`); without it, local processes only.
+option(GOUGE_MPI "Build `gouge sweep --mpi` when MPI is found" ON)
+if(GOUGE_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
 
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE GOUGE_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -16,6 +16,7 @@ add_library(gouge_coupling
   progress.cpp
   scene_file.cpp
   sweep_command.cpp
+  sweep_plan.cpp
   trajectory_writer.cpp
   version.cpp
 )
@@ -25,6 +26,15 @@ target_include_directories(gouge_coupling PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gouge_coupling
   PUBLIC gouge_dem gouge_continuum
   PRIVATE ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus CLI11::CLI11 GSL::gsl)
+
+if(MPI_C_FOUND)
+  target_sources(gouge_coupling PRIVATE sweep_mpi.cpp)
+  # The C API from C++: keep mpi.h from pulling in the deprecated C++ bindings.
+  set_source_files_properties(sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS "OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
+  target_link_libraries(gouge_coupling PRIVATE MPI::MPI_C)
+else()
+  target_sources(gouge_coupling PRIVATE sweep_mpi_unavailable.cpp)
+endif()
 
 add_executable(gouge main.cpp)
 target_link_libraries(gouge PRIVATE gouge_coupling CLI11::CLI11)

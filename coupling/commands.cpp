@@ -77,6 +77,7 @@ int run_command_line(int argc, char** argv) {
       app.add_subcommand("sweep", "many scenes as a grid over keys (continuum in-process, DEM as a campaign)");
   sweep_cmd->add_option("sweep", sweep.path, "sweep file (TOML)")->required();
   sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress on stderr");
+  sweep_cmd->add_flag("--mpi", sweep.mpi, "DEM scenes over the MPI ranks of this launch (run under mpirun)");
 
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "performance figures");

@@ -209,7 +209,7 @@ Scene scene_from_table(const toml::table& root) {
     check_keys(*run, "run.",
                {"strain", "seed", "checkpoint_every", "time_step", "skin", "sample_every", "snapshot_every",
                 "samples_per_block", "wall_exclusion", "max_overlap", "stop_inertial_number", "stop_window", "max_time",
-                "trajectory_every", "initial_velocity"});
+                "trajectory_every", "initial_velocity", "initial_inertial_number"});
   read_number(run, "run.", "strain", r.strain);
   double seed = static_cast<double>(sample.seed);
   read_count(run, "run.", "seed", seed);
@@ -231,6 +231,7 @@ Scene scene_from_table(const toml::table& root) {
   read_number(run, "run.", "max_time", r.max_time);
   read_number(run, "run.", "trajectory_every", r.trajectory_every);
   read_number(run, "run.", "initial_velocity", r.initial_velocity);
+  read_number(run, "run.", "initial_inertial_number", r.initial_inertial_number);
 
   const toml::table* laws = subtable(root, "laws");
   if (laws)
@@ -385,7 +386,8 @@ std::string to_toml(const Scene& s) {
                   {"stop_window", r.stop_window},
                   {"max_time", r.max_time},
                   {"trajectory_every", r.trajectory_every},
-                  {"initial_velocity", r.initial_velocity}};
+                  {"initial_velocity", r.initial_velocity},
+                  {"initial_inertial_number", r.initial_inertial_number}};
   toml::table laws{{"mu_qs", s.laws.friction.mu_qs},
                    {"mu_a", s.laws.friction.a},
                    {"mu_b", s.laws.friction.b},

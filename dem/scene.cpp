@@ -81,6 +81,10 @@ void validate(const DemScene& scene) {
   require(run.max_time >= 0, "run.max_time", run.max_time, ">= 0 (0: no limit)");
   require(std::isfinite(run.initial_velocity), "run.initial_velocity", run.initial_velocity,
           "finite (< 0: the imposed V)");
+  require(run.initial_inertial_number >= 0 && run.initial_inertial_number <= 1.0, "run.initial_inertial_number",
+          run.initial_inertial_number, "[0, 1] (0: use run.initial_velocity)");
+  require(run.initial_inertial_number == 0.0 || run.initial_velocity < 0, "run.initial_inertial_number",
+          run.initial_inertial_number, "0 when run.initial_velocity >= 0 is set (give one of the two)");
   require(run.trajectory_every >= 0, "run.trajectory_every", run.trajectory_every, ">= 0 (0: none)");
   const double smallest_mass = units::disk_mass(sizes.smallest());
   const double bound = stable_time_step(law, smallest_mass);

@@ -56,6 +56,10 @@ struct RunSpec {
   /// imposed V when negative, the default). Starting from rest instead (0) costs a momentum
   /// diffusion transient of ~H^2 / (N dmu/dgammadot / rho), tens of strains at I = 0.1.
   double initial_velocity = -1.0;
+  /// When > 0, the start profile's wall velocity instead comes from this inertial number,
+  /// V = I sqrt(N / rho) H / d (Eq. 3 at the settled thickness): a stress-controlled run can
+  /// then start near its expected rate, at any thickness, without a momentum-diffusion transient.
+  double initial_inertial_number = 0.0;
 };
 
 struct DemScene {

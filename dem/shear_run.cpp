@@ -90,6 +90,9 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
   run.thickness0 = s.thickness();
   s.loading = resolved_loading(scene.loading, run.thickness0);
   double start_velocity = scene.run.initial_velocity;
+  if (scene.run.initial_inertial_number > 0)
+    start_velocity =
+        units::wall_velocity_for(scene.run.initial_inertial_number, run.thickness0, scene.loading.normal_stress);
   if (start_velocity < 0) start_velocity = s.loading.mode == LoadingMode::rate ? s.loading.wall_velocity : 0.0;
   s.top.vx = start_velocity;
   for (std::size_t i = 0; i < s.grains.free_count; ++i)

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "common/units.hpp"
 #include "dem/integrator.hpp"
 #include "dem/measurements.hpp"
 #include "test_systems.hpp"
@@ -81,6 +86,32 @@ TEST(ShearRun, StressBelowYieldStopsCleanly) {
   EXPECT_LT(run.stop_strain, 0.1);
   EXPECT_GT(run.stop_time, 0.0);
   EXPECT_EQ(summarise(run).state, RunState::stopped);
+}
+
+TEST(ShearRun, StressRunStartsAtTheGivenInertialNumber) {
+  DemScene scene = tiny_rbc();
+  scene.loading.inertial_number.reset();
+  scene.loading.mode = LoadingMode::stress;
+  scene.loading.stress_ratio = 0.30;
+  scene.run.initial_inertial_number = 0.04;
+  const ShearRun run = start_shear(scene, testing::small_layer(), 1);
+  // Eq. 3 at the settled thickness: V = I sqrt(N / rho) H; the profile is linear in y.
+  const double expected = units::wall_velocity_for(0.04, run.thickness0, scene.loading.normal_stress);
+  EXPECT_NEAR(run.system.top.vx, expected, 1e-12 * expected);
+  const auto& g = run.system.grains;
+  for (std::size_t i = 0; i < g.free_count; ++i) {
+    const double fraction = std::clamp((g.y[i] - run.system.bottom_y) / run.thickness0, 0.0, 1.0);
+    ASSERT_NEAR(g.vx[i], expected * fraction, 1e-12 * expected);
+  }
+  // Giving both start rates is refused, naming the key.
+  scene.run.wall_exclusion = 2.0;  // the tiny layer is thinner than the default 2 x 6 d
+  scene.run.initial_velocity = 0.01;
+  try {
+    validate(scene);
+    FAIL() << "both start rates accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("run.initial_inertial_number"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Preparation, SampleIsDenseAndRelaxed) {
