@@ -56,6 +56,7 @@ int run_command_line(int argc, char** argv) {
   auto* compare_cmd = app.add_subcommand("compare", "a DEM result against the continuum on the same scene");
   compare_cmd->add_option("result", cmp.input, "result file (HDF5)")->required();
   compare_cmd->add_option("--laws", cmp.laws, "fit file (TOML)");
+  compare_cmd->add_option("--set", cmp.overrides, "override a key of the stored scene (e.g. model.cells=512)");
   compare_cmd->add_option("-o,--output", cmp.output, "comparison file (HDF5)");
   compare_cmd->add_option("--model", cmp.model, "local | ngf | localizing | auto")
       ->check(CLI::IsMember({"local", "ngf", "localizing", "auto"}));

@@ -40,6 +40,7 @@ Comparison compare(const CompareOptions& o) {
   const ResultFile ref = read_result(o.input);
   Scene scene = ref.scene;
   if (!o.laws.empty()) apply_fit_file(scene, o.laws);
+  if (!o.overrides.empty()) scene = parse_scene(to_toml(scene), o.overrides, o.input + ":/scene");
   const double H = ref.get("thickness");
   scene.dem.sample.layer.thickness = H;  // the measured, dilated thickness
   Comparison c;

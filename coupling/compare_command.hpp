@@ -3,6 +3,7 @@
 // on the same scene with the fitted laws: velocity profile, wall tails, mu (RBC) or I (SBC),
 // regime, and the cost of each.
 #include <string>
+#include <vector>
 
 #include "coupling/fitting.hpp"
 
@@ -10,9 +11,10 @@ namespace gouge {
 
 struct CompareOptions {
   std::string input;
-  std::string laws;    ///< fit file; empty: the laws stored in the input's scene
-  std::string output;  ///< optional CMP.h5
-  std::string model;   ///< empty: the scene's model kind
+  std::string laws;                    ///< fit file; empty: the laws stored in the input's scene
+  std::string output;                  ///< optional CMP.h5
+  std::string model;                   ///< empty: the scene's model kind
+  std::vector<std::string> overrides;  ///< --set key=value on the stored scene, after the fit file
 };
 
 struct Comparison {

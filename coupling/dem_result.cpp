@@ -22,6 +22,7 @@ void write_dem_result(const std::string& path, const std::string& scene_toml, co
       H5Handle g = create_group(file, "summary");
       write_attribute(g, "state", std::string(dem::to_string(s.state)));
       write_attribute(g, "inertial_number", s.inertial_number);
+      write_attribute(g, "inertial_number_err", s.inertial_number_err);
       write_attribute(g, "friction", s.friction);
       write_attribute(g, "friction_err", s.friction_err);
       write_attribute(g, "friction_stress", s.friction_stress);

@@ -238,6 +238,8 @@ RunSummary summarise(const ShearRun& run) {
   out.wall_velocity = velocity.mean;
   out.thickness = thickness.mean;
   out.inertial_number = units::inertial_number(velocity.mean, thickness.mean, normal_stress);
+  // SBC: the answer is I; its error comes from the wall velocity's batch means (RBC: ~0).
+  out.inertial_number_err = units::inertial_number(velocity.error, thickness.mean, normal_stress);
   out.nominal_shear_rate = velocity.mean / thickness.mean;
   const auto fb = batch_mean(column([](const SeriesSample& q) { return q.friction_boundary; }), first);
   out.friction_boundary = fb.mean;

@@ -79,6 +79,7 @@ struct RunSummary {
   std::size_t first_block = 0;  ///< blocks before it are transient
   double transient_strain = 0.0;
   double inertial_number = 0.0, wall_velocity = 0.0, thickness = 0.0, normal_stress = 0.0;
+  double inertial_number_err = 0.0;                         ///< standard error of I (the measured quantity under SBC)
   double friction = 0.0, friction_err = 0.0;                ///< sigma_xy(H)/N (RBC) or tau/N (SBC)
   double friction_stress = 0.0, friction_stress_err = 0.0;  ///< from the averaged stress tensor
   double friction_boundary = 0.0, friction_boundary_err = 0.0;

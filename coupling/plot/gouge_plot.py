@@ -11,6 +11,8 @@ Writes into the output folder:
   work_precision.png      (--precision) error against CPU time, continuum and DEM
   stability_map.png       (--stability) which method converges, fails or is grid-dependent
   thickness_dependence.png (--sweep) SBC mu against I for several H from a continuum sweep (Fig. 8)
+  thickness_dem.png       SBC DEM runs at several H: mu against I and against the centre's I_loc
+                          (Fig. 8a-b), with the --sweep continuum lines of the same H when given
   fluctuations.png        std of boundary shear stress / N against I (Fig. 5)
 Runs under /usr/bin/python3 (Debian's python3-matplotlib and python3-h5py)."""
 import argparse, os, sys
@@ -20,10 +22,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import h5py
 
-try:
-    import tomllib
-except ImportError:  # Debian 12's python is 3.11: tomllib is there; keep a tiny fallback
-    tomllib = None
+import tomllib  # Python >= 3.11 (Debian 12's /usr/bin/python3)
 
 PAPER = dict(mu_qs=0.258, mu_a=0.85, mu_b=0.81, phi_qs=0.1858, phi_a=0.224, phi_b=0.85)
 
@@ -33,13 +32,15 @@ def read(path):
     s = dict(f["summary"].attrs)
     toml = f["scene"].attrs["toml"]
     toml = toml.decode() if isinstance(toml, bytes) else toml
-    mode = "stress" if 'mode = "stress"' in toml else "rate"
+    scene = tomllib.loads(toml)
+    mode = scene.get("loading", {}).get("mode", "rate")
     engine = f["scene"].attrs.get("engine", b"dem")
     engine = engine.decode() if isinstance(engine, bytes) else engine
     r = dict(path=path, name=os.path.splitext(os.path.basename(path))[0], mode=mode, engine=engine, summary=s,
              y=f["profiles/y"][:], v=f["profiles/velocity_x"][:], phi=f["profiles/porosity"][:])
     state = s.get("state", b"")
     r["state"] = state.decode() if isinstance(state, bytes) else str(state)
+    r["H_nominal"] = scene.get("layer", {}).get("thickness", s["thickness"])
     if "snapshots/velocity_x" in f and f["snapshots/velocity_x"].shape[0] > 0:
         r["snap_v"] = f["snapshots/velocity_x"][:]
     if "series/strain" in f:
@@ -103,6 +104,12 @@ def main():
         ax.plot(grid, PAPER[qs] + PAPER[aa] * grid ** PAPER[bb], "k--", lw=1, label="paper (Eq. %s)" % ("5" if key == "friction" else "8"))
         if fitted and qs in fitted:
             ax.plot(grid, fitted[qs] + fitted[aa] * grid ** fitted[bb], "r-", lw=1, label="fit")
+        if key == "friction":
+            # Eq. 6 for each normal stress of the SBC runs: I(mu; N) = mu^-1(mu) (1 + c_N N^0.3 / (mu - mu_qs)).
+            mus = np.linspace(PAPER["mu_qs"] + 1e-3, 0.6, 300)
+            for N in sorted({r["summary"]["normal_stress"] for r in dem if r["mode"] == "stress"}):
+                I6 = ((mus - PAPER["mu_qs"]) / PAPER["mu_a"]) ** (1 / PAPER["mu_b"]) * (1 + 0.17 * N ** 0.3 / (mus - PAPER["mu_qs"]))
+                ax.plot(I6, mus, ":", lw=1, label="Eq. 6, N = %g" % N)
         ax.set_xscale("log"); ax.set_xlabel("$I$"); ax.set_ylabel(ylabel); ax.legend(fontsize=7)
         fig.tight_layout(); fig.savefig(out(fname), dpi=130); plt.close(fig)
 
@@ -205,6 +212,44 @@ def main():
         ax.set_xlabel("$I$"); ax.set_ylabel(r"$\mu$"); ax.set_xlim(1e-4, 0.3); ax.set_ylim(0.25, 0.42); ax.legend(fontsize=6)
         ax.set_title("SBC, NGF continuum: thickness dependence (cf. Fig. 8)", fontsize=8)
         fig.tight_layout(); fig.savefig(out("thickness_dependence.png"), dpi=130); plt.close(fig)
+        written += 1
+    sbc = [r for r in runs if r["engine"] == "dem" and r["mode"] == "stress" and r["state"] in ("steady", "transient")]
+    heights = sorted({float(r["H_nominal"]) for r in sbc})
+    if len(heights) >= 2:
+        # Fig. 8: I from the wall velocity over H (a) and I_loc from the centre's shear rate (b).
+        sweep_rows = []
+        if a.sweep:
+            import csv
+            sweep_rows = [r for r in csv.DictReader(open(a.sweep)) if r["state"] == "steady" and float(r["inertial_number"]) > 0]
+        fig, axes = plt.subplots(1, 2, figsize=(9, 4), sharey=True)
+        colours = plt.cm.viridis(np.linspace(0, 0.9, len(heights)))
+        for H, c in zip(heights, colours):
+            sel = sorted([r for r in sbc if float(r["H_nominal"]) == H], key=lambda r: r["summary"]["friction"])
+            for ax, loc in zip(axes, (False, True)):
+                for state, face in (("steady", c), ("transient", "none")):
+                    pts = [r for r in sel if r["state"] == state]
+                    if not pts:
+                        continue
+                    s_ = [r["summary"] for r in pts]
+                    if loc:
+                        xs = [q["bulk_shear_rate"] / np.sqrt(q["normal_stress"] / (4 / np.pi)) for q in s_]
+                        err = [q.get("bulk_shear_rate_err", 0) / np.sqrt(q["normal_stress"] / (4 / np.pi)) for q in s_]
+                    else:
+                        xs = [q["inertial_number"] for q in s_]
+                        err = [q.get("inertial_number_err", 0) for q in s_]
+                    ax.errorbar(xs, [q["friction"] for q in s_], xerr=err, fmt="o", mfc=face, mec=c, ecolor=c, ms=5,
+                                label=("H = %g" % H) if state == "steady" or not any(q["state"] == "steady" for q in sel) else None)
+            cont = sorted([r for r in sweep_rows if float(r["layer.thickness"]) == H], key=lambda r: float(r["friction"]))
+            if cont:
+                axes[0].plot([float(r["inertial_number"]) for r in cont], [float(r["friction"]) for r in cont], "-", color=c, lw=1)
+        for ax, label in zip(axes, ("$I$ (from $V/H$)", r"$I_\mathrm{loc}$ (centre of the layer)")):
+            ax.semilogx(grid, PAPER["mu_qs"] + PAPER["mu_a"] * grid ** PAPER["mu_b"], "k--", lw=1, label="Eq. 5")
+            ax.set_xlabel(label); ax.set_xlim(3e-3, 0.3); ax.set_ylim(0.25, 0.42)
+        axes[0].set_ylabel(r"$\mu = \tau / N$"); axes[1].legend(fontsize=6)
+        N_txt = ", ".join(sorted({"%g" % r["summary"]["normal_stress"] for r in sbc}))
+        axes[0].set_title("DEM SBC, N = %s%s" % (N_txt, " (lines: continuum sweep)" if sweep_rows else ""), fontsize=8)
+        axes[1].set_title("local inertial number (cf. Fig. 8b); open symbols: state transient", fontsize=8)
+        fig.tight_layout(); fig.savefig(out("thickness_dem.png"), dpi=130); plt.close(fig)
         written += 1
     print("plot: wrote %d figures to %s" % (written, a.output))
 

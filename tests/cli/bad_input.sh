@@ -31,4 +31,9 @@ expect 1 "blow-up at step" "$gouge" dem "$dir/blow.toml" -o "$dir/b.h5" --quiet 
 echo "not hdf5" > "$dir/foreign.h5"
 expect 2 "not an HDF5 file" "$gouge" fit "$dir/foreign.h5"
 expect 2 "not an HDF5 file" "$gouge" compare "$dir/missing.h5"
+# compare --set names the unknown key of the stored scene.
+printf '[loading]\nmode = "stress"\nnormal_stress = 1e-3\nstress_ratio = 0.3\n[model]\ncells = 32\n' > "$dir/sbc.toml"
+"$gouge" solve "$dir/sbc.toml" -o "$dir/sbc.h5" > /dev/null 2>&1
+expect 2 "unknown key model.bogus" "$gouge" compare "$dir/sbc.h5" --set model.bogus=1
+expect 0 "SBC: I reference" "$gouge" compare "$dir/sbc.h5" --set model.cells=64
 exit $fail
