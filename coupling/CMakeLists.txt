@@ -1,6 +1,7 @@
 add_library(gouge_coupling
   bench_dem.cpp
   bench_continuum.cpp
+  band_porosity.cpp
   checkpoint.cpp
   commands.cpp
   compare_command.cpp

@@ -51,6 +51,10 @@ int run_command_line(int argc, char** argv) {
   fit_cmd->add_option("runs", fit.inputs, "DEM result files (HDF5)")->required();
   fit_cmd->add_option("-o,--output", fit.output, "fit file (TOML)")->capture_default_str();
   fit_cmd->add_option("--bootstrap", fit.bootstrap, "confidence intervals from N bootstrap resamples (0: covariance)");
+  fit_cmd
+      ->add_option("--band-below", fit.band_inertial_limit,
+                   "runs below this I give phi_c - phi_qs (Sect. 6); the rest are the control")
+      ->capture_default_str();
 
   CompareOptions cmp;
   auto* compare_cmd = app.add_subcommand("compare", "a DEM result against the continuum on the same scene");

@@ -15,6 +15,9 @@ FitReport fit_runs(const FitOptions& o) {
   FitReport report;
   std::vector<double> I_rbc, mu_rbc, mu_err, I_all, phi, phi_err;
   std::vector<double> sbc_mu, sbc_N, sbc_I, sbc_I_err;
+  std::vector<double> band_I, inside, outside;
+  if (!(o.band_inertial_limit > 0))
+    throw std::invalid_argument("--band-below = " + std::to_string(o.band_inertial_limit) + ": allowed range (0, inf)");
   for (const auto& path : o.inputs) {
     const ResultFile r = read_result(path);
     if (r.engine != "dem")
@@ -36,8 +39,14 @@ FitReport fit_runs(const FitOptions& o) {
       sbc_mu.push_back(r.get("friction"));
       sbc_N.push_back(r.get("normal_stress"));
       sbc_I.push_back(I);
-      // Relative error of I from the wall velocity's batch error is not stored; use 5%.
-      sbc_I_err.push_back(0.05 * I);
+      // The wall velocity's batch error; files from before it was stored: 5%. Floor 0.5%.
+      const double err = r.has("inertial_number_err") ? r.get("inertial_number_err") : 0.05 * I;
+      sbc_I_err.push_back(std::max(err, 0.005 * I));
+    }
+    if (r.has("porosity_inside_band") && r.get("porosity_inside_band") > 0 && r.get("porosity_outside_band") > 0) {
+      band_I.push_back(I);
+      inside.push_back(r.get("porosity_inside_band"));
+      outside.push_back(r.get("porosity_outside_band"));
     }
   }
   if (report.runs == 0)
@@ -55,6 +64,11 @@ FitReport fit_runs(const FitOptions& o) {
   const double a = report.friction.status == fit::FitStatus::converged ? report.friction.amplitude : 0.85;
   const double b = report.friction.status == fit::FitStatus::converged ? report.friction.exponent : 0.81;
   report.c_N = fit::fit_sbc_shift(sbc_mu, sbc_N, sbc_I, sbc_I_err, mu_qs, a, b, 0.3);
+  continuum::DilatancyLaw dilatancy;  // the paper's Eq. 8 unless the fit converged
+  if (report.porosity.status == fit::FitStatus::converged)
+    dilatancy = {report.porosity.offset, report.porosity.amplitude, report.porosity.exponent};
+  report.band_inertial_limit = o.band_inertial_limit;
+  report.band = fit::band_porosity(band_I, inside, outside, o.band_inertial_limit, dilatancy);
   return report;
 }
 
@@ -76,12 +90,24 @@ std::string fit_file_text(const FitReport& r) {
     put("phi_b", r.porosity.exponent, r.porosity.exponent_ci);
   }
   if (r.c_N.status == fit::FitStatus::converged) put("c_N", r.c_N.value, r.c_N.ci);
+  const fit::BandPorosity& b = r.band;
+  if (b.runs_below > 0)
+    put("critical_porosity_excess", b.excess, {b.excess - 1.96 * b.excess_err, b.excess + 1.96 * b.excess_err});
   t << "\n[fit]\nruns = " << r.runs
     << "\nchi2_dof = " << (r.friction.status == fit::FitStatus::converged ? r.friction.chi2_dof : 0.0)
     << "\nchi2_dof_porosity = " << (r.porosity.status == fit::FitStatus::converged ? r.porosity.chi2_dof : 0.0)
     << "\ninertial_number_range = [" << r.inertial_min << ", " << r.inertial_max << "]\n"
     << "friction_status = \"" << fit::to_string(r.friction.status) << "\"\nporosity_status = \""
     << fit::to_string(r.porosity.status) << "\"\nc_N_status = \"" << fit::to_string(r.c_N.status) << "\"\n";
+  // Porosity inside - outside fast zones (Sect. 6): runs below the limit, and the control above.
+  t << "band_inertial_limit = " << r.band_inertial_limit << "\nband_runs_below = " << b.runs_below
+    << "\nband_runs_above = " << b.runs_above << "\nporosity_difference_below = " << b.excess
+    << "\nporosity_difference_below_err = " << b.excess_err << "\nporosity_difference_above = " << b.control
+    << "\nporosity_difference_above_err = " << b.control_err
+    << "\ncritical_inertial_number = " << b.critical_inertial_number << "\ncritical_inertial_number_ci95 = ["
+    << b.critical_inertial_ci.low << ", " << b.critical_inertial_ci.high << "]\n"
+    << "# band_signature: the difference below the limit exceeds the one above by > 2 standard errors\n"
+    << "band_signature = " << (b.band_signature ? "true" : "false") << "\n";
   return t.str();
 }
 
@@ -100,6 +126,11 @@ int run_fit(const FitOptions& o) {
   else
     std::printf(" (%s)", r.porosity.message.c_str());
   if (r.c_N.status == fit::FitStatus::converged) std::printf("; c_N=%.3f", r.c_N.value);
+  if (r.band.runs_below > 0)
+    std::printf("; phi_in-phi_out %.4f+-%.4f (%zu runs I<%.3g) vs %.4f+-%.4f (%zu above): I_c=%.3g, %s", r.band.excess,
+                r.band.excess_err, r.band.runs_below, r.band_inertial_limit, r.band.control, r.band.control_err,
+                r.band.runs_above, r.band.critical_inertial_number,
+                r.band.band_signature ? "a band signature" : "no band signature");
   std::printf("\n");
   const bool none = r.friction.status != fit::FitStatus::converged && r.porosity.status != fit::FitStatus::converged;
   if (none) {

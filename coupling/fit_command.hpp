@@ -1,9 +1,11 @@
 #pragma once
 // `gouge fit`: Eq. 5 and Eq. 8 from DEM result files (weighted, 95% CIs), c_N of Eq. 6 from
-// SBC runs, written as a fit file whose [laws] `gouge solve --laws` reads.
+// SBC runs, phi_c - phi_qs and I_c from porosity inside / outside fast zones (Eq. 11, with the
+// runs above the limit as control), written as a fit file whose [laws] `gouge solve --laws` reads.
 #include <string>
 #include <vector>
 
+#include "coupling/band_porosity.hpp"
 #include "coupling/fitting.hpp"
 
 namespace gouge {
@@ -12,11 +14,16 @@ struct FitOptions {
   std::vector<std::string> inputs;
   std::string output = "fit.toml";
   int bootstrap = 0;  ///< resamples; 0: intervals from the covariance
+  /// Runs below this I give phi_c - phi_qs (the paper: the quasistatic, banded runs, I < 1e-3);
+  /// the default is the paper's own I_c (Eq. 11 with Eq. 12), 6.75e-3.
+  double band_inertial_limit = 6.75e-3;
 };
 
 struct FitReport {
   fit::PowerLawFit friction, porosity;
   fit::LinearFit c_N;
+  fit::BandPorosity band;
+  double band_inertial_limit = 0;
   std::size_t runs = 0;
   double inertial_min = 0, inertial_max = 0;
 };

@@ -18,6 +18,7 @@ struct ResultFile {
   std::vector<double> y, velocity_x, velocity_x_err, shear_rate, porosity;
   std::vector<std::vector<double>> snapshot_velocity, snapshot_porosity;
   double get(const std::string& key) const;  ///< throws std::invalid_argument if missing
+  bool has(const std::string& key) const { return summary.count(key) > 0; }
 };
 
 ResultFile read_result(const std::string& path);

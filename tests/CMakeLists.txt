@@ -13,6 +13,7 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_executable(coupling_tests
   coupling/checkpoint_test.cpp
   coupling/compare_test.cpp
+  coupling/band_porosity_test.cpp
   coupling/fitting_test.cpp
   coupling/scene_file_test.cpp
 )

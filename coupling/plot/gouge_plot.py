@@ -11,6 +11,7 @@ Writes into the output folder:
   work_precision.png      (--precision) error against CPU time, continuum and DEM
   stability_map.png       (--stability) which method converges, fails or is grid-dependent
   thickness_dependence.png (--sweep) SBC mu against I for several H from a continuum sweep (Fig. 8)
+  dem_error.png           DEM error of mu against CPU time over system size and averaging strain
   thickness_dem.png       SBC DEM runs at several H: mu against I and against the centre's I_loc
                           (Fig. 8a-b), with the --sweep continuum lines of the same H when given
   fluctuations.png        std of boundary shear stress / N against I (Fig. 5)
@@ -48,6 +49,26 @@ def read(path):
         r["com"] = f["series/com_velocity_x"][:]
         r["fric"] = f["series/friction_boundary"][:]
     return r
+
+
+def error_against_cpu(r):
+    """DEM error against averaging strain: the standard error of 16 batch means of the boundary
+    friction over the first part of the kept series, at the CPU time that part cost (RBC runs)."""
+    if r["mode"] != "rate" or "fric" not in r:
+        return None
+    st, fr = r["strain"], r["fric"]
+    keep = st >= r["summary"]["transient_strain"]
+    st, fr = st[keep], fr[keep]
+    if len(fr) < 64:
+        return None
+    xs, ys = [], []
+    for frac in np.linspace(0.15, 1.0, 8):
+        part = fr[: int(frac * len(fr))]
+        batches = np.array_split(part, 16)
+        se = np.std([b.mean() for b in batches], ddof=1) / np.sqrt(16)
+        xs.append(r["summary"]["cpu_seconds"] * st[len(part) - 1] / r["strain"][-1])
+        ys.append(se / part.mean())
+    return xs, ys
 
 
 def laws_from(path):
@@ -144,7 +165,9 @@ def main():
         ax.semilogx(I, [r["summary"]["porosity_outside_band"] for r in sel], "bo", mfc="none", label="outside")
         ax.semilogx(grid, laws["phi_qs"] + laws["phi_a"] * grid ** laws["phi_b"], "k--", lw=1, label="Eq. 8")
         ax.axhline(laws["phi_qs"] + excess, color="r", lw=0.8, label=r"$\phi_c$ (Eq. 12)")
-        ax.axvline(ic, color="gray", lw=0.8, ls=":", label="$I_c$ = %.2g (Eq. 11)" % ic)
+        ax.axvline(ic, color="gray", lw=0.8, ls=":", label="$I_c$ = %.2g (Eq. 11%s)" % (ic, ", fit" if "critical_porosity_excess" in (fitted or {}) else ""))
+        if "critical_porosity_excess" in (fitted or {}):
+            ax.axvline((3.2e-3 / PAPER["phi_a"]) ** (1 / PAPER["phi_b"]), color="k", lw=0.6, ls="--", label="paper's $I_c$ = 6.75e-3")
         ax.set_xlabel("$I$"); ax.set_ylabel(r"$\phi$"); ax.set_ylim(0.17, 0.25); ax.legend(fontsize=6)
         fig.tight_layout(); fig.savefig(out("porosity_bands.png"), dpi=130); plt.close(fig)
         written += 1
@@ -164,21 +187,9 @@ def main():
         # DEM error against averaging strain: standard error of 16 batch means of the boundary
         # friction over the first part of the kept series, at the CPU time that part cost.
         for r in dem:
-            if r["mode"] != "rate" or "fric" not in r:
-                continue
-            st, fr = r["strain"], r["fric"]
-            keep = st >= r["summary"]["transient_strain"]
-            st, fr = st[keep], fr[keep]
-            if len(fr) < 64:
-                continue
-            xs, ys = [], []
-            for frac in np.linspace(0.15, 1.0, 8):
-                part = fr[: int(frac * len(fr))]
-                batches = np.array_split(part, 16)
-                se = np.std([b.mean() for b in batches], ddof=1) / np.sqrt(16)
-                xs.append(r["summary"]["cpu_seconds"] * st[len(part) - 1] / r["strain"][-1])
-                ys.append(se / part.mean())
-            ax.loglog(xs, ys, "k-", lw=0.6, alpha=0.6)
+            curve = error_against_cpu(r)
+            if curve:
+                ax.loglog(curve[0], curve[1], "k-", lw=0.6, alpha=0.6)
         ax.set_xlabel("CPU seconds per answer"); ax.set_ylabel(r"relative error in $\mu$"); ax.legend(fontsize=6)
         fig.tight_layout(); fig.savefig(out("work_precision.png"), dpi=130); plt.close(fig)
         written += 1
@@ -213,6 +224,35 @@ def main():
         ax.set_title("SBC, NGF continuum: thickness dependence (cf. Fig. 8)", fontsize=8)
         fig.tight_layout(); fig.savefig(out("thickness_dependence.png"), dpi=130); plt.close(fig)
         written += 1
+    # The DEM's statistical error against CPU time over system size (L at fixed H, I, N) and
+    # averaging strain: one curve per run, the final error as a point labelled with the grains.
+    groups = {}
+    for r in dem:
+        if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0:
+            key = ("%.2g" % r["summary"]["inertial_number"], "%g" % r["summary"]["normal_stress"], float(r["H_nominal"]))
+            groups.setdefault(key, []).append(r)
+    groups = {k: v for k, v in groups.items() if len({q["summary"]["grains"] for q in v}) >= 2}
+    if groups:
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for (I_txt, N_txt, H), sel in sorted(groups.items()):
+            sel = sorted(sel, key=lambda q: q["summary"]["grains"])
+            colours = plt.cm.plasma(np.linspace(0, 0.8, len(sel)))
+            for r, c in zip(sel, colours):
+                curve = error_against_cpu(r)
+                if curve:
+                    ax.loglog(curve[0], curve[1], "-", color=c, lw=0.8)
+                q = r["summary"]
+                ax.loglog(q["cpu_seconds"], q["friction_err"] / q["friction"], "o", color=c,
+                          label="%d grains (I = %s, N = %s, H = %g)" % (q["grains"], I_txt, N_txt, H))
+        xs = np.array(ax.get_xlim())
+        q0 = min((r for v in groups.values() for r in v), key=lambda r: r["summary"]["cpu_seconds"])["summary"]
+        ax.loglog(xs, q0["friction_err"] / q0["friction"] * np.sqrt(q0["cpu_seconds"] / xs), "k:", lw=1, label="slope -1/2")
+        ax.set_xlabel("CPU seconds"); ax.set_ylabel(r"relative standard error of $\mu$ (RBC)")
+        ax.set_title("DEM error against cost: system size (points) and averaging strain (lines)", fontsize=8)
+        ax.legend(fontsize=6)
+        fig.tight_layout(); fig.savefig(out("dem_error.png"), dpi=130); plt.close(fig)
+        written += 1
+
     sbc = [r for r in runs if r["engine"] == "dem" and r["mode"] == "stress" and r["state"] in ("steady", "transient")]
     heights = sorted({float(r["H_nominal"]) for r in sbc})
     if len(heights) >= 2:
