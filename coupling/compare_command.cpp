@@ -26,14 +26,6 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& f, d
   return f[k - 1] + w * (f[k] - f[k - 1]);
 }
 
-double central_rate(const std::vector<double>& y, const std::vector<double>& rate, double H) {
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < y.size(); ++k)
-    if (std::abs(y[k] - 0.5 * H) <= 0.25 * H) sum += rate[k], ++n;
-  return n ? sum / n : 0.0;
-}
-
 }  // namespace
 
 Comparison compare(const CompareOptions& o) {
@@ -79,8 +71,8 @@ Comparison compare(const CompareOptions& o) {
   }
   c.profile_rms = used ? std::sqrt(sum / used) : 0.0;
   // Tails at each wall, by the same routine on both profiles.
-  const double ref_bulk = central_rate(ref.y, ref.shear_rate, H),
-               model_bulk = central_rate(p.y, p.shear_rate, p.thickness);
+  const double ref_bulk = fit::central_shear_rate(ref.y, ref.shear_rate, H),
+               model_bulk = fit::central_shear_rate(p.y, p.shear_rate, p.thickness);
   for (int wall = 0; wall < 2; ++wall) {
     c.reference_tail[wall] = fit::fit_tail(ref.y, ref.shear_rate, H, wall, ref_bulk, 0.4 * H);
     c.model_tail[wall] = fit::fit_tail(p.y, p.shear_rate, p.thickness, wall, model_bulk, 0.4 * p.thickness);

@@ -1,6 +1,7 @@
 #include "coupling/fit_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +17,7 @@ FitReport fit_runs(const FitOptions& o) {
   std::vector<double> I_rbc, mu_rbc, mu_err, I_all, phi, phi_err;
   std::vector<double> sbc_mu, sbc_N, sbc_I, sbc_I_err;
   std::vector<double> band_I, inside, outside;
+  std::vector<double> tail_mu, tail_length, tail_err, wall_ratio;
   if (!(o.band_inertial_limit > 0))
     throw std::invalid_argument("--band-below = " + std::to_string(o.band_inertial_limit) + ": allowed range (0, inf)");
   for (const auto& path : o.inputs) {
@@ -43,6 +45,16 @@ FitReport fit_runs(const FitOptions& o) {
       const double err = r.has("inertial_number_err") ? r.get("inertial_number_err") : 0.05 * I;
       sbc_I_err.push_back(std::max(err, 0.005 * I));
     }
+    // Tails at both walls, by the routine `compare` uses, against the centre's rate.
+    const double H = r.get("thickness"), bulk = fit::central_shear_rate(r.y, r.shear_rate, H);
+    for (int wall = 0; wall < 2 && bulk > 0; ++wall) {
+      const fit::TailFit t = fit::fit_tail(r.y, r.shear_rate, H, wall, bulk, 0.4 * H);
+      if (t.status != fit::FitStatus::converged) continue;
+      tail_mu.push_back(r.get("friction"));
+      tail_length.push_back(t.length);
+      tail_err.push_back(t.length_err);
+      wall_ratio.push_back(1.0 + t.amplitude / bulk);
+    }
     if (r.has("porosity_inside_band") && r.get("porosity_inside_band") > 0 && r.get("porosity_outside_band") > 0) {
       band_I.push_back(I);
       inside.push_back(r.get("porosity_inside_band"));
@@ -67,6 +79,17 @@ FitReport fit_runs(const FitOptions& o) {
   continuum::DilatancyLaw dilatancy;  // the paper's Eq. 8 unless the fit converged
   if (report.porosity.status == fit::FitStatus::converged)
     dilatancy = {report.porosity.offset, report.porosity.amplitude, report.porosity.exponent};
+  report.tails = fit::fit_tail_scaling(tail_mu, tail_length, tail_err, mu_qs);
+  report.tail_count = tail_length.size();
+  if (!wall_ratio.empty()) {
+    double sum = 0, ss = 0;
+    for (double x : wall_ratio) sum += x;
+    report.wall_fluidity_ratio = sum / static_cast<double>(wall_ratio.size());
+    for (double x : wall_ratio) ss += (x - report.wall_fluidity_ratio) * (x - report.wall_fluidity_ratio);
+    if (wall_ratio.size() > 1)
+      report.wall_fluidity_ratio_err =
+          std::sqrt(ss / static_cast<double>(wall_ratio.size() - 1) / static_cast<double>(wall_ratio.size()));
+  }
   report.band_inertial_limit = o.band_inertial_limit;
   report.band = fit::band_porosity(band_I, inside, outside, o.band_inertial_limit, dilatancy);
   return report;
@@ -99,6 +122,7 @@ std::string fit_file_text(const FitReport& r) {
     << "\ninertial_number_range = [" << r.inertial_min << ", " << r.inertial_max << "]\n"
     << "friction_status = \"" << fit::to_string(r.friction.status) << "\"\nporosity_status = \""
     << fit::to_string(r.porosity.status) << "\"\nc_N_status = \"" << fit::to_string(r.c_N.status) << "\"\n";
+  t << "tails = " << r.tail_count << "\ntail_scaling_status = \"" << fit::to_string(r.tails.status) << "\"\n";
   // Porosity inside - outside fast zones (Sect. 6): runs below the limit, and the control above.
   t << "band_inertial_limit = " << r.band_inertial_limit << "\nband_runs_below = " << b.runs_below
     << "\nband_runs_above = " << b.runs_above << "\nporosity_difference_below = " << b.excess
@@ -108,6 +132,17 @@ std::string fit_file_text(const FitReport& r) {
     << b.critical_inertial_ci.low << ", " << b.critical_inertial_ci.high << "]\n"
     << "# band_signature: the difference below the limit exceeds the one above by > 2 standard errors\n"
     << "band_signature = " << (b.band_signature ? "true" : "false") << "\n";
+  // The NGF parameters the tails give; only a usable scaling (>= 3 tails, alpha in the model's
+  // range (0, 2]) is written, so that `--laws` never receives a value the model refuses.
+  const bool usable = r.tails.status == fit::FitStatus::converged && r.tail_count >= 3 && r.tails.alpha > 0 &&
+                      r.tails.alpha <= 2 && r.wall_fluidity_ratio > 0;
+  if (usable) {
+    t << "\n# NGF from the DEM's boundary tails (" << r.tail_count
+      << " tails): xi = A d (mu - mu_qs)^-alpha; g_w = ratio g_loc(mu)\n[model]\nnonlocal_amplitude = "
+      << r.tails.prefactor << "\nnonlocal_exponent = " << r.tails.alpha
+      << "\nnonlocal_exponent_err = " << r.tails.alpha_err << "\nwall_fluidity_ratio = " << r.wall_fluidity_ratio
+      << "\nwall_fluidity_ratio_err = " << r.wall_fluidity_ratio_err << "\n";
+  }
   return t.str();
 }
 
@@ -126,6 +161,9 @@ int run_fit(const FitOptions& o) {
   else
     std::printf(" (%s)", r.porosity.message.c_str());
   if (r.c_N.status == fit::FitStatus::converged) std::printf("; c_N=%.3f", r.c_N.value);
+  if (r.tails.status == fit::FitStatus::converged)
+    std::printf("; tails (%zu): alpha=%.2f+-%.2f A=%.3g g_w/g_loc=%.2f+-%.2f", r.tail_count, r.tails.alpha,
+                r.tails.alpha_err, r.tails.prefactor, r.wall_fluidity_ratio, r.wall_fluidity_ratio_err);
   if (r.band.runs_below > 0)
     std::printf("; phi_in-phi_out %.4f+-%.4f (%zu runs I<%.3g) vs %.4f+-%.4f (%zu above): I_c=%.3g, %s", r.band.excess,
                 r.band.excess_err, r.band.runs_below, r.band_inertial_limit, r.band.control, r.band.control_err,

@@ -23,6 +23,11 @@ struct FitReport {
   fit::PowerLawFit friction, porosity;
   fit::LinearFit c_N;
   fit::BandPorosity band;
+  /// NGF from the DEM's boundary tails: xi = A d (mu - mu_qs)^-alpha over every fitted tail,
+  /// and the wall fluidity g_w / g_loc = gammadot(wall) / gammadot(bulk) (1 + amplitude / bulk).
+  fit::ScalingFit tails;
+  std::size_t tail_count = 0;
+  double wall_fluidity_ratio = 0, wall_fluidity_ratio_err = 0;
   double band_inertial_limit = 0;
   std::size_t runs = 0;
   double inertial_min = 0, inertial_max = 0;

@@ -232,6 +232,14 @@ TailFit fit_tail(const std::vector<double>& y, const std::vector<double>& rate, 
   return out;
 }
 
+double central_shear_rate(const std::vector<double>& y, const std::vector<double>& rate, double H) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < y.size(); ++k)
+    if (std::abs(y[k] - 0.5 * H) <= 0.25 * H) sum += rate[k], ++n;
+  return n ? sum / n : 0.0;
+}
+
 ScalingFit fit_tail_scaling(const std::vector<double>& mu, const std::vector<double>& length,
                             const std::vector<double>& length_err, double mu_qs) {
   ScalingFit out;

@@ -57,6 +57,9 @@ struct TailFit {
 TailFit fit_tail(const std::vector<double>& y, const std::vector<double>& shear_rate, double thickness, int wall,
                  double bulk, double max_distance, double floor_fraction = 0.05);
 
+/// Mean shear rate over the middle half of the layer (|y - H/2| <= H/4): the far field of the tails.
+double central_shear_rate(const std::vector<double>& y, const std::vector<double>& shear_rate, double thickness);
+
 /// Power law xi = c (mu - mu_qs)^-alpha across runs (log-log weighted line): alpha and c (= A).
 struct ScalingFit {
   FitStatus status = FitStatus::too_few_points;

@@ -447,6 +447,14 @@ void apply_fit_file(Scene& scene, const std::string& fit_path) {
   read_number(laws, "laws.", "phi_b", scene.laws.dilatancy.b);
   read_number(laws, "laws.", "c_N", scene.laws.c_N);
   read_number(laws, "laws.", "critical_porosity_excess", scene.laws.critical_porosity_excess);
+  // NGF parameters from the DEM's tails, when the fit wrote them.
+  if (const toml::table* model = subtable(root, "model")) {
+    read_number(model, "model.", "nonlocal_amplitude", scene.model.nonlocal_amplitude);
+    read_number(model, "model.", "nonlocal_exponent", scene.model.nonlocal_exponent);
+    std::optional<double> ratio;
+    read_optional(model, "model.", "wall_fluidity_ratio", ratio);
+    if (ratio) scene.model.bottom.fluidity_ratio = scene.model.top.fluidity_ratio = ratio;
+  }
   continuum::validate(scene.model, scene.laws);
 }
 

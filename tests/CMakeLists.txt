@@ -14,6 +14,7 @@ add_executable(coupling_tests
   coupling/checkpoint_test.cpp
   coupling/compare_test.cpp
   coupling/band_porosity_test.cpp
+  coupling/fit_file_test.cpp
   coupling/fitting_test.cpp
   coupling/scene_file_test.cpp
 )

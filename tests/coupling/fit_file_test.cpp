@@ -1,0 +1,64 @@
+// The fit file: what `gouge fit` writes is what `--laws` applies, and nothing the model refuses.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "coupling/fit_command.hpp"
+#include "coupling/scene_file.hpp"
+
+namespace gouge {
+namespace {
+
+std::string write_temp(const std::string& text, const std::string& name) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+FitReport report_with_tails(double alpha) {
+  FitReport r;
+  r.runs = 5;
+  r.tails.status = fit::FitStatus::converged;
+  r.tails.alpha = alpha;
+  r.tails.alpha_err = 0.03;
+  r.tails.prefactor = 1.37;
+  r.tail_count = 22;
+  r.wall_fluidity_ratio = 1.99;
+  r.band.runs_below = 2;
+  r.band.excess = 4.5e-3;
+  r.band.excess_err = 9e-4;
+  return r;
+}
+
+TEST(FitFile, TailsAndBandPorosityReachTheModelThroughLaws) {
+  const std::string path = write_temp(fit_file_text(report_with_tails(0.43)), "gouge_fit_file_test.toml");
+  Scene scene = parse_scene("");
+  apply_fit_file(scene, path);
+  EXPECT_DOUBLE_EQ(scene.model.nonlocal_amplitude, 1.37);
+  EXPECT_DOUBLE_EQ(scene.model.nonlocal_exponent, 0.43);
+  ASSERT_TRUE(scene.model.bottom.fluidity_ratio && scene.model.top.fluidity_ratio);
+  EXPECT_DOUBLE_EQ(*scene.model.bottom.fluidity_ratio, 1.99);
+  EXPECT_DOUBLE_EQ(*scene.model.top.fluidity_ratio, 1.99);
+  EXPECT_DOUBLE_EQ(scene.laws.critical_porosity_excess, 4.5e-3);
+  // Laws the fit did not converge on keep the scene's (the paper's) values.
+  EXPECT_DOUBLE_EQ(scene.laws.friction.mu_qs, 0.258);
+  std::filesystem::remove(path);
+}
+
+TEST(FitFile, AnUnusableTailScalingIsNotWritten) {
+  // alpha <= 0 (no mu dependence, as rough walls give) is outside the model's (0, 2].
+  const std::string text = fit_file_text(report_with_tails(-0.01));
+  EXPECT_EQ(text.find("[model]"), std::string::npos) << text;
+  const std::string path = write_temp(text, "gouge_fit_file_test2.toml");
+  Scene scene = parse_scene("");
+  apply_fit_file(scene, path);
+  EXPECT_DOUBLE_EQ(scene.model.nonlocal_exponent, 0.5);
+  EXPECT_FALSE(scene.model.bottom.fluidity_ratio.has_value());
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace gouge
