@@ -102,9 +102,32 @@ int run_continuum_bench(const BenchOptions& o) {
 
 namespace gouge {
 
-// Work-precision of the steady continuum solve: the relative error in mu of a steady RBC solve
-// (I = 2e-2, H = 24, N = 1e-4, dirichlet g_w = 1e-4) against a 4096-cell reference with a tight
-// Newton tolerance, over grid sizes and residual tolerances, with the CPU time per solve.
+/// RMS over 64 evenly spaced heights of the difference of two profiles v(y)/V (cell centres,
+/// linear between them, the wall values 0 and V beyond the first and last centres).
+double profile_rms(const continuum::SteadyProfile& a, const continuum::SteadyProfile& b) {
+  auto at = [](const continuum::SteadyProfile& p, double s) {
+    const double y = s * p.thickness;
+    if (y <= p.y.front()) return p.velocity.front() * y / p.y.front() / p.wall_velocity;
+    if (y >= p.y.back())
+      return (p.velocity.back() +
+              (p.wall_velocity - p.velocity.back()) * (y - p.y.back()) / (p.thickness - p.y.back())) /
+             p.wall_velocity;
+    const auto k = static_cast<std::size_t>(std::upper_bound(p.y.begin(), p.y.end(), y) - p.y.begin());
+    const double w = (y - p.y[k - 1]) / (p.y[k] - p.y[k - 1]);
+    return (p.velocity[k - 1] + w * (p.velocity[k] - p.velocity[k - 1])) / p.wall_velocity;
+  };
+  double sum = 0;
+  for (int k = 0; k < 64; ++k) {
+    const double s = (k + 0.5) / 64.0, d = at(a, s) - at(b, s);
+    sum += d * d;
+  }
+  return std::sqrt(sum / 64.0);
+}
+
+// Work-precision of the steady continuum solve for two questions: mu at the given I (relative
+// error) and the velocity profile (RMS of v/V), of a steady RBC solve (I = 2e-2, H = 24,
+// N = 1e-4, dirichlet g_w = 1e-4) against a 4096-cell reference with a tight Newton tolerance,
+// over grid sizes and residual tolerances, with the CPU time per solve.
 int run_precision_bench(const BenchOptions& o) {
   using namespace continuum;
   Column c;
@@ -116,22 +139,24 @@ int run_precision_bench(const BenchOptions& o) {
   ModelSpec tight;
   tight.residual_tolerance = 1e-13;
   c.cells = 4096;
-  const double reference = solve_steady_rate(c, V, tight).friction;
+  const SteadyProfile reference_profile = solve_steady_rate(c, V, tight);
+  const double reference = reference_profile.friction;
   std::FILE* csv = o.output.empty() ? nullptr : std::fopen(o.output.c_str(), "w");
   if (!o.output.empty() && !csv) throw std::invalid_argument("--output " + o.output + ": cannot be written");
-  if (csv) std::fprintf(csv, "cells,residual_tolerance,relative_error,cpu_seconds\n");
+  if (csv) std::fprintf(csv, "cells,residual_tolerance,relative_error,profile_rms_error,cpu_seconds\n");
   std::printf("gouge bench precision: steady RBC mu at I = 2e-2, H = 24; reference %.10f (4096 cells)\n", reference);
-  std::printf("%8s %12s %14s %12s\n", "cells", "tolerance", "rel. error", "seconds");
+  std::printf("%8s %12s %14s %14s %12s\n", "cells", "tolerance", "rel. error", "profile RMS", "seconds");
   for (int cells : {8, 16, 32, 64, 128, 256, 512, 1024})
     for (double tol : {1e-4, 1e-7, 1e-10}) {
       c.cells = cells;
       ModelSpec spec;
       spec.residual_tolerance = tol;
-      double mu = 0;
-      const double seconds = median_seconds([&] { mu = solve_steady_rate(c, V, spec).friction; }, o.quick ? 3 : 11);
-      const double error = std::abs(mu - reference) / reference;
-      std::printf("%8d %12.0e %14.3e %12.3e\n", cells, tol, error, seconds);
-      if (csv) std::fprintf(csv, "%d,%g,%.6e,%.6e\n", cells, tol, error, seconds);
+      SteadyProfile profile;
+      const double seconds = median_seconds([&] { profile = solve_steady_rate(c, V, spec); }, o.quick ? 3 : 11);
+      const double error = std::abs(profile.friction - reference) / reference;
+      const double rms = profile_rms(profile, reference_profile);
+      std::printf("%8d %12.0e %14.3e %14.3e %12.3e\n", cells, tol, error, rms, seconds);
+      if (csv) std::fprintf(csv, "%d,%g,%.6e,%.6e,%.6e\n", cells, tol, error, rms, seconds);
     }
   if (csv) std::fclose(csv);
   return 0;

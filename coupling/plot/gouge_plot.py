@@ -39,6 +39,8 @@ def read(path):
     engine = engine.decode() if isinstance(engine, bytes) else engine
     r = dict(path=path, name=os.path.splitext(os.path.basename(path))[0], mode=mode, engine=engine, summary=s,
              y=f["profiles/y"][:], v=f["profiles/velocity_x"][:], phi=f["profiles/porosity"][:])
+    if "profiles/velocity_x_err" in f:
+        r["v_err"] = f["profiles/velocity_x_err"][:]
     state = s.get("state", b"")
     r["state"] = state.decode() if isinstance(state, bytes) else str(state)
     r["H_nominal"] = scene.get("layer", {}).get("thickness", s["thickness"])
@@ -175,7 +177,7 @@ def main():
         # Speed against accuracy for "mu at given I": continuum grid/tolerance sweep, DEM runs.
         import csv
         rows = list(csv.DictReader(open(a.precision)))
-        fig, ax = plt.subplots(figsize=(5.5, 4))
+        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
         for tol in sorted({r["residual_tolerance"] for r in rows}, key=float):
             sel = [r for r in rows if r["residual_tolerance"] == tol]
             ax.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["relative_error"]), 1e-12) for r in sel], "o-",
@@ -191,6 +193,24 @@ def main():
             if curve:
                 ax.loglog(curve[0], curve[1], "k-", lw=0.6, alpha=0.6)
         ax.set_xlabel("CPU seconds per answer"); ax.set_ylabel(r"relative error in $\mu$"); ax.legend(fontsize=6)
+        ax.set_title(r"$\mu$ at given $I$", fontsize=8)
+        # The same for the velocity profile: RMS of v/V against the fine reference (continuum) and
+        # the RMS standard error of the DEM's mean profile over the slabs.
+        if "profile_rms_error" in rows[0]:
+            for tol in sorted({r["residual_tolerance"] for r in rows}, key=float):
+                sel = [r for r in rows if r["residual_tolerance"] == tol]
+                ax2.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["profile_rms_error"]), 1e-12) for r in sel],
+                           "o-", ms=3, label="continuum NGF, Newton tol %s" % tol)
+        pts = []
+        for r in dem:
+            if r["mode"] == "rate" and "v_err" in r:
+                H, V = r["summary"]["thickness"], r["summary"]["wall_velocity"]
+                inside = (r["y"] > 0) & (r["y"] < H)
+                pts.append((r["summary"]["cpu_seconds"], np.sqrt(np.mean((r["v_err"][inside] / V) ** 2))))
+        if pts:
+            ax2.loglog([p[0] for p in pts], [p[1] for p in pts], "s", color="k", label="DEM mean profile (RMS of 1 SE)")
+        ax2.set_xlabel("CPU seconds per answer"); ax2.set_ylabel("RMS error of $v_x/V$"); ax2.legend(fontsize=6)
+        ax2.set_title("velocity profile", fontsize=8)
         fig.tight_layout(); fig.savefig(out("work_precision.png"), dpi=130); plt.close(fig)
         written += 1
     if a.stability:
