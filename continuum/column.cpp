@@ -10,6 +10,7 @@ LocalLaw local_law(const Laws& laws, const ModelSpec& model) {
   law.dilatancy = laws.dilatancy;
   law.critical_porosity_excess = laws.critical_porosity_excess;
   law.barrier = model.kind == ModelKind::localizing ? model.dilatancy_barrier : 0.0;
+  if (model.local_law == LocalRheology::eq6) law.sbc_shift = laws.c_N, law.sbc_exponent = laws.sbc_exponent;
   return law;
 }
 
@@ -33,16 +34,16 @@ WallValue resolve_wall(const WallCondition& wall, const LocalLaw& law, double mu
   v.kind = wall.kind;
   v.robin_length = wall.robin_length;
   if (wall.wall_friction)
-    v.fluidity = local_fluidity(law.friction, *wall.wall_friction, pressure);
+    v.fluidity = local_fluidity(law, *wall.wall_friction, pressure);
   else if (wall.fluidity_ratio)
-    v.fluidity = *wall.fluidity_ratio * local_fluidity(law.friction, std::abs(mu), pressure);
+    v.fluidity = *wall.fluidity_ratio * local_fluidity(law, std::abs(mu), pressure);
   else
     v.fluidity = wall.fluidity;
   return v;
 }
 
 double fluidity_scale(const Column& c, double mu) {
-  const double g_loc = local_fluidity(c.law.friction, std::abs(mu), c.normal_stress);
+  const double g_loc = local_fluidity(c.law, std::abs(mu), c.normal_stress);
   const double gb = resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity;
   const double gt = resolve_wall(c.top, c.law, mu, c.normal_stress).fluidity;
   const double inertial_rate = std::sqrt(c.normal_stress / units::grain_density);

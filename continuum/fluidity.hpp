@@ -27,6 +27,8 @@ struct LocalLaw {
   DilatancyLaw dilatancy;
   double barrier = 0.0;  ///< B (0: plain Eq. 5)
   double critical_porosity_excess = 3.2e-3;
+  double sbc_shift = 0.0;  ///< c_N of Eq. 6 when g_loc inverts Eq. 6 (0: Eq. 5)
+  double sbc_exponent = 0.3;
 
   double yield() const { return friction.mu_qs + barrier; }  ///< mu_loc(0)
 };
@@ -49,10 +51,14 @@ inline double inertial_number_of(double shear_rate, double pressure) {
   return std::abs(shear_rate) / std::sqrt(pressure / units::grain_density);
 }
 
-/// g_loc(mu, P) for the monotonic law (Eq. 5 inverse); 0 at or below mu_qs.
-inline double local_fluidity(const FrictionLaw& law, double mu, double pressure) {
-  if (mu <= law.mu_qs) return 0.0;
-  return std::sqrt(pressure / units::grain_density) * inertial_number_for(law, mu) / mu;
+/// g_loc(mu, P) for the monotonic law: Eq. 5's inverse, times Eq. 6's shift
+/// (1 + c_N P^k / (mu - mu_qs)) when the law carries one; 0 at or below mu_qs.
+inline double local_fluidity(const LocalLaw& law, double mu, double pressure) {
+  const FrictionLaw& f = law.friction;
+  if (mu <= f.mu_qs) return 0.0;
+  double inertial = inertial_number_for(f, mu);
+  if (law.sbc_shift > 0) inertial *= 1.0 + law.sbc_shift * std::pow(pressure, law.sbc_exponent) / (mu - f.mu_qs);
+  return std::sqrt(pressure / units::grain_density) * inertial / mu;
 }
 
 /// Cooperativity coefficient |mu - mu_s|^(2 alpha) of the Kamrin-Koval form.
@@ -70,7 +76,7 @@ inline double cooperativity_length(double amplitude, double mu, double mu_s, dou
 inline double fluidity_source(FluidityForm form, const LocalLaw& law, double alpha, double g, double mu,
                               double pressure) {
   if (form == FluidityForm::kamrin_koval)
-    return cooperativity(mu, law.friction.mu_qs, alpha) * (g - local_fluidity(law.friction, mu, pressure));
+    return cooperativity(mu, law.friction.mu_qs, alpha) * (g - local_fluidity(law, mu, pressure));
   const double inertial = inertial_number_of(mu * g, pressure);
   return (local_friction(law, inertial) - mu) * g;
 }

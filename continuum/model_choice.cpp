@@ -29,7 +29,7 @@ ModelChoice choose_model(const Column& c, const Laws& laws, bool rate, double mu
   }
   // Share of the wall velocity carried by the tails: 2 xi/H x (g_w - g_loc)/g_loc, bounded.
   const double xi = cooperativity_length(c.amplitude, mu, mu_s, c.alpha);
-  const double g_loc = local_fluidity(c.law.friction, mu, c.normal_stress);
+  const double g_loc = local_fluidity(c.law, mu, c.normal_stress);
   const double g_w = std::max(resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity,
                               resolve_wall(c.top, c.law, mu, c.normal_stress).fluidity);
   const bool neutral = c.bottom.kind == WallKind::neumann && c.top.kind == WallKind::neumann;

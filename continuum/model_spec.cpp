@@ -70,6 +70,10 @@ void validate(const ModelSpec& m, const Laws& laws) {
   require(m.residual_tolerance > 0, "model.residual_tolerance", m.residual_tolerance, "> 0");
   require(m.max_iterations >= 1, "model.max_iterations", m.max_iterations, ">= 1");
   require(m.auto_accuracy > 0 && m.auto_accuracy < 1, "model.auto_accuracy", m.auto_accuracy, "(0, 1)");
+  if (m.local_law == LocalRheology::eq6 && (m.form != FluidityForm::kamrin_koval || m.kind == ModelKind::localizing))
+    throw std::invalid_argument(
+        "model.local_law = \"eq6\": allowed only with fluidity_form = \"kamrin_koval\" and kind local, ngf or auto "
+        "(Eq. 6 has no closed-form mu(I) for the henann_kamrin form the localizing model uses)");
   validate_wall(m.bottom, "model.bottom.");
   validate_wall(m.top, "model.top.");
 }

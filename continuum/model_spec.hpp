@@ -17,6 +17,10 @@ enum class WallKind { dirichlet, neumann, robin };
 /// Both have the same local fixed point g = g_loc; their tails differ (for the power law the KK
 /// decay length is sqrt(b) times the HK one). The localizing model needs henann_kamrin.
 enum class FluidityForm { kamrin_koval, henann_kamrin };
+/// The local rheology g_loc(mu, P) inverts: Eq. 5 (the RBC law), or Eq. 6 (the SBC law, whose
+/// N-dependent shift the paper measured under constant stress: I = I_5(mu) (1 + c_N N^0.3 /
+/// (mu - mu_qs)), with the local pressure for N).
+enum class LocalRheology { eq5, eq6 };
 
 const char* to_string(ModelKind kind);
 const char* to_string(WallKind kind);
@@ -35,6 +39,7 @@ struct ModelSpec {
   double nonlocal_amplitude = 0.7;  ///< A in xi = A d / |mu - mu_s|^alpha
   double nonlocal_exponent = 0.5;   ///< alpha (KK: 1/2; the paper sees 0.4-0.5)
   FluidityForm form = FluidityForm::kamrin_koval;
+  LocalRheology local_law = LocalRheology::eq5;  ///< eq6: kamrin_koval form only (no closed-form mu(I))
   WallCondition bottom, top;
   /// localizing: extra friction needed to shear material below the critical porosity,
   /// mu_loc(I) = mu(I) + barrier * max(0, 1 - (phi(I) - phi_qs) / (phi_c - phi_qs)).

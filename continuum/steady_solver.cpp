@@ -139,7 +139,7 @@ bool finite(const double* x, long n) {
 }  // namespace
 
 double analytic_fluidity(const Column& c, double mu, double y) {
-  const double g_loc = local_fluidity(c.law.friction, mu, c.normal_stress);
+  const double g_loc = local_fluidity(c.law, mu, c.normal_stress);
   const double g_w = resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity;
   const double xi = cooperativity_length(c.amplitude, mu, c.law.friction.mu_qs, c.alpha);
   const double H = c.thickness;
@@ -147,7 +147,7 @@ double analytic_fluidity(const Column& c, double mu, double y) {
 }
 
 double analytic_wall_velocity(const Column& c, double mu) {
-  const double g_loc = local_fluidity(c.law.friction, mu, c.normal_stress);
+  const double g_loc = local_fluidity(c.law, mu, c.normal_stress);
   const double g_w = resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity;
   const double xi = cooperativity_length(c.amplitude, mu, c.law.friction.mu_qs, c.alpha);
   const double H = c.thickness;
@@ -159,7 +159,7 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
   SteadyProfile out;
   const int n = c.cells;
   if (c.kind == ModelKind::local) {  // g = g_loc everywhere: uniform shear
-    fill_profile(out, c, mu, std::vector<double>(n, local_fluidity(c.law.friction, mu, c.normal_stress)));
+    fill_profile(out, c, mu, std::vector<double>(n, local_fluidity(c.law, mu, c.normal_stress)));
     out.status = SolveStatus::converged;
     return out;
   }
@@ -170,7 +170,7 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
   const double h = c.cell_width();
   Vector u = make_vector(n, ctx), uscale = make_vector(n, ctx), fscale = make_vector(n, ctx),
          constraints = make_vector(n, ctx);
-  const double g_loc = local_fluidity(c.law.friction, mu, c.normal_stress);
+  const double g_loc = local_fluidity(c.law, mu, c.normal_stress);
   for (int j = 0; j < n; ++j) {
     data(u)[j] = initial ? (*initial)[j] : std::max(g_loc, 1e-3 * g_ref);
     data(uscale)[j] = 1.0 / g_ref;

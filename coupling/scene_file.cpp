@@ -254,6 +254,7 @@ Scene scene_from_table(const toml::table& root) {
     Keys allowed = {"kind",
                     "cells",
                     "nonlocal_amplitude",
+                    "local_law",
                     "nonlocal_exponent",
                     "fluidity_form",
                     "dilatancy_barrier",
@@ -296,6 +297,14 @@ Scene scene_from_table(const toml::table& root) {
       m.form = continuum::FluidityForm::henann_kamrin;
     else
       throw std::invalid_argument("model.fluidity_form = \"" + form + "\": allowed kamrin_koval, henann_kamrin");
+    std::string local = m.local_law == continuum::LocalRheology::eq6 ? "eq6" : "eq5";
+    read_string(model, "model.", "local_law", local);
+    if (local == "eq5")
+      m.local_law = continuum::LocalRheology::eq5;
+    else if (local == "eq6")
+      m.local_law = continuum::LocalRheology::eq6;
+    else
+      throw std::invalid_argument("model.local_law = \"" + local + "\": allowed eq5, eq6");
     read_number(model, "model.", "dilatancy_barrier", m.dilatancy_barrier);
     read_number(model, "model.", "fluidity_time", m.fluidity_time);
     read_number(model, "model.", "dilatancy_strain", m.dilatancy_strain);
@@ -410,6 +419,7 @@ std::string to_toml(const Scene& s) {
       {"kind", continuum::to_string(m.kind)},
       {"cells", m.cells},
       {"nonlocal_amplitude", m.nonlocal_amplitude},
+      {"local_law", m.local_law == continuum::LocalRheology::eq6 ? "eq6" : "eq5"},
       {"nonlocal_exponent", m.nonlocal_exponent},
       {"fluidity_form", m.form == continuum::FluidityForm::kamrin_koval ? "kamrin_koval" : "henann_kamrin"},
       {"dilatancy_barrier", m.dilatancy_barrier},

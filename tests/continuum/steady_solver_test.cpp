@@ -44,6 +44,27 @@ TEST(SteadySolver, LocalModelGivesLinearProfileAndFrictionOfMeanRate) {
   EXPECT_NEAR(p.wall_velocity, V, 1e-15);
 }
 
+TEST(SteadySolver, Eq6LocalLawGivesTheSbcInertialNumberOfThePaper) {
+  // With Neumann walls the NGF solution is uniform at g_loc, so the layer's I is the local
+  // law's: Eq. 6 at N = 1e-3 when the law inverts Eq. 6, Eq. 5's inverse otherwise.
+  for (double mu : {0.275, 0.31, 0.38}) {
+    Column c = ngf_column(64);
+    c.normal_stress = 1e-3;
+    c.bottom.kind = c.top.kind = WallKind::neumann;
+    Laws laws;
+    ModelSpec spec;
+    spec.local_law = LocalRheology::eq6;
+    c.law = local_law(laws, spec);
+    const SteadyProfile p6 = solve_steady_stress(c, mu, spec);
+    ASSERT_EQ(p6.status, SolveStatus::converged) << p6.message;
+    EXPECT_NEAR(p6.inertial_number, sbc_inertial_number(laws, mu, 1e-3), 1e-8 * p6.inertial_number);
+    c.law = local_law(laws, ModelSpec{});
+    const SteadyProfile p5 = solve_steady_stress(c, mu, ModelSpec{});
+    EXPECT_NEAR(p5.inertial_number, inertial_number_for(laws.friction, mu), 1e-8 * p5.inertial_number);
+    EXPECT_GT(p6.inertial_number, 1.1 * p5.inertial_number);  // the shift is 19-97% here
+  }
+}
+
 TEST(SteadySolver, NeumannWallsGiveUniformShearForAnyAmplitude) {
   for (double A : {0.3, 0.7, 2.0}) {
     Column c = ngf_column(64);
