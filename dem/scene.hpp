@@ -47,7 +47,10 @@ struct RunSpec {
   double snapshot_every = 0.25;   ///< strain between stored instantaneous profiles
   std::size_t samples_per_block = 20;
   double wall_exclusion = 6.0;         ///< d excluded near each wall from the global porosity
-  double max_overlap = 0.05;           ///< blow-up threshold on delta / (R_i + R_j)
+  /// Blow-up threshold on delta / (R_i + R_j). Not a physical limit: single collisions in rapid
+  /// SBC flow at N = 1e-3 reach 5% (measured 5.1% at H = 96, mu = 0.38, I = 0.1) and the run
+  /// goes on normally, while an unstable integration passes 20% within a few steps.
+  double max_overlap = 0.2;
   double stop_inertial_number = 1e-5;  ///< SBC: flow has stopped below this mean I ...
   double stop_window = 20.0;           ///< ... over this many inertial times d sqrt(rho/N)
   double max_time = 0.0;               ///< 0: no limit; else stop (state transient) at this time
