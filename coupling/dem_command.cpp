@@ -64,9 +64,23 @@ int run_dem(const DemOptions& o) {
   if (o.resume && std::filesystem::exists(checkpoint)) {
     std::string stored;
     run = io::load_checkpoint(checkpoint, stored);
-    if (stored != toml)
+    // Run-control keys may change on resume (a longer run, another blow-up guard, checkpoint
+    // interval or time limit); every key that shaped the stored part must be the same.
+    Scene stored_scene = parse_scene(stored, {}, checkpoint);
+    const dem::RunSpec& now = scene.dem.run;
+    dem::RunSpec& then = stored_scene.dem.run;
+    then.strain = now.strain, then.max_overlap = now.max_overlap, then.checkpoint_every = now.checkpoint_every,
+    then.max_time = now.max_time;
+    if (to_toml(stored_scene) != toml)
       throw std::invalid_argument("--resume: the scene differs from the one in " + checkpoint +
-                                  " (resume needs the same scene and --set values)");
+                                  " (resume needs the same scene and --set values; only run.strain, "
+                                  "run.max_overlap, run.checkpoint_every and run.max_time may change)");
+    const bool finished = run.state == dem::RunState::steady || run.state == dem::RunState::transient;
+    const bool time_left = now.max_time == 0 || run.system.time < now.max_time;
+    if (finished && run.strain() < now.strain && time_left) {
+      run.state = dem::RunState::running;
+      std::fprintf(stderr, "extending the finished run from strain %.4f to %.4f\n", run.strain(), now.strain);
+    }
     run.scene = scene.dem;
     run.system.threads = o.threads;
     if (run.system.list.thread_rows.size() != static_cast<std::size_t>(o.threads) + 1) run.system.list.start.clear();

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# `gouge dem --resume`: a finished run is extended by a larger run.strain (run-control keys may
+# change), while a change of any key that shaped the stored part is refused with exit 2.
+set -u
+gouge=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+export GOUGE_CACHE_DIR="$dir/cache"
+printf '[layer]\nlength = 12\nthickness = 16\n[loading]\ninertial_number = 5e-2\n[run]\nstrain = 0.1\ncheckpoint_every = 0.05\n' > "$dir/s.toml"
+"$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet > /dev/null 2>&1 || { echo "FAIL: first run"; exit 1; }
+strain() { /usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1])['summary'].attrs['strain'])" "$1"; }
+s1=$(strain "$dir/r.h5")
+out=$("$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet --resume --set run.strain=0.2 --set run.max_overlap=0.3 2>&1) ||
+  { echo "FAIL: extension: $out"; exit 1; }
+[[ "$out" == *"extending the finished run from strain"* ]] || { echo "FAIL: no extension message: $out"; exit 1; }
+s2=$(strain "$dir/r.h5")
+/usr/bin/python3 -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(0 if a < 0.11 and 0.2 <= b < 0.21 else 1)" "$s1" "$s2" ||
+  { echo "FAIL: strain $s1 -> $s2 (want ~0.1 -> ~0.2)"; exit 1; }
+out=$("$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet --resume --set run.strain=0.2 --set loading.normal_stress=1e-3 2>&1)
+rc=$?
+[[ $rc -eq 2 && "$out" == *"scene differs"* ]] || { echo "FAIL: a physics change was not refused (rc $rc): $out"; exit 1; }
+echo "resume: ok ($s1 -> $s2)"
