@@ -45,11 +45,13 @@ FitReport fit_runs(const FitOptions& o) {
       const double err = r.has("inertial_number_err") ? r.get("inertial_number_err") : 0.05 * I;
       sbc_I_err.push_back(std::max(err, 0.005 * I));
     }
-    // Tails at both walls, by the routine `compare` uses, against the centre's rate.
+    // Tails at both walls, by the routine `compare` uses, against the centre's rate. A tail
+    // counts when it has >= 5 slabs and decays within the layer (length <= H/8: e^-4 by the
+    // centre), so that the centre is the bulk flow the tails are measured against.
     const double H = r.get("thickness"), bulk = fit::central_shear_rate(r.y, r.shear_rate, H);
     for (int wall = 0; wall < 2 && bulk > 0; ++wall) {
       const fit::TailFit t = fit::fit_tail(r.y, r.shear_rate, H, wall, bulk, 0.4 * H);
-      if (t.status != fit::FitStatus::converged) continue;
+      if (t.status != fit::FitStatus::converged || t.points < 5 || t.length > H / 8) continue;
       tail_mu.push_back(r.get("friction"));
       tail_length.push_back(t.length);
       tail_err.push_back(t.length_err);
@@ -81,6 +83,7 @@ FitReport fit_runs(const FitOptions& o) {
     dilatancy = {report.porosity.offset, report.porosity.amplitude, report.porosity.exponent};
   report.tails = fit::fit_tail_scaling(tail_mu, tail_length, tail_err, mu_qs);
   report.tail_count = tail_length.size();
+  report.tails_at_kk = fit::fit_tail_amplitude(tail_mu, tail_length, tail_err, mu_qs, 0.5);
   if (!wall_ratio.empty()) {
     double sum = 0, ss = 0;
     for (double x : wall_ratio) sum += x;
@@ -123,6 +126,12 @@ std::string fit_file_text(const FitReport& r) {
     << "friction_status = \"" << fit::to_string(r.friction.status) << "\"\nporosity_status = \""
     << fit::to_string(r.porosity.status) << "\"\nc_N_status = \"" << fit::to_string(r.c_N.status) << "\"\n";
   t << "tails = " << r.tail_count << "\ntail_scaling_status = \"" << fit::to_string(r.tails.status) << "\"\n";
+  if (r.tails.status == fit::FitStatus::converged)
+    t << "tail_exponent = " << r.tails.alpha << "\ntail_exponent_err = " << r.tails.alpha_err
+      << "\ntail_amplitude = " << r.tails.prefactor << "\n";
+  if (r.tails_at_kk.status == fit::FitStatus::converged)
+    t << "tail_amplitude_kk = " << r.tails_at_kk.prefactor
+      << "\ntail_amplitude_kk_err = " << r.tails_at_kk.prefactor_err << "\n";
   // Porosity inside - outside fast zones (Sect. 6): runs below the limit, and the control above.
   t << "band_inertial_limit = " << r.band_inertial_limit << "\nband_runs_below = " << b.runs_below
     << "\nband_runs_above = " << b.runs_above << "\nporosity_difference_below = " << b.excess
@@ -132,15 +141,24 @@ std::string fit_file_text(const FitReport& r) {
     << b.critical_inertial_ci.low << ", " << b.critical_inertial_ci.high << "]\n"
     << "# band_signature: the difference below the limit exceeds the one above by > 2 standard errors\n"
     << "band_signature = " << (b.band_signature ? "true" : "false") << "\n";
-  // The NGF parameters the tails give; only a usable scaling (>= 3 tails, alpha in the model's
-  // range (0, 2]) is written, so that `--laws` never receives a value the model refuses.
-  const bool usable = r.tails.status == fit::FitStatus::converged && r.tail_count >= 3 && r.tails.alpha > 0 &&
-                      r.tails.alpha <= 2 && r.wall_fluidity_ratio > 0;
-  if (usable) {
-    t << "\n# NGF from the DEM's boundary tails (" << r.tail_count
-      << " tails): xi = A d (mu - mu_qs)^-alpha; g_w = ratio g_loc(mu)\n[model]\nnonlocal_amplitude = "
-      << r.tails.prefactor << "\nnonlocal_exponent = " << r.tails.alpha
-      << "\nnonlocal_exponent_err = " << r.tails.alpha_err << "\nwall_fluidity_ratio = " << r.wall_fluidity_ratio
+  // The NGF parameters the tails give, from >= 3 tails. The free exponent is used only when the
+  // tails resolve it (alpha > 2 standard errors and within the model's (0, 2]); otherwise A is
+  // the one matching the tails at Kamrin-Koval's alpha = 1/2, so that `--laws` never receives a
+  // value the model refuses or a scaling the data do not support.
+  if (r.tail_count >= 3 && r.wall_fluidity_ratio > 0) {
+    const bool resolved =
+        r.tails.status == fit::FitStatus::converged && r.tails.alpha > 2 * r.tails.alpha_err && r.tails.alpha <= 2;
+    const bool kk = !resolved && r.tails_at_kk.status == fit::FitStatus::converged;
+    t << "\n# NGF from the DEM's boundary tails (" << r.tail_count << " tails): xi = A d (mu - mu_qs)^-alpha, "
+      << (resolved ? "alpha fitted"
+          : kk     ? "alpha = 1/2 (the tails do not resolve it)"
+                   : "A and alpha not fitted")
+      << "; g_w = ratio g_loc(mu)\n[model]\n";
+    if (resolved)
+      t << "nonlocal_amplitude = " << r.tails.prefactor << "\nnonlocal_exponent = " << r.tails.alpha << "\n";
+    else if (kk)
+      t << "nonlocal_amplitude = " << r.tails_at_kk.prefactor << "\nnonlocal_exponent = 0.5\n";
+    t << "wall_fluidity_ratio = " << r.wall_fluidity_ratio
       << "\nwall_fluidity_ratio_err = " << r.wall_fluidity_ratio_err << "\n";
   }
   return t.str();
@@ -162,8 +180,9 @@ int run_fit(const FitOptions& o) {
     std::printf(" (%s)", r.porosity.message.c_str());
   if (r.c_N.status == fit::FitStatus::converged) std::printf("; c_N=%.3f", r.c_N.value);
   if (r.tails.status == fit::FitStatus::converged)
-    std::printf("; tails (%zu): alpha=%.2f+-%.2f A=%.3g g_w/g_loc=%.2f+-%.2f", r.tail_count, r.tails.alpha,
-                r.tails.alpha_err, r.tails.prefactor, r.wall_fluidity_ratio, r.wall_fluidity_ratio_err);
+    std::printf("; tails (%zu): alpha=%.2f+-%.2f A=%.3g (A=%.3g+-%.2g at alpha 1/2) g_w/g_loc=%.2f+-%.2f", r.tail_count,
+                r.tails.alpha, r.tails.alpha_err, r.tails.prefactor, r.tails_at_kk.prefactor,
+                r.tails_at_kk.prefactor_err, r.wall_fluidity_ratio, r.wall_fluidity_ratio_err);
   if (r.band.runs_below > 0)
     std::printf("; phi_in-phi_out %.4f+-%.4f (%zu runs I<%.3g) vs %.4f+-%.4f (%zu above): I_c=%.3g, %s", r.band.excess,
                 r.band.excess_err, r.band.runs_below, r.band_inertial_limit, r.band.control, r.band.control_err,

@@ -26,6 +26,7 @@ struct FitReport {
   /// NGF from the DEM's boundary tails: xi = A d (mu - mu_qs)^-alpha over every fitted tail,
   /// and the wall fluidity g_w / g_loc = gammadot(wall) / gammadot(bulk) (1 + amplitude / bulk).
   fit::ScalingFit tails;
+  fit::AmplitudeFit tails_at_kk;  ///< A at Kamrin-Koval's alpha = 1/2
   std::size_t tail_count = 0;
   double wall_fluidity_ratio = 0, wall_fluidity_ratio_err = 0;
   double band_inertial_limit = 0;

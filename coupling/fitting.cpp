@@ -255,10 +255,42 @@ ScalingFit fit_tail_scaling(const std::vector<double>& mu, const std::vector<dou
   }
   if (used < 2) return out;
   const double denom = sw * sxx - sx * sx;
-  const double slope = (sw * sxy - sx * sy) / denom;
+  const double slope = (sw * sxy - sx * sy) / denom, intercept = (sy - slope * sx) / sw;
+  // Scatter beyond the tails' own errors widens the exponent's error by sqrt(chi2/dof).
+  double chi2 = 0;
+  for (std::size_t k = 0; k < mu.size(); ++k) {
+    if (!(mu[k] > mu_qs) || !(length[k] > 0)) continue;
+    const double rel = length_err[k] > 0 ? length_err[k] / length[k] : 0.1;
+    chi2 += std::pow(std::log(length[k]) - intercept - slope * std::log(mu[k] - mu_qs), 2) / (rel * rel);
+  }
+  const double inflation = used > 2 ? std::max(1.0, chi2 / static_cast<double>(used - 2)) : 1.0;
   out.alpha = -slope;
-  out.alpha_err = std::sqrt(sw / denom);
-  out.prefactor = std::exp((sy - slope * sx) / sw);
+  out.alpha_err = std::sqrt(inflation * sw / denom);
+  out.prefactor = std::exp(intercept);
+  out.status = FitStatus::converged;
+  return out;
+}
+
+AmplitudeFit fit_tail_amplitude(const std::vector<double>& mu, const std::vector<double>& length,
+                                const std::vector<double>& length_err, double mu_qs, double alpha) {
+  AmplitudeFit out;
+  std::vector<double> values, errors;
+  for (std::size_t k = 0; k < mu.size(); ++k) {
+    if (!(mu[k] > mu_qs) || !(length[k] > 0)) continue;
+    const double factor = std::pow(mu[k] - mu_qs, alpha);
+    values.push_back(length[k] * factor);
+    errors.push_back((length_err[k] > 0 ? length_err[k] : 0.1 * length[k]) * factor);
+  }
+  if (values.empty()) return out;
+  double sw = 0, swa = 0;
+  for (std::size_t k = 0; k < values.size(); ++k)
+    sw += 1.0 / (errors[k] * errors[k]), swa += values[k] / (errors[k] * errors[k]);
+  out.prefactor = swa / sw;
+  // Scatter beyond the stated errors widens the error by sqrt(chi2/dof), as for the exponent.
+  double chi2 = 0;
+  for (std::size_t k = 0; k < values.size(); ++k) chi2 += std::pow((values[k] - out.prefactor) / errors[k], 2);
+  const double inflation = values.size() > 1 ? std::max(1.0, chi2 / static_cast<double>(values.size() - 1)) : 1.0;
+  out.prefactor_err = std::sqrt(inflation / sw);
   out.status = FitStatus::converged;
   return out;
 }

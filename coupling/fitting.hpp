@@ -68,4 +68,12 @@ struct ScalingFit {
 ScalingFit fit_tail_scaling(const std::vector<double>& mu, const std::vector<double>& length,
                             const std::vector<double>& length_err, double mu_qs);
 
+/// The same with alpha fixed: A = weighted mean of xi (mu - mu_qs)^alpha, with its standard error.
+struct AmplitudeFit {
+  FitStatus status = FitStatus::too_few_points;
+  double prefactor = 0, prefactor_err = 0;
+};
+AmplitudeFit fit_tail_amplitude(const std::vector<double>& mu, const std::vector<double>& length,
+                                const std::vector<double>& length_err, double mu_qs, double alpha);
+
 }  // namespace gouge::fit

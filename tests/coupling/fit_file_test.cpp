@@ -48,15 +48,23 @@ TEST(FitFile, TailsAndBandPorosityReachTheModelThroughLaws) {
   std::filesystem::remove(path);
 }
 
-TEST(FitFile, AnUnusableTailScalingIsNotWritten) {
-  // alpha <= 0 (no mu dependence, as rough walls give) is outside the model's (0, 2].
-  const std::string text = fit_file_text(report_with_tails(-0.01));
-  EXPECT_EQ(text.find("[model]"), std::string::npos) << text;
-  const std::string path = write_temp(text, "gouge_fit_file_test2.toml");
-  Scene scene = parse_scene("");
+TEST(FitFile, AnUnresolvedExponentFallsBackToKamrinKovalsAmplitude) {
+  // alpha <= 0 (no mu dependence) is outside the model's (0, 2] and not resolved: the file
+  // carries A at alpha = 1/2 instead, and the wall ratio.
+  FitReport r = report_with_tails(-0.01);
+  r.tails_at_kk.status = fit::FitStatus::converged;
+  r.tails_at_kk.prefactor = 2.5;
+  const std::string path = write_temp(fit_file_text(r), "gouge_fit_file_test2.toml");
+  Scene scene = parse_scene("[model]\nnonlocal_exponent = 0.4\n");
   apply_fit_file(scene, path);
+  EXPECT_DOUBLE_EQ(scene.model.nonlocal_amplitude, 2.5);
   EXPECT_DOUBLE_EQ(scene.model.nonlocal_exponent, 0.5);
-  EXPECT_FALSE(scene.model.bottom.fluidity_ratio.has_value());
+  EXPECT_DOUBLE_EQ(*scene.model.top.fluidity_ratio, 1.99);
+  // Without any amplitude estimate only the wall ratio is written.
+  r.tails_at_kk.status = fit::FitStatus::too_few_points;
+  const std::string text = fit_file_text(r);
+  EXPECT_EQ(text.find("nonlocal_"), std::string::npos) << text;
+  EXPECT_NE(text.find("wall_fluidity_ratio = 1.99"), std::string::npos) << text;
   std::filesystem::remove(path);
 }
 

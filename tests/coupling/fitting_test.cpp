@@ -85,6 +85,25 @@ TEST(Fitting, TailFitRecoversAKnownDecayLength) {
   EXPECT_NEAR(s.prefactor, 0.7, 1e-9);
 }
 
+TEST(Fitting, TailAmplitudeAtAFixedExponentAndScatterWidensTheExponentsError) {
+  std::vector<double> mus, lengths, errs;
+  for (double mu : {0.27, 0.29, 0.31, 0.34, 0.38}) {
+    mus.push_back(mu);
+    lengths.push_back(0.9 / std::sqrt(mu - 0.258));
+    errs.push_back(0.05 * lengths.back());
+  }
+  const fit::AmplitudeFit a = fit::fit_tail_amplitude(mus, lengths, errs, 0.258, 0.5);
+  EXPECT_NEAR(a.prefactor, 0.9, 1e-12);  // exact data
+  const double exact_err = fit::fit_tail_scaling(mus, lengths, errs, 0.258).alpha_err;
+  // The same points scattered by +-30% while claiming 5% errors: chi2/dof ~ 36, so the
+  // exponent's error grows about sqrt(36) = 6 fold.
+  std::vector<double> scattered = lengths;
+  const double factors[] = {1.3, 0.7, 1.3, 0.7, 1.3};
+  for (std::size_t k = 0; k < scattered.size(); ++k) scattered[k] *= factors[k];
+  const double widened = fit::fit_tail_scaling(mus, scattered, errs, 0.258).alpha_err;
+  EXPECT_GT(widened, 3.0 * exact_err);
+}
+
 TEST(Localization, SeparatesASyntheticBandFromALinearProfileAgainstTheNull) {
   const double H = 48, V = 1.0;
   std::vector<double> y;
