@@ -71,7 +71,10 @@ int run_command_line(int argc, char** argv) {
   plot_cmd->add_option("results", plot_inputs, "result files (HDF5)")->required();
   plot_cmd->add_option("-o,--output", plot_dir, "folder for the PNGs")->capture_default_str();
   plot_cmd->add_option("--laws", plot_laws, "fit file to draw over the data");
-  std::string plot_precision, plot_stability, plot_sweep;
+  std::string plot_precision, plot_stability, plot_sweep, plot_compare;
+  plot_cmd->add_option(
+      "--compare", plot_compare,
+      "comparison file of `gouge compare -o`: its DEM-continuum differences on the work-precision chart");
   plot_cmd->add_option("--sweep", plot_sweep, "table.csv of a continuum sweep over layer.thickness (SBC; cf. Fig. 8)");
   plot_cmd->add_option("--precision", plot_precision,
                        "CSV from `gouge bench precision --output` (work-precision chart)");
@@ -123,6 +126,7 @@ int run_command_line(int argc, char** argv) {
     if (!plot_precision.empty()) cmd += " --precision '" + plot_precision + "'";
     if (!plot_stability.empty()) cmd += " --stability '" + plot_stability + "'";
     if (!plot_sweep.empty()) cmd += " --sweep '" + plot_sweep + "'";
+    if (!plot_compare.empty()) cmd += " --compare '" + plot_compare + "'";
     for (const auto& f : plot_inputs) cmd += " '" + f + "'";
     const int status = std::system(cmd.c_str());
     if (status != 0)

@@ -33,4 +33,4 @@ bash data/lowI/run.sh "$(realpath "$gouge")"
 "$gouge" bench stability --output "$out/stability.csv"
 "$gouge" sweep examples/sweep_thickness.toml
 "$gouge" plot data/lowI/rbc_I*.h5 "$out"/rbc_I*.h5 "$out/solve_I2e-2.h5" --laws "$out/fit.toml" --precision "$out/precision.csv" \
-  --stability "$out/stability.csv" --sweep "$out/sweep_thickness/table.csv" -o docs/figures
+  --stability "$out/stability.csv" --sweep "$out/sweep_thickness/table.csv" --compare "$out/compare.h5" -o docs/figures

@@ -8,7 +8,8 @@ Writes into the output folder:
   porosity.png            phi against I, Eq. 8 and the fitted law (Fig. 6)
   porosity_profiles.png   porosity against y/H (Fig. 7)
   porosity_bands.png      porosity inside / outside fast zones against I, with I_c (Fig. 9b)
-  work_precision.png      (--precision) error against CPU time, continuum and DEM
+  work_precision.png      (--precision) error against CPU time, continuum and DEM, for mu and for the
+                          velocity profile; with --compare the NGF-DEM difference as the model error
   stability_map.png       (--stability) which method converges, fails or is grid-dependent
   thickness_dependence.png (--sweep) SBC mu against I for several H from a continuum sweep (Fig. 8)
   dem_error.png           DEM error of mu against CPU time over system size and averaging strain
@@ -88,6 +89,7 @@ def main():
     ap.add_argument("--laws")
     ap.add_argument("--precision", help="CSV of `gouge bench precision --output`")
     ap.add_argument("--stability", help="CSV of `gouge bench stability --output`")
+    ap.add_argument("--compare", help="comparison file of `gouge compare -o` (model error lines on the work-precision chart)")
     ap.add_argument("--sweep", help="table.csv of a continuum sweep over layer.thickness (SBC): Fig. 8")
     a = ap.parse_args()
     os.makedirs(a.output, exist_ok=True)
@@ -209,6 +211,13 @@ def main():
                 pts.append((r["summary"]["cpu_seconds"], np.sqrt(np.mean((r["v_err"][inside] / V) ** 2))))
         if pts:
             ax2.loglog([p[0] for p in pts], [p[1] for p in pts], "s", color="k", label="DEM mean profile (RMS of 1 SE)")
+        if a.compare:
+            # The continuum's model error against the DEM: below it, refining the grid buys nothing.
+            c = dict(h5py.File(a.compare, "r")["comparison"].attrs)
+            rel = abs(c["friction_model"] - c["friction_reference"]) / c["friction_reference"]
+            ax.axhline(rel, color="r", ls="--", lw=0.8, label="NGF vs DEM (model error, %.1e)" % rel)
+            ax2.axhline(c["profile_rms"], color="r", ls="--", lw=0.8, label="NGF vs DEM (model error, %.1e)" % c["profile_rms"])
+            ax.legend(fontsize=6)
         ax2.set_xlabel("CPU seconds per answer"); ax2.set_ylabel("RMS error of $v_x/V$"); ax2.legend(fontsize=6)
         ax2.set_title("velocity profile", fontsize=8)
         fig.tight_layout(); fig.savefig(out("work_precision.png"), dpi=130); plt.close(fig)

@@ -22,7 +22,8 @@ sleep 1
 # The figures of those results (python3-matplotlib under /usr/bin/python3).
 "$gouge" solve "$dir/base.toml" -o "$dir/solve.h5" > /dev/null
 "$gouge" bench precision --quick --output "$dir/p.csv" > /dev/null
-"$gouge" plot "$dir"/d/scene*.h5 "$dir/solve.h5" --precision "$dir/p.csv" -o "$dir/fig"
+"$gouge" compare "$dir/d/scene0.h5" -o "$dir/cmp.h5" > /dev/null
+"$gouge" plot "$dir"/d/scene*.h5 "$dir/solve.h5" --precision "$dir/p.csv" --compare "$dir/cmp.h5" -o "$dir/fig"
 for f in velocity_profiles friction porosity porosity_profiles fluctuations com_velocity work_precision; do
   [[ -s "$dir/fig/$f.png" ]] || { echo "FAIL: $f.png missing"; exit 1; }
 done
