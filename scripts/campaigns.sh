@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The DEM campaigns behind docs/validation.md's sections on thickness (Fig. 8), normal stress
+# (c_N of Eq. 6), system size and thick quasistatic layers, then their tables and figures. Resumable: finished scenes are never
+# rerun (their results are committed under data/), so on a fresh clone this only redraws.
+# Usage: scripts/campaigns.sh [GOUGE]        (all three from scratch: ~1.5 h on one core)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+gouge=${1:-build/coupling/gouge}
+for s in data/thickness/sweep.toml data/normal_stress/sweep.toml data/system_size/sweep.toml data/lowI_H96/sweep.toml; do
+  "$gouge" sweep "$s" --quiet
+done
+/usr/bin/python3 scripts/thickness_table.py data/thickness/runs "$gouge" > data/thickness/table.md
+"$gouge" plot data/thickness/runs/scene*.h5 --laws data/thickness/fit.toml --sweep data/example/sweep_thickness/table.csv \
+  -o docs/figures/thickness
+# c_N of Eq. 6 at each N alone and over all three (H = 48: data/thickness scenes 10-14 are N = 1e-3).
+{
+  for set in "data/normal_stress/runs/scene[012].h5" "data/normal_stress/runs/scene[345].h5" \
+    "data/thickness/runs/scene1[0-4].h5" "data/normal_stress/runs/scene*.h5 data/thickness/runs/scene1[0-4].h5"; do
+    # shellcheck disable=SC2086
+    echo "$set: $("$gouge" fit $set -o /tmp/gouge_cN.toml 2>/dev/null | grep -o 'c_N=[0-9.]*') \
+      $(grep -A0 '^c_N_ci95' /tmp/gouge_cN.toml)"
+  done
+} > data/normal_stress/c_N.txt
+"$gouge" plot data/normal_stress/runs/scene*.h5 data/thickness/runs/scene1[0-4].h5 -o docs/figures/normal_stress
+"$gouge" plot data/system_size/runs/scene*.h5 --precision data/example/precision.csv -o docs/figures/system_size
+"$gouge" fit data/lowI_H96/runs/scene*.h5 -o data/lowI_H96/fit.toml || true  # two RBC points: laws need four
+"$gouge" plot data/lowI_H96/runs/scene*.h5 -o docs/figures/lowI_H96
