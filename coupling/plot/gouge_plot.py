@@ -121,20 +121,33 @@ def main():
     for key, ylabel, fname, qs, aa, bb, errkey in [("friction", r"$\mu$", "friction.png", "mu_qs", "mu_a", "mu_b", "friction_err"),
                                                    ("porosity", r"$\phi$", "porosity.png", "phi_qs", "phi_a", "phi_b", "porosity_err")]:
         fig, ax = plt.subplots(figsize=(5, 4))
-        for mode, marker in [("rate", "o"), ("stress", "+")]:
-            sel = [r for r in dem if r["mode"] == mode]
-            if sel:
-                ax.errorbar([r["summary"]["inertial_number"] for r in sel], [r["summary"][key] for r in sel],
-                            yerr=[r["summary"].get(errkey, 0) for r in sel], fmt=marker, label=f"DEM {'RBC' if mode == 'rate' else 'SBC'}")
+        normal_stresses = sorted({r["summary"]["normal_stress"] for r in dem if r["mode"] == "stress"})
+        colour_of = {N: c for N, c in zip(normal_stresses, plt.cm.tab10(np.arange(1, 1 + len(normal_stresses))))}
+        sel = [r for r in dem if r["mode"] == "rate"]
+        if sel:
+            ax.errorbar([r["summary"]["inertial_number"] for r in sel], [r["summary"][key] for r in sel],
+                        yerr=[r["summary"].get(errkey, 0) for r in sel], fmt="o", label="DEM RBC")
+        for N in normal_stresses:  # SBC: the measured quantity is I, with its error
+            sel = [r for r in dem if r["mode"] == "stress" and r["summary"]["normal_stress"] == N]
+            ax.errorbar([r["summary"]["inertial_number"] for r in sel], [r["summary"][key] for r in sel],
+                        xerr=[r["summary"].get("inertial_number_err", 0) for r in sel],
+                        yerr=[r["summary"].get(errkey, 0) if key == "porosity" else 0 for r in sel], fmt="s", ms=4,
+                        mfc="none", color=colour_of[N], label="DEM SBC, N = %g" % N)
         ax.plot(grid, PAPER[qs] + PAPER[aa] * grid ** PAPER[bb], "k--", lw=1, label="paper (Eq. %s)" % ("5" if key == "friction" else "8"))
         if fitted and qs in fitted:
             ax.plot(grid, fitted[qs] + fitted[aa] * grid ** fitted[bb], "r-", lw=1, label="fit")
         if key == "friction":
             # Eq. 6 for each normal stress of the SBC runs: I(mu; N) = mu^-1(mu) (1 + c_N N^0.3 / (mu - mu_qs)).
             mus = np.linspace(PAPER["mu_qs"] + 1e-3, 0.6, 300)
-            for N in sorted({r["summary"]["normal_stress"] for r in dem if r["mode"] == "stress"}):
+            for N in normal_stresses:
                 I6 = ((mus - PAPER["mu_qs"]) / PAPER["mu_a"]) ** (1 / PAPER["mu_b"]) * (1 + 0.17 * N ** 0.3 / (mus - PAPER["mu_qs"]))
-                ax.plot(I6, mus, ":", lw=1, label="Eq. 6, N = %g" % N)
+                ax.plot(I6, mus, ":", lw=1.2, color=colour_of[N], label="Eq. 6, N = %g" % N)
+        if dem:
+            # Frame the data (the laws run over I = 3e-4 .. 1 otherwise).
+            Is = [r["summary"]["inertial_number"] for r in dem]
+            ys = [r["summary"][key] for r in dem]
+            ax.set_xlim(min(Is) / 3, min(1.0, max(Is) * 3))
+            ax.set_ylim(min(ys) - 0.2 * (max(ys) - min(ys)) - 0.005, max(ys) + 0.2 * (max(ys) - min(ys)) + 0.005)
         ax.set_xscale("log"); ax.set_xlabel("$I$"); ax.set_ylabel(ylabel); ax.legend(fontsize=7)
         fig.tight_layout(); fig.savefig(out(fname), dpi=130); plt.close(fig)
 
