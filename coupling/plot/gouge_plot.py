@@ -326,6 +326,10 @@ def main():
                 axes[0].plot([float(r["inertial_number"]) for r in cont], [float(r["friction"]) for r in cont], "-", color=c, lw=1)
         for ax, label in zip(axes, ("$I$ (from $V/H$)", r"$I_\mathrm{loc}$ (centre of the layer)")):
             ax.semilogx(grid, PAPER["mu_qs"] + PAPER["mu_a"] * grid ** PAPER["mu_b"], "k--", lw=1, label="Eq. 5")
+            mus = np.linspace(PAPER["mu_qs"] + 1e-3, 0.42, 200)
+            for N in sorted({r["summary"]["normal_stress"] for r in sbc}):
+                I6 = ((mus - PAPER["mu_qs"]) / PAPER["mu_a"]) ** (1 / PAPER["mu_b"]) * (1 + 0.17 * N ** 0.3 / (mus - PAPER["mu_qs"]))
+                ax.semilogx(I6, mus, "k:", lw=1, label="Eq. 6, N = %g" % N)
             ax.set_xlabel(label); ax.set_xlim(3e-3, 0.3); ax.set_ylim(0.25, 0.42)
         axes[0].set_ylabel(r"$\mu = \tau / N$"); axes[1].legend(fontsize=6)
         N_txt = ", ".join(sorted({"%g" % r["summary"]["normal_stress"] for r in sbc}))
