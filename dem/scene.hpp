@@ -46,7 +46,7 @@ struct RunSpec {
   double sample_every = 0.005;    ///< strain between samples (RBC); SBC samples every 0.5 t_inertial
   double snapshot_every = 0.25;   ///< strain between stored instantaneous profiles
   std::size_t samples_per_block = 20;
-  double wall_exclusion = 6.0;         ///< d excluded near each wall from the global porosity
+  double wall_exclusion = 6.0;  ///< d excluded near each wall from the global porosity
   /// Blow-up threshold on delta / (R_i + R_j). Not a physical limit: single collisions in rapid
   /// SBC flow at N = 1e-3 reach 5% (measured 5.1% at H = 96, mu = 0.38, I = 0.1) and the run
   /// goes on normally, while an unstable integration passes 20% within a few steps.
