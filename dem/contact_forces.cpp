@@ -89,18 +89,15 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
   const std::size_t n = g.size();
   const int parts = static_cast<int>(list.thread_rows.size()) - 1;
   const auto up = static_cast<std::size_t>(member);
-#pragma omp single
-  {
-    ws.fx.resize(static_cast<std::size_t>(parts));
-    ws.fy.resize(static_cast<std::size_t>(parts));
-    ws.torque.resize(static_cast<std::size_t>(parts));
-  }
   const std::size_t lo = n * up / parts, hi = n * (up + 1) / parts;
-  std::fill(g.fx.begin() + lo, g.fx.begin() + hi, 0.0);
-  std::fill(g.fy.begin() + lo, g.fy.begin() + hi, 0.0);
-  std::fill(g.torque.begin() + lo, g.torque.begin() + hi, 0.0);
+  // Member 0 alone writes the grains' arrays, every other member only its own buffer, so no
+  // barrier is needed before the rows (the caller's barrier orders the positions).
   double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
-  if (member > 0) {
+  if (member == 0) {
+    std::fill(g.fx.begin(), g.fx.end(), 0.0);
+    std::fill(g.fy.begin(), g.fy.end(), 0.0);
+    std::fill(g.torque.begin(), g.torque.end(), 0.0);
+  } else {
     ws.fx[up].assign(n, 0.0);
     ws.fy[up].assign(n, 0.0);
     ws.torque[up].assign(n, 0.0);
@@ -108,7 +105,6 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
     fy = ws.fy[up].data();
     tq = ws.torque[up].data();
   }
-#pragma omp barrier
   const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
   const RowResult r = record ? contact_rows<true>(law, dt, box, g, list, b, e, fx, fy, tq, record)
                              : contact_rows<false>(law, dt, box, g, list, b, e, fx, fy, tq, nullptr);
@@ -119,8 +115,13 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
       g.fy[i] += ws.fy[static_cast<std::size_t>(q)][i];
       g.torque[i] += ws.torque[static_cast<std::size_t>(q)][i];
     }
-#pragma omp barrier
   return {r.max_overlap, r.contacts};
+}
+
+void prepare_workspace(ForceWorkspace& ws, int parts) {
+  ws.fx.resize(static_cast<std::size_t>(parts));
+  ws.fy.resize(static_cast<std::size_t>(parts));
+  ws.torque.resize(static_cast<std::size_t>(parts));
 }
 
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
@@ -142,6 +143,7 @@ ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt,
     return {r.max_overlap, r.contacts};
   }
   std::vector<ContactSummary> results(static_cast<std::size_t>(parts));
+  prepare_workspace(ws, parts);
 #pragma omp parallel num_threads(parts)
   {
     const int me = omp_get_thread_num();

@@ -29,11 +29,18 @@ struct ContactSummary {
 
 /// Inside a parallel team of list.thread_rows.size() - 1 threads (called by every member):
 /// zero, accumulate the member's rows (member 0 into the grains, the others into their
-/// buffers) and sum the buffers in, with barriers between. compute_contact_forces with
-/// several threads is one team calling this. A record must be sized beforehand.
+/// buffers), one barrier, then sum the buffers into the member's own share of the grains
+/// (grains n*m/parts .. n*(m+1)/parts). On return only that share is final: the caller needs a
+/// barrier before reading other shares or calling this again. The positions must be final
+/// (a barrier) before the call, and the workspace prepared for the team (prepare_workspace).
+/// compute_contact_forces with several threads is one team calling this. A record must be
+/// sized beforehand.
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
                                    NeighbourList& list, ForceWorkspace& workspace, int member,
                                    ContactRecord* record = nullptr);
+
+/// Sizes the per-member buffers for a team of `parts` (outside the parallel region).
+void prepare_workspace(ForceWorkspace& workspace, int parts);
 
 /// Zero the forces and torques, then add every contact's (Eqs. 1-2). Springs advance by dt.
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,

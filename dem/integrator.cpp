@@ -126,13 +126,21 @@ void advance(System& s, std::uint64_t steps) {
   const double limit_sq = 0.25 * s.list.skin * s.list.skin;
   std::vector<double> moved(static_cast<std::size_t>(team), 0.0);
   std::vector<ContactSummary> summaries(static_cast<std::size_t>(team));
-  double max_overlap = 0.0;
+  prepare_workspace(s.workspace, team);
+  // Three barriers a step. Each member kicks and drifts its share of the free grains, which is
+  // inside its share of the force reduction (free grains come first and are split the same
+  // way), so its half kicks read only forces it summed itself; the member whose share holds
+  // the top wall's grains (the last) finishes the wall's step alone.
+  const std::size_t n = g.size();
+  const bool wall_in_last_share = g.top_begin() >= n * static_cast<std::size_t>(team - 1) / team;
 #pragma omp parallel num_threads(team)
   {
     const int me = omp_get_thread_num();
-    const std::size_t free_lo = g.free_count * me / team, free_hi = g.free_count * (me + 1) / team;
-    const std::size_t all_lo = g.size() * me / team, all_hi = g.size() * (me + 1) / team;
+    const auto mine = static_cast<std::size_t>(me);
+    const std::size_t free_lo = std::min(g.free_count, n * mine / team),
+                      free_hi = std::min(g.free_count, n * (mine + 1) / team);
     const double h = 0.5 * s.dt;
+    double my_overlap = 0.0;
     for (std::uint64_t k = 0; k < steps; ++k) {
       for (std::size_t i = free_lo; i < free_hi; ++i) {  // half kick
         g.vx[i] += h * g.fx[i] * g.inv_mass[i];
@@ -143,24 +151,25 @@ void advance(System& s, std::uint64_t steps) {
         g.x[i] = s.box.wrap(g.x[i] + s.dt * g.vx[i]);
         g.y[i] += s.dt * g.vy[i];
       }
+      moved[mine] = largest_move_sq(s.list, g, s.box, free_lo, free_hi);
+#pragma omp barrier
 #pragma omp single
       {
         top_wall_half_kick(s);
         s.top.displacement_x += s.dt * s.top.vx;
         s.top.y += s.dt * s.top.vy;
         sync_wall_grains(s);
-      }
-      moved[static_cast<std::size_t>(me)] = largest_move_sq(s.list, g, s.box, all_lo, all_hi);
-#pragma omp barrier
-#pragma omp single
-      {
-        if (*std::max_element(moved.begin(), moved.end()) > limit_sq)
+        const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
+        if (std::max(walls, *std::max_element(moved.begin(), moved.end())) > limit_sq)
           build_neighbour_list(s.list, s.grains, s.box, team);
       }
-      summaries[static_cast<std::size_t>(me)] = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me);
-#pragma omp single
-      {
-        for (const auto& c : summaries) max_overlap = std::max(max_overlap, c.max_overlap);
+      const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me);
+      my_overlap = std::max(my_overlap, c.max_overlap);
+      summaries[mine].contacts = c.contacts;
+      if (!wall_in_last_share) {
+#pragma omp barrier
+      }
+      if (me == team - 1) {
         apply_walls(s);
         top_wall_half_kick(s);
         s.time += s.dt;
@@ -171,11 +180,12 @@ void advance(System& s, std::uint64_t steps) {
         g.vy[i] += h * g.fy[i] * g.inv_mass[i];
         g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
       }
-#pragma omp barrier
     }
+    summaries[mine].max_overlap = my_overlap;
   }
+  double max_overlap = 0.0;
   std::size_t contacts = 0;
-  for (const auto& c : summaries) contacts += c.contacts;
+  for (const auto& c : summaries) contacts += c.contacts, max_overlap = std::max(max_overlap, c.max_overlap);
   s.last_contacts = {max_overlap, contacts};
 }
 
