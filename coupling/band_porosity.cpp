@@ -6,22 +6,6 @@ namespace gouge::fit {
 
 namespace {
 
-struct MeanError {
-  double mean = 0, error = 0;
-};
-
-MeanError mean_error(const std::vector<double>& v) {
-  MeanError m;
-  if (v.empty()) return m;
-  for (double x : v) m.mean += x;
-  m.mean /= static_cast<double>(v.size());
-  if (v.size() < 2) return m;
-  double ss = 0;
-  for (double x : v) ss += (x - m.mean) * (x - m.mean);
-  m.error = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
-  return m;
-}
-
 /// Eq. 11: I_c = phi^-1(phi_qs + excess); 0 where the excess is not positive.
 double critical_inertial(const continuum::DilatancyLaw& law, double excess) {
   return excess > 0 ? continuum::inertial_number_for_porosity(law, law.phi_qs + excess) : 0.0;
@@ -37,7 +21,7 @@ BandPorosity band_porosity(const std::vector<double>& inertial, const std::vecto
   BandPorosity r;
   r.runs_below = below.size();
   r.runs_above = above.size();
-  const MeanError b = mean_error(below), a = mean_error(above);
+  const MeanError b = mean_with_error(below), a = mean_with_error(above);
   r.excess = b.mean, r.excess_err = b.error;
   r.control = a.mean, r.control_err = a.error;
   if (!below.empty()) {

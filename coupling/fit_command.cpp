@@ -84,15 +84,9 @@ FitReport fit_runs(const FitOptions& o) {
   report.tails = fit::fit_tail_scaling(tail_mu, tail_length, tail_err, mu_qs);
   report.tail_count = tail_length.size();
   report.tails_at_kk = fit::fit_tail_amplitude(tail_mu, tail_length, tail_err, mu_qs, 0.5);
-  if (!wall_ratio.empty()) {
-    double sum = 0, ss = 0;
-    for (double x : wall_ratio) sum += x;
-    report.wall_fluidity_ratio = sum / static_cast<double>(wall_ratio.size());
-    for (double x : wall_ratio) ss += (x - report.wall_fluidity_ratio) * (x - report.wall_fluidity_ratio);
-    if (wall_ratio.size() > 1)
-      report.wall_fluidity_ratio_err =
-          std::sqrt(ss / static_cast<double>(wall_ratio.size() - 1) / static_cast<double>(wall_ratio.size()));
-  }
+  const fit::MeanError ratio = fit::mean_with_error(wall_ratio);
+  report.wall_fluidity_ratio = ratio.mean;
+  report.wall_fluidity_ratio_err = ratio.error;
   report.band_inertial_limit = o.band_inertial_limit;
   report.band = fit::band_porosity(band_I, inside, outside, o.band_inertial_limit, dilatancy);
   return report;

@@ -232,6 +232,18 @@ TailFit fit_tail(const std::vector<double>& y, const std::vector<double>& rate, 
   return out;
 }
 
+MeanError mean_with_error(const std::vector<double>& v) {
+  MeanError m;
+  if (v.empty()) return m;
+  for (double x : v) m.mean += x;
+  m.mean /= static_cast<double>(v.size());
+  if (v.size() < 2) return m;
+  double ss = 0;
+  for (double x : v) ss += (x - m.mean) * (x - m.mean);
+  m.error = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  return m;
+}
+
 double central_shear_rate(const std::vector<double>& y, const std::vector<double>& rate, double H) {
   double sum = 0;
   int n = 0;

@@ -57,6 +57,12 @@ struct TailFit {
 TailFit fit_tail(const std::vector<double>& y, const std::vector<double>& shear_rate, double thickness, int wall,
                  double bulk, double max_distance, double floor_fraction = 0.05);
 
+/// Mean of values and its standard error (sample std / sqrt(n); 0 for fewer than two values).
+struct MeanError {
+  double mean = 0, error = 0;
+};
+MeanError mean_with_error(const std::vector<double>& values);
+
 /// Mean shear rate over the middle half of the layer (|y - H/2| <= H/4): the far field of the tails.
 double central_shear_rate(const std::vector<double>& y, const std::vector<double>& shear_rate, double thickness);
 

@@ -26,7 +26,13 @@ import h5py
 
 import tomllib  # Python >= 3.11 (Debian 12's /usr/bin/python3)
 
-PAPER = dict(mu_qs=0.258, mu_a=0.85, mu_b=0.81, phi_qs=0.1858, phi_a=0.224, phi_b=0.85)
+PAPER = dict(mu_qs=0.258, mu_a=0.85, mu_b=0.81, phi_qs=0.1858, phi_a=0.224, phi_b=0.85, c_N=0.17)
+
+
+def eq6_inertial(mu, N):
+    """Eq. 6 with the paper's values: I = I_5(mu) (1 + c_N N^0.3 / (mu - mu_qs)), mu > mu_qs."""
+    excess = mu - PAPER["mu_qs"]
+    return (excess / PAPER["mu_a"]) ** (1 / PAPER["mu_b"]) * (1 + PAPER["c_N"] * N ** 0.3 / excess)
 
 
 def read(path):
@@ -140,7 +146,7 @@ def main():
             # Eq. 6 for each normal stress of the SBC runs: I(mu; N) = mu^-1(mu) (1 + c_N N^0.3 / (mu - mu_qs)).
             mus = np.linspace(PAPER["mu_qs"] + 1e-3, 0.6, 300)
             for N in normal_stresses:
-                I6 = ((mus - PAPER["mu_qs"]) / PAPER["mu_a"]) ** (1 / PAPER["mu_b"]) * (1 + 0.17 * N ** 0.3 / (mus - PAPER["mu_qs"]))
+                I6 = eq6_inertial(mus, N)
                 ax.plot(I6, mus, ":", lw=1.2, color=colour_of[N], label="Eq. 6, N = %g" % N)
         if dem:
             # Frame the data (the laws run over I = 3e-4 .. 1 otherwise).
@@ -328,7 +334,7 @@ def main():
             ax.semilogx(grid, PAPER["mu_qs"] + PAPER["mu_a"] * grid ** PAPER["mu_b"], "k--", lw=1, label="Eq. 5")
             mus = np.linspace(PAPER["mu_qs"] + 1e-3, 0.42, 200)
             for N in sorted({r["summary"]["normal_stress"] for r in sbc}):
-                I6 = ((mus - PAPER["mu_qs"]) / PAPER["mu_a"]) ** (1 / PAPER["mu_b"]) * (1 + 0.17 * N ** 0.3 / (mus - PAPER["mu_qs"]))
+                I6 = eq6_inertial(mus, N)
                 ax.semilogx(I6, mus, "k:", lw=1, label="Eq. 6, N = %g" % N)
             ax.set_xlabel(label); ax.set_xlim(3e-3, 0.3); ax.set_ylim(0.25, 0.42)
         axes[0].set_ylabel(r"$\mu = \tau / N$"); axes[1].legend(fontsize=6)
