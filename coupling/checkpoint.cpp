@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "dem/preparation.hpp"
+
 namespace gouge::io {
 
 namespace {
@@ -96,7 +98,14 @@ void system_fields(IO& io, S& s) {
   io(g.bottom_count);
   io(g.top_count);
   io(s.box.length);
-  io(s.law);
+  // Field by field: a struct's padding bytes are undefined and would make the same state
+  // give different files.
+  io(s.law.kn);
+  io(s.law.kt);
+  io(s.law.gamma_n);
+  io(s.law.gamma_t);
+  io(s.law.mu_g);
+  io(s.law.allow_attraction);
   io(s.list.skin);
   io(s.list.start);
   io(s.list.partner);
@@ -105,7 +114,10 @@ void system_fields(IO& io, S& s) {
   io(s.list.y_ref);
   io(s.list.thread_rows);
   io(s.list.builds);
-  io(s.loading);
+  io(s.loading.mode);
+  io(s.loading.normal_stress);
+  io(s.loading.wall_velocity);
+  io(s.loading.shear_stress);
   io(s.top.displacement_x);
   io(s.top.y);
   io(s.top.vx);
@@ -208,7 +220,7 @@ void save_checkpoint(const std::string& path, const dem::ShearRun& run, const st
   w.put<std::uint64_t>(run.blocks.size());
   for (const auto& b : run.blocks) {
     w.put(b.samples);
-    for (const auto* v : {&b.solid_area, &b.free_area, &b.area_velocity, &b.stress_xy, &b.stress_yy}) w.put(*v);
+    for (const auto* v : {&b.solid_fraction, &b.free_area, &b.area_velocity, &b.stress_xy, &b.stress_yy}) w.put(*v);
   }
   w.put<std::uint64_t>(run.snapshots.velocity_x.size());
   for (std::size_t k = 0; k < run.snapshots.velocity_x.size(); ++k) {
@@ -231,7 +243,7 @@ dem::ShearRun load_checkpoint(const std::string& path, std::string& scene_toml) 
   run.blocks.resize(blocks);
   for (auto& b : run.blocks) {
     r.get(b.samples);
-    for (auto* v : {&b.solid_area, &b.free_area, &b.area_velocity, &b.stress_xy, &b.stress_yy}) r.get(*v);
+    for (auto* v : {&b.solid_fraction, &b.free_area, &b.area_velocity, &b.stress_xy, &b.stress_yy}) r.get(*v);
   }
   std::uint64_t frames = 0;
   r.get(frames);
@@ -274,6 +286,7 @@ std::string sample_cache_path(const dem::SampleSpec& spec, const std::string& ca
   key.put(spec.preshear_strain);
   key.put(spec.preshear_inertial_number);
   key.put(checkpoint_version);
+  key.put(dem::preparation_version);
   char name[64];
   std::snprintf(name, sizeof name, "sample-%016llx.bin",
                 static_cast<unsigned long long>(fnv1a(key.str().data(), key.str().size())));

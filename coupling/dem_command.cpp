@@ -82,10 +82,15 @@ int run_dem(const DemOptions& o) {
       std::fprintf(stderr, "extending the finished run from strain %.4f to %.4f\n", run.strain(), now.strain);
     }
     run.scene = scene.dem;
-    run.system.threads = o.threads;
-    if (run.system.list.thread_rows.size() != static_cast<std::size_t>(o.threads) + 1) run.system.list.start.clear();
-    std::fprintf(stderr, "resuming at strain %.4f (step %llu)\n", run.strain(),
-                 static_cast<unsigned long long>(run.system.step));
+    // Another thread count only re-splits the rows: the list, every spring and the reference
+    // positions stay as stored.
+    const int stored_threads = run.system.threads;
+    dem::use_threads(run.system, o.threads);
+    std::size_t springs = 0;
+    for (double lambda : run.system.list.spring) springs += lambda != 0.0;
+    std::fprintf(stderr,
+                 "resuming at strain %.4f (step %llu) on %d thread(s), stored with %d; %zu contact springs kept\n",
+                 run.strain(), static_cast<unsigned long long>(run.system.step), o.threads, stored_threads, springs);
   } else {
     const std::string cache_dir = o.cache_dir.empty() ? io::default_cache_dir() : o.cache_dir;
     std::filesystem::create_directories(cache_dir);
@@ -97,8 +102,10 @@ int run_dem(const DemOptions& o) {
       if (!o.quiet)
         std::fprintf(stderr, "preparing sample (seed %llu) ...\n",
                      static_cast<unsigned long long>(scene.dem.sample.seed));
+      // Always on one thread: the sample for a seed is one sample, whatever --threads says
+      // (the cache key holds no thread count).
       dem::PreparationOptions prep;
-      prep.threads = o.threads;
+      prep.threads = 1;
       sample = dem::prepare_sample(scene.dem.sample, prep);
       io::save_sample(sample_path, sample);
     }

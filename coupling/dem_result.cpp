@@ -55,7 +55,7 @@ void write_dem_result(const std::string& path, const std::string& scene_toml, co
       // Localization from the snapshots against its null, and porosity inside / outside the
       // fast zones (paper Sect. 6, Fig. 9b); see coupling/localization.hpp.
       const LocalizationReport loc =
-          analyse_localization(run.snapshots.velocity_x, run.snapshots.porosity, s.y, s.wall_velocity, run.thickness0);
+          analyse_localization(run.snapshots.velocity_x, run.snapshots.porosity, s.y, s.wall_velocity, s.thickness);
       write_attribute(g, "banded_fraction", loc.banded_fraction);
       write_attribute(g, "band_centre_spread", loc.centre_spread);
       write_attribute(g, "porosity_inside_band", loc.porosity_inside);

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -40,6 +41,8 @@ void read_number(const toml::table* t, const std::string& prefix, const std::str
   const toml::node* node = t->get(key);
   if (!node) return;
   if (auto v = node->value<double>()) {
+    if (!std::isfinite(*v))
+      throw std::invalid_argument(prefix + key + " = " + std::to_string(*v) + ": expected a finite number");
     out = *v;
     return;
   }
@@ -327,8 +330,20 @@ Scene scene_from_table(const toml::table& root) {
     }
   }
   if (scene.model.kind == continuum::ModelKind::localizing) scene.model.form = continuum::FluidityForm::henann_kamrin;
-  dem::validate(scene.dem);
-  continuum::validate(scene.model, scene.laws);
+  dem::resolve_defaults(scene.dem);
+  try {
+    dem::validate(scene.dem);
+    continuum::validate(scene.model, scene.laws);
+  } catch (const std::invalid_argument& e) {
+    // A value the scene did not write is a default: say so, and how to set it.
+    const std::string message = e.what();
+    const std::string key = message.substr(0, message.find_first_of(" :"));
+    if (key.find('.') != std::string::npos && !root.at_path(key))
+      throw std::invalid_argument(message + " (" + key +
+                                  " was not given: this is its default; set it in the scene or with --set " + key +
+                                  "=...)");
+    throw;
+  }
   return scene;
 }
 

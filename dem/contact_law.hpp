@@ -21,8 +21,9 @@
 // with lever arms a = R - delta/2 to the middle of the overlap (they add up to the centre
 // distance, so contact torques conserve angular momentum exactly; R is recovered as delta -> 0),
 // and a force on i that opposes the slip of i relative to j. When the Coulomb cap is reached
-// the spring is reset so that kt * lambda equals the capped force (the spring is "reset to the
-// cap"); with the paper's gamma_t = 0 that is the same as LAMMPS' gran/hooke/history.
+// the spring is reset as LAMMPS' gran/hooke/history does: spring and dashpot together equal the
+// capped force, kt * lambda + gamma_t m_eff v_t = +-mu_g F_n (with the paper's gamma_t = 0 this
+// is kt * lambda = +-mu_g F_n).
 #include <cmath>
 
 namespace gouge::dem {
@@ -60,7 +61,8 @@ inline TangentialContact tangential_force(const LinearSpringDashpot& law, double
   const double cap = law.mu_g * (normal_force_magnitude > 0.0 ? normal_force_magnitude : 0.0);
   if (std::abs(trial) <= cap) return {trial, lambda, false};
   const double capped = std::copysign(cap, trial);
-  return {capped, law.kt > 0.0 ? capped / law.kt : 0.0, true};
+  const double damping = law.gamma_t * m_eff * tangential_speed;
+  return {capped, law.kt > 0.0 ? (capped - damping) / law.kt : 0.0, true};
 }
 
 /// Natural frequency, damping rate and duration of a two-body contact of reduced mass m_eff

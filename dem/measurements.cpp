@@ -14,6 +14,14 @@ SlabGrid make_slab_grid(double bottom, double thickness, double target_width) {
   return grid;
 }
 
+SlabGrid slab_grid_between_walls(const System& s, std::size_t count) {
+  SlabGrid grid;
+  grid.bottom = s.bottom_y;
+  grid.count = std::max<std::size_t>(1, count);
+  grid.width = s.thickness() / static_cast<double>(grid.count);
+  return grid;
+}
+
 std::vector<double> SlabSample::velocity() const {
   std::vector<double> v(free_area.size(), 0.0);
   for (std::size_t k = 0; k < v.size(); ++k) v[k] = free_area[k] > 0.0 ? area_velocity[k] / free_area[k] : 0.0;

@@ -31,7 +31,10 @@ struct SeriesSample {
   double first_layer_top_vx = 0.0;     ///< the same at the top wall
 };
 
-/// Slabs of (nearly) 2 d covering [0, H0] above the bottom wall line.
+/// Slabs of (nearly) 2 d covering the layer from the bottom wall line to the top wall line.
+/// A run keeps the slab count fixed and places the slabs anew at every sample between the
+/// walls' actual positions (slab k covers [k, k+1] H(t) / count): a dilating or compacting
+/// layer is always covered exactly, and no slab lies beyond a wall.
 struct SlabGrid {
   double bottom = 0.0;  ///< height of the bottom wall line
   double width = 2.0;
@@ -39,6 +42,8 @@ struct SlabGrid {
   double centre(std::size_t k) const { return (static_cast<double>(k) + 0.5) * width; }
 };
 SlabGrid make_slab_grid(double bottom, double thickness, double target_width = 2.0);
+/// `count` equal slabs between the walls of `s` as they are now.
+SlabGrid slab_grid_between_walls(const System& s, std::size_t count);
 
 /// One instantaneous profile, per slab.
 struct SlabSample {

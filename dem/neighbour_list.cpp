@@ -122,10 +122,15 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
   list.y_ref = g.y;
   ++list.builds;
 
+  balance_rows(list, threads);
+}
+
+void balance_rows(NeighbourList& list, int threads) {
   // Balance entries (plus a per-row cost) over threads.
+  const std::size_t n = list.start.empty() ? 0 : list.start.size() - 1;
   const int parts = std::max(1, threads);
   list.thread_rows.assign(static_cast<std::size_t>(parts) + 1, 0);
-  const double total = static_cast<double>(list.start[n]) + 0.5 * static_cast<double>(n);
+  const double total = n ? static_cast<double>(list.start[n]) + 0.5 * static_cast<double>(n) : 0.0;
   std::size_t row = 0;
   for (int p = 1; p < parts; ++p) {
     const double target = total * p / parts;

@@ -40,6 +40,11 @@ bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& b
 /// and split rows into `threads` parts of equal entry count.
 void build_neighbour_list(NeighbourList& list, const Grains& grains, const Box& box, int threads);
 
+/// Split the rows of an existing list into `threads` parts of equal entry count, without
+/// rebuilding: the entries, their springs and the reference positions are left as they are
+/// (a resumed run on another thread count keeps every contact's history).
+void balance_rows(NeighbourList& list, int threads);
+
 /// All pairs within contact distance + skin by brute force, as (i, j) with i < j; for tests.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Grains& grains, const Box& box,
                                                                        double skin);

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 
 #include "common/units.hpp"
 #include "dem/integrator.hpp"
+#include "dem/measurements.hpp"
 #include "dem/walls.hpp"
 
 namespace gouge::dem {
@@ -54,6 +56,8 @@ void relax(System& s, double damping, std::uint64_t steps) {
   s.background_damping = saved;
 }
 
+double prepared_porosity(const System& s) { return global_porosity(s, std::min(6.0, 0.25 * s.thickness())); }
+
 System prepare_sample(const SampleSpec& spec, const PreparationOptions& options) {
   std::mt19937_64 rng(spec.seed);
   const double length = spec.layer.length;
@@ -61,7 +65,7 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   const WallLine top = make_wall_line(spec.walls, spec.sizes, length, rng);
 
   // Count grains so that they fill H at the target packing (the walls' half-grains excluded).
-  const double mean_sq = 1.0 + std::pow(spec.sizes.width * spec.sizes.spread, 2);  // ~E[d^2]
+  const double mean_sq = mean_square_diameter(spec.sizes);
   const double free_height = spec.layer.thickness - 1.0;
   const auto n_free = static_cast<std::size_t>(
       std::lround(options.packing_fraction * length * free_height / (0.25 * units::pi * mean_sq)));
@@ -81,10 +85,15 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   const double pitch = spec.sizes.largest() + 0.02;
   const auto columns = static_cast<std::size_t>(std::max(1.0, std::floor(length / pitch)));
   const double pitch_x = length / static_cast<double>(columns);
-  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  // Rows shifted by random fractions of the pitch: a square lattice's straight columns of
+  // frictionless grains carry the compacting wall's force like struts and jam a tall layer
+  // at porosity ~0.47.
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01), row_shift(0.0, 1.0);
+  double shift = 0.0;
   for (std::size_t i = 0; i < n_free; ++i) {
     const std::size_t row = i / columns, column = i % columns;
-    set_grain(g, i, (static_cast<double>(column) + 0.5) * pitch_x + jitter(rng),
+    if (column == 0) shift = row_shift(rng) * pitch_x;
+    set_grain(g, i, s.box.wrap((static_cast<double>(column) + 0.5) * pitch_x + shift + jitter(rng)),
               (static_cast<double>(row) + 1.0) * pitch + jitter(rng), diameters[i]);
   }
   const double rows = std::ceil(static_cast<double>(n_free) / static_cast<double>(columns));
@@ -113,19 +122,33 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   initialise_forces(s);
 
   // 2. Compaction at constant wall speed until the packing jams: the wall force, averaged
-  //    over 250 steps, carries ten times the preparation stress (single collisions with the
-  //    front do not count).
+  //    over windows of 250 steps, carries ten times the preparation stress in `jam_windows`
+  //    windows in a row. The first impact of the wall on the loose lattice's top row also
+  //    exceeds that force for a few contact times; a single window let it end the compaction
+  //    of tall layers at the start (H = 192 began shear at porosity 0.27).
   const double jam_force = 10.0 * spec.preparation_stress * length;
+  constexpr int jam_windows = 4;
+  // A disordered packing of frictionless disks jams near porosity 0.16; a force carried at a
+  // porosity above jam_porosity comes from the dense front ahead of the wall while the rest of
+  // the layer is still loose (a tall layer's compaction would then be left to the drag-slowed
+  // settling below, which needs ~gamma m H^2 / (N d^2) time units: far too long at H = 192),
+  // unless the force is a hundred times the jamming force (the packing carries it, whatever
+  // its porosity; the final check decides).
+  constexpr double jam_porosity = 0.20;
   s.background_damping = 0.01;
   const auto max_steps = static_cast<std::uint64_t>(4.0 * s.top.y / (options.compaction_speed * s.dt));
   double window_force = 0.0;
+  int jammed_windows = 0;
   for (std::uint64_t k = 0; k < max_steps; ++k) {
     s.top.vy = -options.compaction_speed;
     step(s);
     s.top.vy = -options.compaction_speed;
     window_force += s.top.contact_fy;
     if (k % 250 == 249) {
-      if (window_force / 250.0 > jam_force) break;
+      const double force = window_force / 250.0;
+      const bool dense = prepared_porosity(s) < jam_porosity;
+      jammed_windows = force > jam_force && (dense || force > 100.0 * jam_force) ? jammed_windows + 1 : 0;
+      if (jammed_windows == jam_windows) break;
       window_force = 0.0;
     }
   }
@@ -161,6 +184,16 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   s.time = 0.0;
   s.step = 0;
   initialise_forces(s);
+  const double phi = prepared_porosity(s);
+  if (!(std::abs(phi - options.dense_porosity) <= options.porosity_tolerance)) {
+    char why[320];
+    std::snprintf(why, sizeof why,
+                  "sample preparation (L = %g, H = %g, seed %llu) ended at porosity %.4f, outside the dense-state "
+                  "band %.3f +- %.3f; the sample is not used",
+                  spec.layer.length, spec.layer.thickness, static_cast<unsigned long long>(spec.seed), phi,
+                  options.dense_porosity, options.porosity_tolerance);
+    throw PreparationFailed(why);
+  }
   return s;
 }
 

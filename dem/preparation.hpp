@@ -15,20 +15,40 @@
 // above mu_qs. The short pre-shear replaces the paper's slow one (V = 1e-6, millions of
 // steps) and brings the sample to the sheared (critical-state) porosity; tests/dem and
 // docs/validation.md check the prepared porosity against phi_qs.
+#include <cstdint>
 #include <functional>
+#include <stdexcept>
 
 #include "dem/scene.hpp"
 #include "dem/system.hpp"
 
 namespace gouge::dem {
 
+/// Version of the preparation procedure: part of the sample cache key, raised whenever a
+/// change here would give another sample for the same scene and seed.
+inline constexpr std::uint32_t preparation_version = 2;
+
 struct PreparationOptions {
   double packing_fraction = 0.83;  ///< target solid fraction used to count grains for H
   double compaction_speed = 0.02;  ///< d/t0
   int threads = 1;
+  /// The dense state a prepared sample must reach: its porosity (prepared_porosity) within
+  /// `porosity_tolerance` of `dense_porosity`, Eq. 8 at the pre-shear's I = 1e-2 (0.190).
+  double dense_porosity = 0.190;
+  double porosity_tolerance = 0.02;
 };
 
-/// Build a prepared sample (time and step reset to 0, all velocities zero).
+/// A preparation that did not reach the dense state (the sample is not handed to a run).
+struct PreparationFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Porosity of a prepared sample as the check sees it: free grains between the walls, the
+/// first min(6, H/4) d at each wall excluded (the wall layers are looser in any packing).
+double prepared_porosity(const System& s);
+
+/// Build a prepared sample (time and step reset to 0, all velocities zero). Throws
+/// PreparationFailed, saying why, when the result is not within the dense-state band.
 System prepare_sample(const SampleSpec& spec, const PreparationOptions& options = {});
 
 /// Relax under normal stress N with background drag until the top wall and the grains are

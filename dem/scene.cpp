@@ -1,5 +1,6 @@
 #include "dem/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,14 @@ void require(bool ok, const std::string& key, double value, const std::string& r
 }
 }  // namespace
 
+double default_wall_exclusion(double thickness) { return std::min(6.0, 0.25 * thickness); }
+
+void resolve_defaults(DemScene& scene) {
+  if (scene.run.wall_exclusion < 0) scene.run.wall_exclusion = default_wall_exclusion(scene.sample.layer.thickness);
+}
+
+double leak_free_wall_spacing(const SizeDistribution& sizes) { return 1.9 * sizes.smallest(); }
+
 void validate(const DemScene& scene) {
   const auto& law = scene.sample.law;
   require(law.kn > 0, "grains.kn", law.kn, "> 0");
@@ -28,13 +37,21 @@ void validate(const DemScene& scene) {
   require(law.mu_g >= 0, "grains.mu_g", law.mu_g, ">= 0");
   const auto& sizes = scene.sample.sizes;
   require(sizes.spread >= 0 && sizes.spread < 1, "grains.size_spread", sizes.spread, "[0, 1)");
-  require(sizes.width > 0, "grains.size_width", sizes.width, "> 0");
+  // Wider than 10 the clipped Gaussian is uniform to 1%, and drawing it by redrawing slows down
+  // without bound (inf never ends).
+  require(sizes.width > 0 && sizes.width <= 10, "grains.size_width", sizes.width, "(0, 10]");
   const auto& layer = scene.sample.layer;
   require(layer.length >= 4 && std::isfinite(layer.length), "layer.length", layer.length, "[4, inf)");
   require(layer.thickness >= 4 && std::isfinite(layer.thickness), "layer.thickness", layer.thickness, "[4, inf)");
   const auto& walls = scene.sample.walls;
-  if (!walls.touching)
-    require(walls.spacing >= 0.5 && walls.spacing <= 3.0, "walls.spacing", walls.spacing, "[0.5, 3.0] or \"touching\"");
+  if (!walls.touching) {
+    const double widest = leak_free_wall_spacing(sizes);
+    std::ostringstream range;
+    range << "[0.5, " << widest
+          << "] or \"touching\" (wider gaps between wall grains let grains of d_min = " << sizes.smallest()
+          << " leak out)";
+    require(walls.spacing >= 0.5 && walls.spacing <= widest, "walls.spacing", walls.spacing, range.str());
+  }
   require(scene.sample.preparation_stress > 0 && scene.sample.preparation_stress <= 1e-2, "layer.preparation_stress",
           scene.sample.preparation_stress, "(0, 1e-2]");
   require(scene.sample.preshear_strain >= 0 && scene.sample.preshear_strain <= 100, "layer.preshear_strain",
@@ -73,8 +90,8 @@ void validate(const DemScene& scene) {
   require(run.sample_every > 0 && run.sample_every <= 1.0, "run.sample_every", run.sample_every, "(0, 1]");
   require(run.snapshot_every > 0, "run.snapshot_every", run.snapshot_every, "> 0");
   require(run.samples_per_block >= 1, "run.samples_per_block", static_cast<double>(run.samples_per_block), ">= 1");
-  require(run.wall_exclusion >= 0 && 2 * run.wall_exclusion < layer.thickness, "run.wall_exclusion", run.wall_exclusion,
-          "[0, thickness/2)");
+  const double exclusion = run.wall_exclusion < 0 ? default_wall_exclusion(layer.thickness) : run.wall_exclusion;
+  require(2 * exclusion < layer.thickness, "run.wall_exclusion", exclusion, "[0, thickness/2)");
   require(run.max_overlap > 0 && run.max_overlap < 0.5, "run.max_overlap", run.max_overlap, "(0, 0.5)");
   require(run.stop_inertial_number > 0, "run.stop_inertial_number", run.stop_inertial_number, "> 0");
   require(run.stop_window > 0, "run.stop_window", run.stop_window, "> 0");

@@ -46,7 +46,9 @@ struct RunSpec {
   double sample_every = 0.005;    ///< strain between samples (RBC); SBC samples every 0.5 t_inertial
   double snapshot_every = 0.25;   ///< strain between stored instantaneous profiles
   std::size_t samples_per_block = 20;
-  double wall_exclusion = 6.0;  ///< d excluded near each wall from the global porosity
+  /// d excluded near each wall from the global porosity; < 0 (the default): min(6, H/4), so
+  /// that the default suits every layer thickness (resolved by resolve_defaults).
+  double wall_exclusion = -1.0;
   /// Blow-up threshold on delta / (R_i + R_j). Not a physical limit: single collisions in rapid
   /// SBC flow at N = 1e-3 reach 5% (measured 5.1% at H = 96, mu = 0.38, I = 0.1) and the run
   /// goes on normally, while an unstable integration passes 20% within a few steps.
@@ -70,6 +72,16 @@ struct DemScene {
   LoadingSpec loading;
   RunSpec run;
 };
+
+/// Fill the defaults that depend on other keys (run.wall_exclusion from the thickness).
+void resolve_defaults(DemScene& scene);
+
+/// The default run.wall_exclusion for a layer of thickness H: min(6, H/4) d.
+double default_wall_exclusion(double thickness);
+
+/// Largest walls.spacing that no grain can leak through: the gap between the two smallest wall
+/// grains stays 5% below the smallest free grain's diameter, 1.9 (1 - s) (1.52 for s = 0.2).
+double leak_free_wall_spacing(const SizeDistribution& sizes);
 
 /// Throws std::invalid_argument("key = value: allowed range ...") for the first bad value.
 void validate(const DemScene& scene);

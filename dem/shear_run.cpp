@@ -32,16 +32,16 @@ namespace {
 
 double inertial_time(double normal_stress) { return std::sqrt(units::grain_density / normal_stress); }
 
-void add_to_blocks(ShearRun& run, const SlabSample& slabs) {
+void add_to_blocks(ShearRun& run, const SlabSample& slabs, double slab_area) {
   if (run.blocks.empty() || run.blocks.back().samples == run.scene.run.samples_per_block) {
     ProfileBlock b;
-    for (auto* v : {&b.solid_area, &b.free_area, &b.area_velocity, &b.stress_xy, &b.stress_yy})
+    for (auto* v : {&b.solid_fraction, &b.free_area, &b.area_velocity, &b.stress_xy, &b.stress_yy})
       v->assign(run.grid.count, 0.0);
     run.blocks.push_back(std::move(b));
   }
   ProfileBlock& b = run.blocks.back();
   for (std::size_t k = 0; k < run.grid.count; ++k) {
-    b.solid_area[k] += slabs.solid_area[k];
+    b.solid_fraction[k] += slabs.solid_area[k] / slab_area;
     b.free_area[k] += slabs.free_area[k];
     b.area_velocity[k] += slabs.area_velocity[k];
     b.stress_xy[k] += slabs.stress_xy[k];
@@ -67,21 +67,54 @@ bool flow_has_stopped(const ShearRun& run) {
 
 }  // namespace
 
-ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
-  ShearRun run;
-  run.scene = scene;
-  run.system = std::move(prepared);
-  System& s = run.system;
+void use_threads(System& s, int threads) {
   s.threads = threads;
+  if (s.list.thread_rows.size() != static_cast<std::size_t>(threads) + 1) balance_rows(s.list, threads);
+}
+
+System adopt_sample(const DemScene& scene, System prepared, int threads) {
+  System s = std::move(prepared);
   s.law = scene.sample.law;
   s.dt = scene_time_step(scene);
-  s.list.skin = scene.run.skin;
-  s.list.start.clear();  // rebuild with this run's skin and thread split
-  // Settle under this run's normal stress, wall held in x.
+  s.list.skin = scene.run.skin;  // the rebuild below carries every listed pair's spring over
+  use_threads(s, threads);
   s.loading.mode = LoadingMode::rate;
   s.loading.wall_velocity = 0.0;
   s.loading.normal_stress = scene.loading.normal_stress;
   initialise_forces(s);
+  return s;
+}
+
+std::string layer_integrity_problem(const System& s) {
+  const Grains& g = s.grains;
+  if (!std::isfinite(s.top.y) || !std::isfinite(s.top.vx) || !std::isfinite(s.top.vy))
+    return "non-finite top-wall state";
+  for (std::size_t i = 0; i < g.free_count; ++i) {
+    if (!std::isfinite(g.x[i]) || !std::isfinite(g.y[i]) || !std::isfinite(g.vx[i]) || !std::isfinite(g.vy[i]) ||
+        !std::isfinite(g.omega[i]))
+      return "non-finite state of grain " + std::to_string(i);
+    if (g.y[i] < s.bottom_y || g.y[i] > s.top.y)
+      return "grain " + std::to_string(i) + " at y = " + std::to_string(g.y[i] - s.bottom_y) +
+             " has left the layer through the " + (g.y[i] < s.bottom_y ? "bottom" : "top") +
+             " wall (walls.spacing too wide for the grain sizes?)";
+  }
+  return {};
+}
+
+SlabSample sample_profiles(ShearRun& run, const ContactRecord& record) {
+  const SlabGrid grid = slab_grid_between_walls(run.system, run.grid.count);
+  SlabSample slabs = measure_slabs(run.system, grid, record);
+  add_to_blocks(run, slabs, run.system.box.length * grid.width);
+  return slabs;
+}
+
+ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
+  ShearRun run;
+  run.scene = scene;
+  resolve_defaults(run.scene);
+  run.system = adopt_sample(scene, std::move(prepared), threads);
+  System& s = run.system;
+  // Settle under this run's normal stress, wall held in x.
   const auto settle_steps =
       static_cast<std::uint64_t>(std::ceil(5.0 * inertial_time(scene.loading.normal_stress) / s.dt));
   relax(s, 0.05, std::min<std::uint64_t>(settle_steps, 20000));
@@ -114,6 +147,7 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
 }
 
 void run_shear(ShearRun& run, RunObserver& observer) {
+  resolve_defaults(run.scene);
   System& s = run.system;
   const RunSpec& spec = run.scene.run;
   ContactRecord record;
@@ -142,17 +176,15 @@ void run_shear(ShearRun& run, RunObserver& observer) {
     }
     step(s, &record);
     check_overlap();
-    if (!std::isfinite(s.top.y) || !std::isfinite(s.top.vx) || !std::isfinite(s.grains.x[0] + s.grains.vy[0]))
-      throw BlowUp("non-finite wall or grain state", s.step);
+    if (const std::string problem = layer_integrity_problem(s); !problem.empty()) throw BlowUp(problem, s.step);
     run.next_sample_step += run.sample_interval;
     const double strain = run.strain();
     run.series.push_back(measure_series(s, strain, spec.wall_exclusion));
-    const SlabSample slabs = measure_slabs(s, run.grid, record);
-    add_to_blocks(run, slabs);
+    const SlabSample slabs = sample_profiles(run, record);
     if (strain >= run.next_snapshot_strain) {
       run.snapshots.time.push_back(s.time);
       run.snapshots.velocity_x.push_back(slabs.velocity());
-      run.snapshots.porosity.push_back(slabs.porosity(s.box.length * run.grid.width));
+      run.snapshots.porosity.push_back(slabs.porosity(s.box.length * s.thickness() / run.grid.count));
       run.next_snapshot_strain += spec.snapshot_every;
       observer.snapshot(run);
     }
@@ -268,16 +300,17 @@ RunSummary summarise(const ShearRun& run) {
   out.stop_strain = run.stop_strain;
 
   // Profiles from the kept blocks.
+  // Slabs sit at fixed fractions of H(t): their heights are those fractions of the mean H.
   const std::size_t n = run.grid.count;
-  const double slab_area = run.system.box.length * run.grid.width;
+  const double H = out.thickness > 0 ? out.thickness : run.thickness0;
   out.y.resize(n);
-  for (std::size_t k = 0; k < n; ++k) out.y[k] = run.grid.centre(k);
+  for (std::size_t k = 0; k < n; ++k) out.y[k] = (static_cast<double>(k) + 0.5) * H / static_cast<double>(n);
   const std::size_t b0 = std::min(out.first_block, blocks);
   std::vector<std::vector<double>> vel_blocks(n), por_blocks(n);
   std::vector<double> mu_blocks, bulk_blocks;
   std::vector<double> central_y;
   for (std::size_t k = 0; k < n; ++k)
-    if (std::abs(out.y[k] - 0.5 * run.thickness0) <= 0.25 * run.thickness0) central_y.push_back(out.y[k]);
+    if (std::abs(out.y[k] - 0.5 * H) <= 0.25 * H) central_y.push_back(out.y[k]);
   std::vector<double> sum_solid(n, 0), sum_free(n, 0), sum_av(n, 0), sum_sxy(n, 0), sum_syy(n, 0);
   std::size_t samples = 0;
   for (std::size_t b = b0; b < blocks; ++b) {
@@ -286,19 +319,19 @@ RunSummary summarise(const ShearRun& run) {
     double sxy = 0, syy = 0;
     std::vector<double> central_v;
     for (std::size_t k = 0; k < n; ++k) {
-      sum_solid[k] += blk.solid_area[k];
+      sum_solid[k] += blk.solid_fraction[k];
       sum_free[k] += blk.free_area[k];
       sum_av[k] += blk.area_velocity[k];
       sum_sxy[k] += blk.stress_xy[k];
       sum_syy[k] += blk.stress_yy[k];
       const double v = blk.free_area[k] > 0 ? blk.area_velocity[k] / blk.free_area[k] : 0.0;
       vel_blocks[k].push_back(v);
-      por_blocks[k].push_back(1.0 - blk.solid_area[k] / (blk.samples * slab_area));
-      if (out.y[k] >= run.scene.run.wall_exclusion && out.y[k] <= run.thickness0 - run.scene.run.wall_exclusion) {
+      por_blocks[k].push_back(1.0 - blk.solid_fraction[k] / static_cast<double>(blk.samples));
+      if (out.y[k] >= run.scene.run.wall_exclusion && out.y[k] <= H - run.scene.run.wall_exclusion) {
         sxy += blk.stress_xy[k];
         syy += blk.stress_yy[k];
       }
-      if (std::abs(out.y[k] - 0.5 * run.thickness0) <= 0.25 * run.thickness0) central_v.push_back(v);
+      if (std::abs(out.y[k] - 0.5 * H) <= 0.25 * H) central_v.push_back(v);
     }
     mu_blocks.push_back(syy != 0 ? sxy / syy : 0.0);
     bulk_blocks.push_back(central_y.size() >= 2 ? slope(central_y, central_v) : 0.0);
@@ -314,7 +347,7 @@ RunSummary summarise(const ShearRun& run) {
     for (std::size_t k = 0; k < n; ++k) {
       out.velocity_x[k] = sum_free[k] > 0 ? sum_av[k] / sum_free[k] : 0.0;
       out.velocity_x_err[k] = batch_mean(vel_blocks[k], 0).error;
-      out.porosity_profile[k] = 1.0 - sum_solid[k] / (samples * slab_area);
+      out.porosity_profile[k] = 1.0 - sum_solid[k] / static_cast<double>(samples);
       out.porosity_profile_err[k] = batch_mean(por_blocks[k], 0).error;
       out.stress_xy[k] = sum_sxy[k] / samples;
       out.stress_yy[k] = sum_syy[k] / samples;

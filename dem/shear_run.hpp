@@ -17,10 +17,11 @@ namespace gouge::dem {
 enum class RunState { running, steady, stopped, transient, failed };
 const char* to_string(RunState state);
 
-/// Sums of slab quantities over the samples of one block.
+/// Sums of slab quantities over the samples of one block. Slabs move with the walls (see
+/// SlabGrid), so the solid area is summed as a fraction of each sample's slab area.
 struct ProfileBlock {
   std::size_t samples = 0;
-  std::vector<double> solid_area, free_area, area_velocity, stress_xy, stress_yy;
+  std::vector<double> solid_fraction, free_area, area_velocity, stress_xy, stress_yy;
 };
 
 struct Snapshots {
@@ -31,7 +32,7 @@ struct Snapshots {
 struct ShearRun {
   DemScene scene;
   System system;
-  SlabGrid grid;
+  SlabGrid grid;                      ///< the slab count; placed between the walls at each sample
   double thickness0 = 0.0;            ///< H when shear started (strain = displacement / H0)
   std::uint64_t sample_interval = 1;  ///< steps between samples
   std::uint64_t next_sample_step = 0;
@@ -67,8 +68,23 @@ struct RunObserver {
   virtual bool keep_going(const ShearRun&) { return true; }
 };
 
+/// Take over a prepared sample for this run: its law, time step, skin and thread split, with
+/// every contact's tangential spring kept; forces at the current state. No step is taken.
+System adopt_sample(const DemScene& scene, System prepared, int threads);
+
+/// Use `threads` threads from now on, keeping the neighbour list and every contact's spring.
+void use_threads(System& s, int threads);
+
 /// Take over a prepared sample: apply the scene's normal stress, relax, start the clock.
 ShearRun start_shear(const DemScene& scene, System prepared, int threads);
+
+/// Measure the slab profile of the current step (forces recorded in `record`) on slabs placed
+/// between the walls as they are now, and add it to the run's blocks; returns it.
+SlabSample sample_profiles(ShearRun& run, const ContactRecord& record);
+
+/// A grain has left the layer or a state is not finite: the first such grain, as a message;
+/// empty when every free grain lies between the wall lines and every position is finite.
+std::string layer_integrity_problem(const System& s);
 
 /// Step until the run ends (or an observer asks to stop). Throws BlowUp.
 void run_shear(ShearRun& run, RunObserver& observer);

@@ -19,6 +19,10 @@ struct SizeDistribution {
   double largest() const { return 1.0 + spread; }
 };
 
+/// Mean of d^2 over the truncated Gaussian: 1 + Var, Var = sigma^2 (1 - 2 a phi(a) / (2 Phi(a) - 1)),
+/// a = s / sigma = 1 / width (the clip narrows the variance; sigma^2 alone overstates E[d^2]).
+double mean_square_diameter(const SizeDistribution& sizes);
+
 /// Draw n diameters from the truncated Gaussian with the given engine.
 std::vector<double> draw_diameters(const SizeDistribution& sizes, std::size_t n, std::mt19937_64& rng);
 

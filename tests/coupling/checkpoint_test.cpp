@@ -5,9 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
+#include <vector>
 
 #include "coupling/dem_result.hpp"
 #include "coupling/hdf5_io.hpp"
+#include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
 
 namespace gouge {
@@ -133,6 +136,49 @@ TEST(ResultFile, HoldsTheContractLayout) {
   EXPECT_EQ(io::read_dataset(file, "/series/time").size(), run.series.size());
   std::filesystem::remove(path);
   EXPECT_THROW(io::open_file(path), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gouge
+
+namespace gouge {
+namespace {
+
+// Pairs with a tangential spring, as (i, j, lambda).
+std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> springs_of(const dem::System& s) {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
+  for (std::uint32_t i = 0; i + 1 < s.list.start.size(); ++i)
+    for (std::uint32_t k = s.list.start[i]; k < s.list.start[i + 1]; ++k)
+      if (s.list.spring[k] != 0.0) v.emplace_back(i, s.list.partner[k], s.list.spring[k]);
+  return v;
+}
+
+TEST(Checkpoint, ResumeOnAnotherThreadCountKeepsEverySpring) {
+  // A 2-thread run checkpointed, resumed on 1 thread: the list and every spring are as stored,
+  // and one step later each spring equals the unbroken 2-thread run's to rounding (the force
+  // sums are ordered differently; 1e-12 of a spring of ~1e-3).
+  const dem::DemScene scene = tiny_scene();
+  dem::ShearRun run = dem::start_shear(scene, dem::prepare_sample(scene.sample), 2);
+  StopAfterFirstCheckpoint stopper;
+  stopper.path = temp_path("threads.ckpt");
+  dem::run_shear(run, stopper);
+  std::string toml;
+  dem::ShearRun resumed = io::load_checkpoint(stopper.path, toml);
+  const auto stored = springs_of(resumed.system);
+  ASSERT_GT(stored.size(), 10u);
+  EXPECT_EQ(stored, springs_of(run.system));
+  dem::use_threads(resumed.system, 1);
+  EXPECT_EQ(springs_of(resumed.system), stored);
+  dem::step(resumed.system);
+  dem::step(run.system);
+  const auto a = springs_of(resumed.system), b = springs_of(run.system);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(std::get<0>(a[k]), std::get<0>(b[k]));
+    EXPECT_EQ(std::get<1>(a[k]), std::get<1>(b[k]));
+    EXPECT_NEAR(std::get<2>(a[k]), std::get<2>(b[k]), 1e-12);
+  }
+  std::filesystem::remove(stopper.path);
 }
 
 }  // namespace

@@ -81,5 +81,29 @@ TEST(SceneFile, BadInputIsRefusedWithTheKeyNamed) {
   EXPECT_NE(refusal("", {"loading.normal_stress"}).find("key=value"), std::string::npos);
 }
 
+TEST(SceneFile, DefaultsNeverRefuseAValidSceneAndAreNamedAsDefaults) {
+  // H = 12: a fixed 6 d wall exclusion would not be below H/2; the default scales as min(6, H/4).
+  EXPECT_EQ(refusal("[layer]\nthickness = 12\n"), "");
+  EXPECT_DOUBLE_EQ(parse_scene("[layer]\nthickness = 12\n", {}).dem.run.wall_exclusion, 3.0);
+  EXPECT_DOUBLE_EQ(parse_scene("", {}).dem.run.wall_exclusion, 6.0);
+  // A value the user wrote is refused plainly; one the user did not write is called a default.
+  const std::string written = refusal("[layer]\nthickness = 12\n[run]\nwall_exclusion = 6\n");
+  EXPECT_NE(written.find("run.wall_exclusion"), std::string::npos) << written;
+  EXPECT_EQ(written.find("default"), std::string::npos) << written;
+  const std::string defaulted = refusal("[grains]\nsize_spread = 0.6\n");  // the default 1.0 spacing leaks then
+  EXPECT_NE(defaulted.find("walls.spacing"), std::string::npos) << defaulted;
+  EXPECT_NE(defaulted.find("this is its default"), std::string::npos) << defaulted;
+}
+
+TEST(SceneFile, NonFiniteNumbersAreRefusedNamingTheKey) {
+  for (const char* value : {"inf", "-inf", "nan"})
+    for (const char* key :
+         {"grains.size_width", "model.residual_tolerance", "model.nonlocal_amplitude", "run.strain"}) {
+      const std::string message = refusal("", {std::string(key) + "=" + value});
+      EXPECT_NE(message.find(key), std::string::npos) << key << "=" << value << ": " << message;
+      EXPECT_NE(message.find("finite"), std::string::npos) << key << "=" << value << ": " << message;
+    }
+}
+
 }  // namespace
 }  // namespace gouge

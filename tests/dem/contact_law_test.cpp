@@ -130,5 +130,21 @@ TEST(ContactLaw, StableTimeStepBoundAndDefault) {
   EXPECT_LT(bound, 1.0);
 }
 
+TEST(ContactLaw, CoulombResetWithTangentialDampingCapsSpringPlusDashpot) {
+  // As LAMMPS' gran/hooke/history: after a reset, spring and dashpot together give the capped
+  // force, kt lambda + gamma_t m_eff v_t = mu_g F_n (the spring alone no longer equals the cap).
+  LinearSpringDashpot law;
+  law.gamma_t = 0.4;
+  const double fn = 0.1, m_eff = 0.5, v_t = 0.05;
+  const auto slide = tangential_force(law, 0.09, v_t, 1.0, fn, m_eff);
+  ASSERT_TRUE(slide.sliding);
+  EXPECT_DOUBLE_EQ(slide.force, law.mu_g * fn);
+  EXPECT_NEAR(law.kt * slide.displacement + law.gamma_t * m_eff * v_t, law.mu_g * fn, 1e-15);
+  EXPECT_NEAR(slide.displacement, (0.05 - 0.4 * 0.5 * 0.05) / 0.5, 1e-15);  // 0.08, literal
+  // Kept sliding at the same speed over a zero step, the contact stays exactly at the cap.
+  const auto again = tangential_force(law, slide.displacement, v_t, 0.0, fn, m_eff);
+  EXPECT_NEAR(again.force, law.mu_g * fn, 1e-15);
+}
+
 }  // namespace
 }  // namespace gouge::dem

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "common/units.hpp"
 #include "dem/integrator.hpp"
@@ -123,6 +126,130 @@ TEST(Preparation, SampleIsDenseAndRelaxed) {
   EXPECT_NEAR(phi, 0.186, 0.01);
   EXPECT_NEAR(s.thickness(), 16.0, 2.0);
   EXPECT_LT(s.last_contacts.max_overlap, 1e-3);
+}
+
+std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> springs_of(const System& s) {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
+  for (std::uint32_t i = 0; i + 1 < s.list.start.size(); ++i)
+    for (std::uint32_t k = s.list.start[i]; k < s.list.start[i + 1]; ++k)
+      if (s.list.spring[k] != 0.0) v.emplace_back(i, s.list.partner[k], s.list.spring[k]);
+  return v;
+}
+
+TEST(ShearRun, AdoptedSampleKeepsEverySpring) {
+  // The prepared sample's contacts carry springs from its frictional settling; taking it over
+  // for a run (another skin, thread split, the forces recomputed) keeps each of them exactly.
+  DemScene scene = tiny_rbc();
+  scene.run.skin = 0.5;
+  const System& sample = testing::small_layer();
+  const auto before = springs_of(sample);
+  ASSERT_GT(before.size(), 20u);
+  for (int threads : {1, 2}) EXPECT_EQ(springs_of(adopt_sample(scene, sample, threads)), before) << threads;
+}
+
+TEST(ShearRun, ProfileSlabsFollowTheWalls) {
+  // A layer dilated by 3 d after the start (grains and top wall moved up in proportion): the
+  // sampled profile equals one binned afresh between the walls where they are now; the slabs
+  // end at the top wall and hold every grain (solid fractions as at the start, within the
+  // dilation's dilution).
+  DemScene scene = tiny_rbc();
+  ShearRun run = start_shear(scene, testing::small_layer(), 1);
+  System& s = run.system;
+  const double h0 = s.thickness(), stretch = (h0 + 3.0) / h0;
+  for (std::size_t i = 0; i < s.grains.free_count; ++i)
+    s.grains.y[i] = s.bottom_y + stretch * (s.grains.y[i] - s.bottom_y);
+  s.top.y = s.bottom_y + stretch * h0;
+  initialise_forces(s);
+  ContactRecord record;
+  step(s, &record);
+  const SlabSample sampled = sample_profiles(run, record);
+  const SlabGrid fresh = slab_grid_between_walls(s, run.grid.count);
+  EXPECT_NEAR(fresh.bottom + fresh.count * fresh.width, s.top.y, 1e-12);
+  const SlabSample expected = measure_slabs(s, fresh, record);
+  ASSERT_EQ(sampled.solid_area.size(), expected.solid_area.size());
+  double free_area = 0.0, grains_area = 0.0;
+  for (std::size_t k = 0; k < expected.solid_area.size(); ++k) {
+    EXPECT_EQ(sampled.solid_area[k], expected.solid_area[k]) << k;
+    EXPECT_EQ(sampled.stress_xy[k], expected.stress_xy[k]) << k;
+    free_area += sampled.free_area[k];
+  }
+  for (std::size_t i = 0; i < s.grains.free_count; ++i)
+    grains_area += units::pi * s.grains.radius[i] * s.grains.radius[i];
+  EXPECT_NEAR(free_area, grains_area, 1e-9 * grains_area);  // no grain falls outside the slabs
+  // The block's porosity per slab uses each sample's own slab area.
+  const double slab_area = s.box.length * fresh.width;
+  EXPECT_NEAR(run.blocks.back().solid_fraction.back(), expected.solid_area.back() / slab_area, 1e-15);
+}
+
+TEST(ShearRun, SummaryProfileLiesBetweenTheWalls) {
+  RunObserver none;
+  DemScene scene = tiny_rbc();
+  scene.loading.inertial_number = 0.2;  // fast shear: the layer dilates
+  scene.run.strain = 2.0;
+  ShearRun run = start_shear(scene, testing::small_layer(), 1);
+  run_shear(run, none);
+  const RunSummary sum = summarise(run);
+  ASSERT_FALSE(sum.y.empty());
+  EXPECT_GT(sum.thickness, run.thickness0 + 0.1);  // it did dilate
+  EXPECT_LT(sum.y.back(), sum.thickness);
+  EXPECT_NEAR(sum.y.back() + sum.y.front(), sum.thickness, 1e-12);
+  for (double phi : sum.porosity_profile) EXPECT_LT(phi, 0.6);  // no slab of empty space
+}
+
+TEST(ShearRun, EveryGrainIsCheckedForLeaksAndNaN) {
+  System s = testing::small_layer();
+  EXPECT_EQ(layer_integrity_problem(s), "");
+  const std::size_t last = s.grains.free_count - 1;
+  System nan_state = s;
+  nan_state.grains.vy[last] = std::nan("");
+  EXPECT_NE(layer_integrity_problem(nan_state).find("grain " + std::to_string(last)), std::string::npos);
+  System leaked = s;
+  leaked.grains.y[last] = s.bottom_y - 0.3;
+  const std::string why = layer_integrity_problem(leaked);
+  EXPECT_NE(why.find("left the layer through the bottom wall"), std::string::npos) << why;
+}
+
+TEST(Scene, WallSpacingRangeCannotLeakAndDefaultsSuitThinLayers) {
+  DemScene scene = tiny_rbc();  // H = 10: the fixed default exclusion of 6 d would be refused
+  EXPECT_NO_THROW(validate(scene));
+  resolve_defaults(scene);
+  EXPECT_DOUBLE_EQ(scene.run.wall_exclusion, 2.5);
+  EXPECT_DOUBLE_EQ(leak_free_wall_spacing(scene.sample.sizes), 1.52);
+  scene.sample.walls.spacing = 1.5;
+  EXPECT_NO_THROW(validate(scene));
+  scene.sample.walls.spacing = 1.6;  // two 0.8 d wall grains leave a gap of 0.8 d: a leak
+  try {
+    validate(scene);
+    FAIL() << "spacing 1.6 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("walls.spacing"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Preparation, ReachesTheDenseStateAtSeveralShapes) {
+  // Square, wide-and-thin and tall-and-narrow layers: the prepared porosity lies in the band
+  // the preparation guarantees (it refuses otherwise), and near the thickness asked for.
+  for (const auto& [length, thickness] : {std::pair{24.0, 16.0}, std::pair{40.0, 8.0}, std::pair{12.0, 40.0}}) {
+    const System& s = testing::small_layer(length, thickness, 11);
+    const PreparationOptions band;
+    EXPECT_NEAR(prepared_porosity(s), band.dense_porosity, band.porosity_tolerance) << length << " x " << thickness;
+    EXPECT_NEAR(s.thickness(), thickness, 0.1 * thickness) << length << " x " << thickness;
+  }
+}
+
+TEST(Preparation, RefusesASampleOutsideTheDenseBand) {
+  SampleSpec spec;
+  spec.layer = {12.0, 10.0};
+  spec.seed = 7;
+  PreparationOptions options;
+  options.dense_porosity = 0.30;  // a band no dense packing reaches
+  options.porosity_tolerance = 0.01;
+  try {
+    prepare_sample(spec, options);
+    FAIL() << "a sample outside the band was handed out";
+  } catch (const PreparationFailed& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the dense-state band"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
