@@ -1,7 +1,8 @@
 // DEM throughput: particle-steps per second of a steadily sheared layer (RBC, I = 1e-2,
-// N = 1e-4) for the paper's scene (L = H = 96) and a small one (L = 48, H = 24), on 1 and 2
-// threads; then LAMMPS (gran/hooke/history, fix rigid top wall, the same grains) on the same
-// prepared sample, and the ratio.
+// N = 1e-4) over system size: ~1k (L = 48, H = 24), ~4.6k (L = 48, H = 96), the paper's scene
+// (~9k, L = H = 96) and ~37k (the paper's sample tiled 4 times along the periodic x), on 1
+// thread with and without the spatial sort of grains and on 2 threads; then LAMMPS
+// (gran/hooke/history, fix rigid top wall, the same grains) on the same state, and the ratio.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -28,8 +29,45 @@ namespace {
 struct BenchScene {
   const char* name;
   double length, thickness;
+  int tiles;  ///< copies of the prepared sample side by side along x
   std::uint64_t steps;
 };
+
+/// The system repeated `tiles` times along the periodic x axis (a valid packing: the sample is
+/// periodic in x). Grain order: free, bottom, top, each tile after the other.
+dem::System tiled(const dem::System& s, int tiles) {
+  if (tiles <= 1) return s;
+  dem::System t = s;
+  const dem::Grains& g = s.grains;
+  dem::Grains& h = t.grains;
+  const std::size_t k = static_cast<std::size_t>(tiles);
+  h.free_count = g.free_count * k;
+  h.bottom_count = g.bottom_count * k;
+  h.top_count = g.top_count * k;
+  h.resize(g.size() * k);
+  dem::Grains source = g;
+  const auto from_arrays = source.arrays(), to_arrays = h.arrays();
+  auto copy = [&](std::size_t from, std::size_t count, std::size_t to) {
+    for (std::size_t c = 0; c < k; ++c)
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t src = from + i, dst = to + c * count + i;
+        for (std::size_t a = 0; a < from_arrays.size(); ++a) (*to_arrays[a])[dst] = (*from_arrays[a])[src];
+        h.x[dst] = g.x[src] + static_cast<double>(c) * s.box.length;
+      }
+  };
+  copy(0, g.free_count, 0);
+  copy(g.bottom_begin(), g.bottom_count, h.bottom_begin());
+  copy(g.top_begin(), g.top_count, h.top_begin());
+  t.box.length = s.box.length * static_cast<double>(k);
+  t.top.offset_x.clear();
+  for (std::size_t c = 0; c < k; ++c)
+    for (double x : s.top.offset_x) t.top.offset_x.push_back(x + static_cast<double>(c) * s.box.length);
+  t.top.mass = s.top.mass * static_cast<double>(k);
+  for (std::size_t i = h.top_begin(); i < h.size(); ++i) h.inv_contact_mass[i] = 1.0 / t.top.mass;
+  t.list = {};
+  t.list.skin = s.list.skin;
+  return t;
+}
 
 dem::DemScene bench_scene(const BenchScene& b) {
   dem::DemScene scene;
@@ -50,10 +88,10 @@ dem::System prepared(const dem::DemScene& scene) {
   return s;
 }
 
-/// Seconds per step after a warm-up, for a given thread count.
-double time_steps(dem::ShearRun run, int threads, std::uint64_t steps) {
-  run.system.threads = threads;
-  run.system.list.start.clear();
+/// Seconds per step after a warm-up, for a given thread count (sort_every 0: no spatial sort).
+double time_steps(dem::ShearRun run, int threads, std::uint64_t steps, std::uint64_t sort_every) {
+  dem::use_threads(run.system, threads);
+  run.system.sort_every = sort_every;
   dem::initialise_forces(run.system);
   dem::advance(run.system, steps / 5);
   const auto t0 = std::chrono::steady_clock::now();
@@ -117,28 +155,33 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
 }  // namespace
 
 int run_dem_bench(const BenchOptions& o) {
-  const BenchScene scenes[] = {{"paper L=96 H=96", 96, 96, o.quick ? 300u : 4000u},
-                               {"small L=48 H=24", 48, 24, o.quick ? 2000u : 30000u}};
+  const BenchScene scenes[] = {{"L=48 H=24", 48, 24, 1, o.quick ? 1000u : 20000u},
+                               {"L=48 H=96", 48, 96, 1, o.quick ? 300u : 6000u},
+                               {"paper L=96 H=96", 96, 96, 1, o.quick ? 200u : 4000u},
+                               {"L=384 H=96 (4x)", 96, 96, 4, o.quick ? 100u : 1500u}};
   const bool lammps = !o.skip_reference && std::system("command -v lmp > /dev/null 2>&1") == 0;
   std::printf(
       "gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s),\n"
       "medians of %d alternating rounds\n",
       o.quick ? 1 : 5);
-  std::printf("%-18s %7s %12s %12s %9s %12s %12s\n", "scene", "grains", "1 thread", "2 threads", "speedup",
-              "LAMMPS 1 core", "gouge/LAMMPS");
+  std::printf("%-16s %6s %11s %11s %7s %11s %7s %11s %9s %9s\n", "scene", "grains", "1 thread", "unsorted", "sort",
+              "2 threads", "2/1", "LAMMPS 1c", "gouge/L", "ns/p-step");
   for (const auto& b : scenes) {
     const dem::DemScene scene = bench_scene(b);
-    dem::ShearRun run = dem::start_shear(scene, prepared(scene), 1);
-    // Shear into flow before timing (the neighbour list and contacts of a flowing layer).
-    for (std::uint64_t k = 0; k < b.steps; ++k) dem::step(run.system);
+    dem::ShearRun run = dem::start_shear(scene, tiled(prepared(scene), b.tiles), 1);
+    // Shear into flow before timing (the neighbour list and contacts of a flowing layer, with
+    // the grain order mixed by the flow as in a long run).
+    for (std::uint64_t k = 0; k < 2 * b.steps; ++k) dem::step(run.system);
     const double n = static_cast<double>(run.system.grains.free_count);
-    // The machine is shared: alternate 1 thread, 2 threads and LAMMPS five times and quote
-    // medians, so that a slow spell hits all three alike.
+    // The machine is shared: alternate the variants and LAMMPS five times and quote medians,
+    // so that a slow spell hits all of them alike.
     const int rounds = o.quick ? 1 : 5;
-    std::vector<double> ones, twos, refs;
+    std::vector<double> ones, unsorted, twos, refs;
+    const std::uint64_t sort_default = dem::System{}.sort_every;
     for (int r = 0; r < rounds; ++r) {
-      ones.push_back(n / time_steps(run, 1, b.steps));
-      twos.push_back(n / time_steps(run, 2, b.steps));
+      ones.push_back(n / time_steps(run, 1, b.steps, sort_default));
+      unsorted.push_back(n / time_steps(run, 1, b.steps, 0));
+      twos.push_back(n / time_steps(run, 2, b.steps, sort_default));
       if (lammps)
         refs.push_back(
             lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string()));
@@ -147,12 +190,13 @@ int run_dem_bench(const BenchOptions& o) {
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
-    const double one = median(ones), two = median(twos), ref = refs.empty() ? -1.0 : median(refs);
-    std::printf("%-18s %7.0f %12.3e %12.3e %9.2f ", b.name, n, one, two, two / one);
+    const double one = median(ones), plain = median(unsorted), two = median(twos),
+                 ref = refs.empty() ? -1.0 : median(refs);
+    std::printf("%-16s %6.0f %11.3e %11.3e %7.2f %11.3e %7.2f ", b.name, n, one, plain, one / plain, two, two / one);
     if (ref > 0)
-      std::printf("%12.3e %12.2f\n", ref, one / ref);
+      std::printf("%11.3e %9.2f %9.1f\n", ref, one / ref, 1e9 / one);
     else
-      std::printf("%12s %12s\n", "n/a", "n/a");
+      std::printf("%11s %9s %9.1f\n", "n/a", "n/a", 1e9 / one);
     std::fflush(stdout);
   }
   if (!lammps && !o.skip_reference) std::printf("(LAMMPS not found: `scripts/setup.sh --bench` installs it)\n");

@@ -94,6 +94,7 @@ void system_fields(IO& io, S& s) {
   for (auto* v : {&g.x, &g.y, &g.vx, &g.vy, &g.omega, &g.fx, &g.fy, &g.torque, &g.radius, &g.mass, &g.inv_mass,
                   &g.inv_inertia, &g.inv_contact_mass})
     io(*v);
+  io(g.id);
   io(g.free_count);
   io(g.bottom_count);
   io(g.top_count);

@@ -12,7 +12,7 @@
 
 namespace gouge::io {
 
-inline constexpr std::uint32_t checkpoint_version = 4;
+inline constexpr std::uint32_t checkpoint_version = 5;
 
 /// Write `data` to `path` atomically (temporary file in the same folder, fsync, rename).
 void write_file_atomically(const std::string& path, const std::string& data);

@@ -28,7 +28,27 @@ int run_command_line(int argc, char** argv) {
   dem_cmd->add_option("scene", dem.scene_path, "scene file (TOML)")->required();
   dem_cmd->add_option("-o,--output", dem.output, "result file (HDF5)")->capture_default_str();
   dem_cmd->add_option("--set", dem.overrides, "override a scene key: key=value (repeatable)");
-  dem_cmd->add_option("--threads", dem.threads, "OpenMP threads")->capture_default_str();
+  dem_cmd
+      ->add_option_function<std::string>(
+          "--threads",
+          [&dem](const std::string& value) {
+            if (value == "auto") {
+              dem.threads = 0;
+              return;
+            }
+            std::size_t used = 0;
+            int n = 0;
+            try {
+              n = std::stoi(value, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used != value.size() || n < 1 || n > 256)
+              throw std::invalid_argument("--threads = " + value + ": allowed range [1, 256] or auto");
+            dem.threads = n;
+          },
+          "OpenMP threads, or auto (the faster count from a short trial, said in the run's header)")
+      ->default_str("1");
   dem_cmd->add_flag("--resume", dem.resume, "continue from OUTPUT.ckpt if present");
   dem_cmd->add_flag("--quiet", dem.quiet, "no progress on stderr");
   dem_cmd->add_option("--cache", dem.cache_dir, "folder of prepared samples");

@@ -12,6 +12,7 @@
 #include "coupling/scene_file.hpp"
 #include "coupling/trajectory_writer.hpp"
 #include "coupling/version.hpp"
+#include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
 
 namespace gouge {
@@ -54,11 +55,12 @@ class OutputObserver : public dem::RunObserver {
 int run_dem(const DemOptions& o) {
   const Scene scene = load_scene(o.scene_path, o.overrides);
   const std::string toml = to_toml(scene);
-  if (o.threads < 1 || o.threads > 256)
-    throw std::invalid_argument("--threads = " + std::to_string(o.threads) + ": allowed range [1, 256]");
+  if (o.threads < 0 || o.threads > 256)
+    throw std::invalid_argument("--threads = " + std::to_string(o.threads) + ": allowed range [1, 256] or auto");
   const std::string checkpoint = o.output + ".ckpt";
-  std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %d\n", version().c_str(), o.scene_path.c_str(),
-               o.output.c_str(), o.threads);
+  const int threads = std::max(1, o.threads);  // auto: decided below, on the run's own state
+  std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %s\n", version().c_str(), o.scene_path.c_str(),
+               o.output.c_str(), o.threads == 0 ? "auto" : std::to_string(o.threads).c_str());
 
   dem::ShearRun run;
   if (o.resume && std::filesystem::exists(checkpoint)) {
@@ -109,7 +111,16 @@ int run_dem(const DemOptions& o) {
       sample = dem::prepare_sample(scene.dem.sample, prep);
       io::save_sample(sample_path, sample);
     }
-    run = dem::start_shear(scene.dem, std::move(sample), o.threads);
+    run = dem::start_shear(scene.dem, std::move(sample), threads);
+  }
+  if (o.threads == 0) {
+    const dem::ThreadChoice choice = dem::fastest_thread_count(run.system);
+    dem::use_threads(run.system, choice.threads);
+    std::fprintf(stderr, "threads auto: %d (trial of %llu steps on this run's state:", choice.threads,
+                 static_cast<unsigned long long>(choice.trial_steps));
+    for (std::size_t k = 0; k < choice.rates.size(); ++k)
+      std::fprintf(stderr, " %zu thread(s) %.3g particle-steps/s%s", k + 1, choice.rates[k],
+                   k + 1 < choice.rates.size() ? "," : ")\n");
   }
 
   OutputObserver observer(o, toml, checkpoint);

@@ -9,7 +9,7 @@ struct DemOptions {
   std::string scene_path;
   std::string output = "dem.h5";
   std::vector<std::string> overrides;
-  int threads = 1;
+  int threads = 1;  ///< 0: auto (a short trial on the run's own state picks the fastest count)
   bool resume = false;
   bool quiet = false;
   std::string cache_dir;  ///< empty: io::default_cache_dir()

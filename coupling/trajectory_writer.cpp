@@ -155,7 +155,9 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const dem::ShearRun&
       // Edges: L in x; y is not periodic, the value is the layer thickness at the start.
       write_dataset(box, "edges", std::vector<double>{run.system.box.length, run.thickness0});
     }
-    const std::vector<double> radius = run.system.grains.radius;
+    // Rows in grain-id order (the engine re-sorts free grains in space now and then).
+    std::vector<double> radius(n);
+    for (hsize_t i = 0; i < n; ++i) radius[run.system.grains.id[i]] = run.system.grains.radius[i];
     write_dataset(all, "radius", radius);
     std::vector<double> species(n);
     for (hsize_t i = 0; i < n; ++i)
@@ -183,18 +185,20 @@ void TrajectoryWriter::append(const dem::ShearRun& run) {
   Impl& m = *impl_;
   const auto& g = run.system.grains;
   const hsize_t n = m.particles;
-  std::vector<double> xy(2 * n), v(2 * n);
-  for (hsize_t i = 0; i < n; ++i) {
-    xy[2 * i] = g.x[i];
-    xy[2 * i + 1] = g.y[i];
-    v[2 * i] = g.vx[i];
-    v[2 * i + 1] = g.vy[i];
+  std::vector<double> xy(2 * n), v(2 * n), omega(n);
+  for (hsize_t i = 0; i < n; ++i) {  // row = grain id
+    const hsize_t row = g.id[i];
+    xy[2 * row] = g.x[i];
+    xy[2 * row + 1] = g.y[i];
+    v[2 * row] = g.vx[i];
+    v[2 * row + 1] = g.vy[i];
+    omega[row] = g.omega[i];
   }
   const long long step = static_cast<long long>(run.system.step);
   const double time = run.system.time;
   append_row(m.position, xy.data(), H5T_NATIVE_DOUBLE, {n, 2}, m.frames);
   append_row(m.velocity, v.data(), H5T_NATIVE_DOUBLE, {n, 2}, m.frames);
-  append_row(m.omega, g.omega.data(), H5T_NATIVE_DOUBLE, {n}, m.frames);
+  append_row(m.omega, omega.data(), H5T_NATIVE_DOUBLE, {n}, m.frames);
   for (hid_t set : {m.position_step.get(), m.velocity_step.get(), m.omega_step.get()})
     append_row(set, &step, H5T_NATIVE_LLONG, {}, m.frames);
   for (hid_t set : {m.position_time.get(), m.velocity_time.get(), m.omega_time.get()})

@@ -8,6 +8,7 @@ add_library(gouge_dem
   scene.cpp
   shear_run.cpp
   size_distribution.cpp
+  spatial_sort.cpp
   steady_state.cpp
   walls.cpp
 )

@@ -3,6 +3,8 @@
 // grains, then the top wall's. Wall grains are glued to their wall: the bottom wall is fixed,
 // the top wall is one rigid body (see walls.hpp).
 #include <cstddef>
+#include <cstdint>
+#include <numeric>
 #include <vector>
 
 namespace gouge::dem {
@@ -16,6 +18,9 @@ struct Grains {
   /// Inverse of the mass a contact partner feels: 1/m for free grains, 1/M_wall for top-wall
   /// grains (the whole rigid wall moves), 0 for the fixed bottom wall (infinite mass).
   std::vector<double> inv_contact_mass;
+  /// Identity of each grain: its index when the sample was built. Free grains are re-sorted in
+  /// space now and then (spatial_sort.hpp); outputs that follow grains use the id.
+  std::vector<std::uint32_t> id;
 
   std::size_t free_count = 0;    ///< grains [0, free_count) move individually
   std::size_t bottom_count = 0;  ///< then bottom wall grains
@@ -30,6 +35,12 @@ struct Grains {
     for (auto* v :
          {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia, &inv_contact_mass})
       v->assign(n, 0.0);
+    id.resize(n);
+    std::iota(id.begin(), id.end(), std::uint32_t{0});
+  }
+  /// Every per-grain array of doubles (for code that moves grains around).
+  std::vector<std::vector<double>*> arrays() {
+    return {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia, &inv_contact_mass};
   }
 };
 

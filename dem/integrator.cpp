@@ -3,8 +3,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
+
+#include "dem/spatial_sort.hpp"
 
 namespace gouge::dem {
 
@@ -72,7 +75,7 @@ void apply_walls(System& s) {
 }
 
 void compute_forces(System& s, ContactRecord* record) {
-  if (needs_rebuild(s.list, s.grains, s.box)) build_neighbour_list(s.list, s.grains, s.box, s.threads);
+  if (needs_rebuild(s.list, s.grains, s.box)) rebuild_neighbours(s, s.threads);
   s.last_contacts = compute_contact_forces(s.law, s.dt, s.box, s.grains, s.list, s.workspace, s.threads, record);
   apply_walls(s);
 }
@@ -160,8 +163,7 @@ void advance(System& s, std::uint64_t steps) {
         s.top.y += s.dt * s.top.vy;
         sync_wall_grains(s);
         const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
-        if (std::max(walls, *std::max_element(moved.begin(), moved.end())) > limit_sq)
-          build_neighbour_list(s.list, s.grains, s.box, team);
+        if (std::max(walls, *std::max_element(moved.begin(), moved.end())) > limit_sq) rebuild_neighbours(s, team);
       }
       const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me);
       my_overlap = std::max(my_overlap, c.max_overlap);
@@ -196,6 +198,31 @@ void step(System& s, ContactRecord* record) {
   half_kick(s);
   s.time += s.dt;
   ++s.step;
+}
+
+ThreadChoice fastest_thread_count(const System& s, int max_threads, std::uint64_t trial_steps) {
+  ThreadChoice choice;
+  const int top = std::max(1, std::min(max_threads, omp_get_num_procs()));
+  // ~5e6 particle-steps per trial and count (a fraction of a second), at least 50 steps.
+  choice.trial_steps =
+      trial_steps
+          ? trial_steps
+          : std::max<std::uint64_t>(50, static_cast<std::uint64_t>(5e6 / std::max<std::size_t>(1, s.grains.size())));
+  double best = 0.0;
+  for (int t = 1; t <= top; ++t) {
+    System trial = s;
+    trial.threads = t;
+    balance_rows(trial.list, t);
+    advance(trial, choice.trial_steps / 5);  // warm-up: caches, the team, a rebuild
+    const auto t0 = std::chrono::steady_clock::now();
+    advance(trial, choice.trial_steps);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = static_cast<double>(s.grains.free_count * choice.trial_steps) / std::max(seconds, 1e-9);
+    choice.rates.push_back(rate);
+    // A count must beat the best so far by 5% to be chosen: ties go to fewer threads.
+    if (rate > 1.05 * best) best = rate, choice.threads = t;
+  }
+  return choice;
 }
 
 double kinetic_energy(const System& s) {

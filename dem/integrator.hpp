@@ -25,6 +25,15 @@ void step(System& s, ContactRecord* record = nullptr);
 /// fork-join per step). s.last_contacts then holds the largest overlap over all the steps.
 void advance(System& s, std::uint64_t steps);
 
+/// The thread count that steps this system fastest, from a short trial on copies of it (the
+/// system itself is not touched): 1 .. min(max_threads, processors).
+struct ThreadChoice {
+  int threads = 1;
+  std::uint64_t trial_steps = 0;
+  std::vector<double> rates;  ///< particle-steps per second for 1, 2, ... threads
+};
+ThreadChoice fastest_thread_count(const System& s, int max_threads = 2, std::uint64_t trial_steps = 0);
+
 /// Translational + rotational kinetic energy of free grains plus the top wall's.
 double kinetic_energy(const System& s);
 /// Energy stored in the normal and tangential springs of current contacts.

@@ -46,6 +46,9 @@ struct System {
   std::uint64_t step = 0;
   int threads = 1;
   double background_damping = 0.0;  ///< viscous drag rate on free grains; preparation only
+  /// Neighbour rebuilds between spatial sorts of the free grains (spatial_sort.hpp); 0: never.
+  /// Not a scene key: the default is always used (the benchmark compares it with 0).
+  std::uint64_t sort_every = 20;
   ContactSummary last_contacts;
 
   double thickness() const { return top.y - bottom_y; }

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "dem/neighbour_list.hpp"
+#include "dem/spatial_sort.hpp"
 #include "test_systems.hpp"
 
 namespace gouge::dem {
@@ -165,6 +168,49 @@ TEST(NeighbourList, SpringsSurviveRebuilds) {
   ASSERT_FALSE(before.empty());
   build_neighbour_list(s.list, s.grains, s.box, 1);
   EXPECT_EQ(springs(s), before);
+}
+
+TEST(SpatialSort, RelabelsTheSameStateAndStepsTheSame) {
+  // Sorting free grains in cell order relabels them: by grain id, positions, velocities and
+  // every contact's spring are unchanged, and 200 steps later the two systems agree to
+  // rounding (force sums run in another order: 1e-12 of positions ~10).
+  System a = testing::small_layer();
+  a.loading.wall_velocity = 1e-3;
+  a.top.vx = 1e-3;
+  initialise_forces(a);
+  for (int k = 0; k < 100; ++k) step(a);
+  System b = a;
+  sort_grains_spatially(b, 1);
+  bool moved = false;
+  for (std::size_t i = 0; i < b.grains.free_count; ++i) moved |= b.grains.id[i] != a.grains.id[i];
+  EXPECT_TRUE(moved);  // the shear mixed the start order, so the sort changed it
+  auto by_id = [](const System& q) {
+    std::vector<std::array<double, 4>> v(q.grains.size());
+    for (std::size_t i = 0; i < q.grains.size(); ++i)
+      v[q.grains.id[i]] = {q.grains.x[i], q.grains.y[i], q.grains.vx[i], q.grains.omega[i]};
+    return v;
+  };
+  auto springs_by_id = [](const System& q) {
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
+    for (std::uint32_t i = 0; i < q.grains.size(); ++i)
+      for (std::uint32_t k = q.list.start[i]; k < q.list.start[i + 1]; ++k)
+        if (q.list.spring[k] != 0.0) {
+          const std::uint32_t p = q.grains.id[i], r = q.grains.id[q.list.partner[k]];
+          v.emplace_back(std::min(p, r), std::max(p, r), q.list.spring[k]);
+        }
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(by_id(a), by_id(b));
+  const auto springs = springs_by_id(a);
+  ASSERT_GT(springs.size(), 20u);
+  EXPECT_EQ(springs_by_id(b), springs);
+  for (int k = 0; k < 200; ++k) step(a), step(b);
+  const auto pa = by_id(a), pb = by_id(b);
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_NEAR(pa[i][0], pb[i][0], 1e-12);
+    EXPECT_NEAR(pa[i][1], pb[i][1], 1e-12);
+  }
 }
 
 }  // namespace
