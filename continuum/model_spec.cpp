@@ -67,7 +67,10 @@ void validate(const ModelSpec& m, const Laws& laws) {
   require(m.relative_tolerance > 0 && m.relative_tolerance < 1, "model.relative_tolerance", m.relative_tolerance,
           "(0, 1)");
   require(m.absolute_tolerance > 0, "model.absolute_tolerance", m.absolute_tolerance, "> 0");
-  require(m.residual_tolerance > 0, "model.residual_tolerance", m.residual_tolerance, "> 0");
+  // Above 1e-6 a "converged" state can miss the imposed wall velocity or stress visibly (0.5
+  // returned a wall velocity off the imposed one; inf, the initial guess).
+  require(m.residual_tolerance > 0 && m.residual_tolerance <= 1e-6, "model.residual_tolerance", m.residual_tolerance,
+          "(0, 1e-6]");
   require(m.max_iterations >= 1, "model.max_iterations", m.max_iterations, ">= 1");
   require(m.auto_accuracy > 0 && m.auto_accuracy < 1, "model.auto_accuracy", m.auto_accuracy, "(0, 1)");
   if (m.local_law == LocalRheology::eq6 && (m.form != FluidityForm::kamrin_koval || m.kind == ModelKind::localizing))

@@ -42,9 +42,12 @@ void rate_residual(const RateProblem& p, const double* u, double* f) {
   const Column& c = *p.column;
   const int n = c.cells;
   const double h = c.cell_width();
-  const double mu = u[1];
-  const WallValue bottom = resolve_wall(c.bottom, c.law, mu, c.normal_stress);
-  const WallValue top = resolve_wall(c.top, c.law, mu, c.normal_stress);
+  // Each wall reads the friction of its own cell: a wall value that depends on mu (a fluidity
+  // ratio or a wall friction) then stays inside the Jacobian's band (the top wall reading
+  // u[1] sat 3n - 4 columns off the diagonal, and KINSOL's grouped difference quotients
+  // credited it to a wrong column).
+  const WallValue bottom = resolve_wall(c.bottom, c.law, u[1], c.normal_stress);
+  const WallValue top = resolve_wall(c.top, c.law, u[3 * (n - 1) + 1], c.normal_stress);
   for (int j = 0; j < n; ++j) {
     const double g = u[3 * j], mu_j = u[3 * j + 1], w = u[3 * j + 2];
     const double below = j > 0 ? u[3 * (j - 1)] : ghost_fluidity(bottom, g, h);
@@ -91,7 +94,10 @@ struct Newton {
   KinsolMemory mem;
   Matrix matrix;
   LinearSolver solver;
+  double tolerance = 0.0;  ///< the scaled residual norm asked for
 };
+
+double tolerance_of(const Newton& k) { return k.tolerance; }
 
 Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& spec, KINSysFn fn, void* user,
                    const Vector* constraints) {
@@ -105,6 +111,7 @@ Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& s
   k.solver.reset(SUNLinSol_Band(u.get(), k.matrix.get(), ctx));
   check(KINSetLinearSolver(k.mem.get(), k.solver.get(), k.matrix.get()), "KINSetLinearSolver");
   check(KINSetFuncNormTol(k.mem.get(), spec.residual_tolerance), "KINSetFuncNormTol");
+  k.tolerance = spec.residual_tolerance;
   check(KINSetScaledStepTol(k.mem.get(), 1e-14), "KINSetScaledStepTol");
   check(KINSetNumMaxIters(k.mem.get(), spec.max_iterations), "KINSetNumMaxIters");
   check(KINSetMaxSetupCalls(k.mem.get(), 1), "KINSetMaxSetupCalls");  // exact Newton: fresh Jacobian each step
@@ -123,7 +130,18 @@ bool newton_solve(Newton& k, const Vector& u, const Vector& uscale, const Vector
   KINGetFuncNorm(k.mem.get(), &out.residual_norm);
   out.iterations += iterations;
   out.flag = flag;
-  if (flag >= 0) return true;
+  // KIN_SUCCESS only, or a start or stalled step (KIN_INITIAL_GUESS_OK, KIN_STEP_LT_STPTOL:
+  // flags >= 0 too) whose residual does meet the tolerance: a Newton that stalled above it has
+  // not converged.
+  if (flag == KIN_SUCCESS) return true;
+  const double tolerance = tolerance_of(k);
+  if ((flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) && out.residual_norm <= tolerance) return true;
+  if (flag >= 0) {
+    out.message = std::string(what) + ": Newton stalled (SUNDIALS flag " + std::to_string(flag) + ") after " +
+                  std::to_string(iterations) + " Newton iterations at scaled residual " +
+                  std::to_string(out.residual_norm) + ", above model.residual_tolerance";
+    return false;
+  }
   out.message = std::string(what) + ": KINSol returned SUNDIALS flag " + std::to_string(flag) + " after " +
                 std::to_string(iterations) + " Newton iterations (scaled residual " +
                 std::to_string(out.residual_norm) + ")";
@@ -152,6 +170,38 @@ double analytic_wall_velocity(const Column& c, double mu) {
   const double xi = cooperativity_length(c.amplitude, mu, c.law.friction.mu_qs, c.alpha);
   const double H = c.thickness;
   return mu * (g_loc * H + 2.0 * xi * (g_w - g_loc) * std::tanh(0.5 * H / xi));
+}
+
+std::vector<double> analytic_branches(const Column& c, double V, double mu_max) {
+  const double mu_s = c.law.friction.mu_qs;
+  // Grid: logarithmic in |mu - mu_s| on both sides (the structure is near mu_s), from 1e-9.
+  std::vector<double> grid;
+  constexpr int per_side = 600;
+  for (int k = per_side; k >= 0; --k) grid.push_back(mu_s - 1e-9 * std::pow(mu_s / 1e-9, k / double(per_side)));
+  grid.front() = 1e-6 * mu_s;
+  for (int k = 0; k <= per_side; ++k)
+    grid.push_back(mu_s + 1e-9 * std::pow((mu_max - mu_s) / 1e-9, k / double(per_side)));
+  std::vector<double> roots;
+  auto f = [&](double mu) { return analytic_wall_velocity(c, mu) - V; };
+  for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
+    double lo = grid[k], hi = grid[k + 1];
+    if (lo < mu_s && hi > mu_s) continue;  // V is continuous across mu_s: no root is lost by skipping it
+    double flo = f(lo), fhi = f(hi);
+    if ((flo > 0) == (fhi > 0)) continue;
+    for (int it = 0; it < 200 && hi - lo > 1e-13; ++it) {
+      const double mid = 0.5 * (lo + hi), fm = f(mid);
+      if ((fm > 0) == (flo > 0))
+        lo = mid, flo = fm;
+      else
+        hi = mid;
+    }
+    roots.push_back(0.5 * (lo + hi));
+  }
+  return roots;
+}
+
+void steady_rate_residual(const Column& c, double V, const double* u, double* f) {
+  rate_residual(RateProblem{&c, V}, u, f);
 }
 
 SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& spec,
@@ -274,22 +324,35 @@ SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec
     }
   }
   out.iterations = iterations;
-  if (out.status == SolveStatus::converged && c.form == FluidityForm::kamrin_koval &&
-      c.bottom.kind == WallKind::dirichlet && c.top.kind == WallKind::dirichlet &&
-      c.bottom.fluidity == c.top.fluidity && !c.bottom.wall_friction && !c.top.wall_friction &&
-      !c.bottom.fluidity_ratio && !c.top.fluidity_ratio && c.law.barrier == 0.0) {
-    // Count sign changes of V(mu) - V over (mu_s, mu_max] on a fine logarithmic grid.
+  const bool closed_form = c.form == FluidityForm::kamrin_koval && c.bottom.kind == WallKind::dirichlet &&
+                           c.top.kind == WallKind::dirichlet && c.bottom.fluidity == c.top.fluidity &&
+                           !c.bottom.wall_friction && !c.top.wall_friction && !c.bottom.fluidity_ratio &&
+                           !c.top.fluidity_ratio && c.law.barrier == 0.0 && c.law.sbc_shift == 0.0;
+  if (closed_form) {
+    out.branches = analytic_branches(c, V, friction(c.law.friction, 1.0));
+    out.roots = static_cast<int>(out.branches.size());
+  }
+  if (out.status != SolveStatus::converged && c.bottom.kind == WallKind::dirichlet &&
+      c.top.kind == WallKind::dirichlet && c.bottom.fluidity > 0.0 && c.top.fluidity > 0.0) {
+    // No flowing state: the creeping branch below mu_s (walls feeding fluidity into a layer
+    // below yield), from its closed-form root when known, else just below mu_s.
     const double mu_s = c.law.friction.mu_qs;
-    const double mu_max = friction(c.law.friction, 1.0);
-    int roots = 0;
-    double previous = analytic_wall_velocity(c, mu_s + 1e-9) - V;
-    for (int k = 1; k <= 400; ++k) {
-      const double mu = mu_s + 1e-9 * std::pow((mu_max - mu_s) / 1e-9, k / 400.0);
-      const double value = analytic_wall_velocity(c, mu) - V;
-      if ((value > 0) != (previous > 0)) ++roots;
-      previous = value;
+    const double mu0 = !out.branches.empty() && out.branches.front() < mu_s ? out.branches.front() : 0.99 * mu_s;
+    std::vector<double> g(n);
+    const double xi = cooperativity_length(c.amplitude, mu0, mu_s, c.alpha);
+    double total = 0.0;
+    for (int j = 0; j < n; ++j) {
+      g[j] = std::cosh((c.centre(j) - 0.5 * c.thickness) / xi) / std::cosh(0.5 * c.thickness / xi);
+      total += c.cell_width() * mu0 * g[j];
     }
-    out.roots = roots;
+    for (auto& gj : g) gj *= V / total;
+    SteadyProfile creeping = rate_attempt(c, V, spec, g, mu0);
+    creeping.iterations += iterations;
+    if (creeping.status == SolveStatus::converged) {
+      creeping.branches = out.branches;
+      creeping.roots = out.roots;
+      out = creeping;
+    }
   }
   return out;
 }

@@ -6,10 +6,14 @@
 //        chain of copies (mu_{j+1} - mu_j = 0) and w_j the cumulative velocity at the face
 //        above cell j (w_j - w_{j-1} - h mu_j g_j = 0), closed by w_last = V; the Jacobian
 //        keeps bandwidth 3 instead of one dense row.
-// With a fixed wall fluidity and the power law, V(mu) is not monotone just above mu_s, so a
-// small V can have several roots: the solver follows the physical branch (Newton from the
-// local-law guess, else continuation down from 10 V) and counts the roots where V(mu) is
-// known in closed form (kamrin_koval, equal dirichlet walls).
+// Branches under rate control. With a fixed wall fluidity g_w, V(mu) is known in closed form
+// (kamrin_koval, equal dirichlet walls): below mu_s, g_loc = 0 and V(mu) = 2 mu xi g_w
+// tanh(H / 2 xi) rises from 0 to V(mu_s) = mu_s g_w H (the creeping branch: every V below it
+// has one root with mu < mu_s); just above mu_s, V(mu) first falls (the wall term) then rises
+// (g_loc), so a V between that minimum and V(mu_s) has two more roots, and a V above V(mu_s)
+// has exactly one (above mu_s). The solver returns the flowing, rate-strengthening root when
+// there is one (Newton from the local-law guess, else continuation down from 16 V), and the
+// creeping root otherwise; every root over (0, mu_max] is reported (`branches`).
 #include <string>
 #include <vector>
 
@@ -17,7 +21,9 @@
 
 namespace gouge::continuum {
 
-enum class SolveStatus { converged, failed };
+/// converged: a steady state meeting the tolerances; unsteady: a transient that ended (end
+/// strain) before it became steady, its last profile kept; failed: no usable state.
+enum class SolveStatus { converged, unsteady, failed };
 
 struct SteadyProfile {
   SolveStatus status = SolveStatus::failed;
@@ -26,7 +32,8 @@ struct SteadyProfile {
   double residual_norm = 0;  ///< scaled, at the end
   std::string message;       ///< on failure: the call, flag and iteration
   double friction = 0, wall_velocity = 0, inertial_number = 0, thickness = 0, normal_stress = 0;
-  int roots = -1;  ///< RBC: number of friction values giving V (-1: not checked)
+  int roots = -1;                ///< RBC: number of friction values giving V over (0, mu_max] (-1: not checked)
+  std::vector<double> branches;  ///< RBC: those friction values, ascending (closed form)
   std::vector<double> y, fluidity, shear_rate, velocity, porosity;  ///< cell centres
 };
 
@@ -36,10 +43,18 @@ SteadyProfile solve_steady_stress(const Column& column, double mu, const ModelSp
 /// Steady RBC at wall velocity V.
 SteadyProfile solve_steady_rate(const Column& column, double wall_velocity, const ModelSpec& spec);
 
+/// The residual the steady RBC solve drives to zero, unknowns (g_j, mu_j, w_j) interleaved per
+/// cell (3 n values); exposed so that tests can check that its Jacobian lies in bandwidth 3.
+void steady_rate_residual(const Column& column, double wall_velocity, const double* u, double* f);
+
 /// Closed-form V(mu) for uniform mu, kamrin_koval form, equal dirichlet walls g_w:
 ///   g = g_loc + (g_w - g_loc) cosh((y - H/2)/xi) / cosh(H/(2 xi)),
 ///   V = mu [g_loc H + 2 xi (g_w - g_loc) tanh(H / (2 xi))].
+/// Valid on both sides of mu_s (g_loc = 0 below it).
 double analytic_wall_velocity(const Column& column, double mu);
+/// Every mu in (0, mu_max] with analytic_wall_velocity = V, ascending (bisection to 1e-13 in mu
+/// within the sign changes of a grid that resolves both sides of mu_s).
+std::vector<double> analytic_branches(const Column& column, double wall_velocity, double mu_max);
 double analytic_fluidity(const Column& column, double mu, double y);
 
 }  // namespace gouge::continuum

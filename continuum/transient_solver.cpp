@@ -346,7 +346,11 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   // Final profile on the material cells.
   const double* u = data(y);
   SteadyProfile& f = out.final_profile;
-  f.status = out.state == TransientState::failed ? SolveStatus::failed : SolveStatus::converged;
+  f.status = out.state == TransientState::failed      ? SolveStatus::failed
+             : out.state == TransientState::transient ? SolveStatus::unsteady
+                                                      : SolveStatus::converged;
+  if (f.status == SolveStatus::unsteady)
+    f.message = "transient: not steady by the end strain (model.end_strain); the last profile is kept";
   f.normal_stress = N;
   f.friction = u[fields * (n - 1) + 1];
   double base = 0, v_below = 0;

@@ -172,6 +172,8 @@ namespace gouge {
 // the localizing law also the transient (IDA) with A = 0 ("local") and with NGF. An answer is
 // grid-dependent when mu or the band fraction moves by more than 1% (0.05) from 128 to 512
 // cells, or when a band's edge (10%-90% of its peak rate) shrinks by half or more with the grid.
+// With --quick the transients skip 512 cells: their rows compare 32 with 128 cells instead,
+// say so in the outcome, and leave the 512-cell columns "not run".
 int run_stability_map(const BenchOptions& o) {
   using namespace continuum;
   const Laws laws;
@@ -180,7 +182,7 @@ int run_stability_map(const BenchOptions& o) {
   if (!o.output.empty() && !csv) throw std::invalid_argument("--output " + o.output + ": cannot be written");
   if (csv) std::fprintf(csv, "method,inertial_number,h_over_xi,outcome,mu_512,band_fraction_512\n");
   std::printf("gouge bench stability: RBC, H = %.0f, N = %g, g = 0 walls; outcome over 32/128/512 cells\n", H, N);
-  std::printf("%-26s %10s %8s %16s %10s %10s\n", "method", "I", "H/xi", "outcome", "mu(512)", "band(512)");
+  std::printf("%-26s %10s %8s %22s %10s %10s\n", "method", "I", "H/xi", "outcome", "mu(512)", "band(512)");
   struct Method {
     const char* name;
     ModelKind kind;
@@ -201,11 +203,8 @@ int run_stability_map(const BenchOptions& o) {
       double mu[3] = {0, 0, 0}, band[3] = {0, 0, 0}, edge[3] = {0, 0, 0};
       bool failed = false;
       const int grids[3] = {32, 128, 512};
-      for (int k = 0; k < 3 && !failed; ++k) {
-        if (m.transient && grids[k] == 512 && o.quick) {
-          mu[k] = mu[k - 1], band[k] = band[k - 1], edge[k] = 0.5 * edge[k - 1];
-          continue;
-        }
+      const int finest = m.transient && o.quick ? 1 : 2;  // index of the finest grid run
+      for (int k = 0; k <= finest && !failed; ++k) {
         spec.cells = grids[k];
         Column c = make_column(laws, spec, N, H);
         c.bottom.fluidity = c.top.fluidity = 0.0;
@@ -231,13 +230,20 @@ int run_stability_map(const BenchOptions& o) {
       const double xi =
           cooperativity_length(spec.nonlocal_amplitude, mu_xi, laws.friction.mu_qs, spec.nonlocal_exponent);
       std::string outcome = "converged";
+      const int f = finest, c = finest - 1;  // finest grid against the one below it
       if (failed)
         outcome = "failed";
-      else if (std::abs(mu[2] - mu[1]) > 0.01 * mu[2] || std::abs(band[2] - band[1]) > 0.05 ||
-               (band[2] < 0.5 && edge[1] > 0 && edge[2] < 0.5 * edge[1]))
+      else if (std::abs(mu[f] - mu[c]) > 0.01 * mu[f] || std::abs(band[f] - band[c]) > 0.05 ||
+               (band[f] < 0.5 && edge[c] > 0 && edge[f] < 0.5 * edge[c]))
         outcome = "grid-dependent";  // a band whose edge shrinks with the cells has no length of its own
-      std::printf("%-26s %10.0e %8.2f %16s %10.4f %10.3f\n", m.name, I, H / xi, outcome.c_str(), mu[2], band[2]);
-      if (csv) std::fprintf(csv, "%s,%g,%.4g,%s,%.6g,%.4g\n", m.name, I, H / xi, outcome.c_str(), mu[2], band[2]);
+      if (finest < 2) outcome += " (32->128)";
+      char mu_text[32] = "not run", band_text[32] = "not run";
+      if (finest == 2 && !failed) {
+        std::snprintf(mu_text, sizeof mu_text, "%.6g", mu[2]);
+        std::snprintf(band_text, sizeof band_text, "%.4g", band[2]);
+      }
+      std::printf("%-26s %10.0e %8.2f %22s %10s %10s\n", m.name, I, H / xi, outcome.c_str(), mu_text, band_text);
+      if (csv) std::fprintf(csv, "%s,%g,%.4g,%s,%s,%s\n", m.name, I, H / xi, outcome.c_str(), mu_text, band_text);
     }
   if (csv) std::fclose(csv);
   return 0;

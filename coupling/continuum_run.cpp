@@ -12,19 +12,24 @@
 
 namespace gouge {
 
-namespace {
+/// A steady SBC state flows slower than this inertial number: "stopped" (as the DEM's
+/// run.stop_inertial_number default).
+constexpr double stopped_inertial_number = 1e-5;
 
-double global_porosity(const continuum::SteadyProfile& p, double exclusion) {
-  double sum = 0, height = 0;
-  for (std::size_t k = 0; k < p.y.size(); ++k)
-    if (p.y[k] >= exclusion && p.y[k] <= p.thickness - exclusion) {
-      sum += p.porosity[k];
-      height += 1;
-    }
+namespace {}  // namespace
+
+double summary_porosity(const continuum::SteadyProfile& p, double exclusion) {
+  // Cell edges from the centres (edge_0 = 0, edge_{k+1} = 2 y_k - edge_k): a transient's cells
+  // have the heights their porosity gives them.
+  double sum = 0, height = 0, lower = 0;
+  for (std::size_t k = 0; k < p.y.size(); ++k) {
+    const double upper = 2.0 * p.y[k] - lower;
+    const double inside = std::min(upper, p.thickness - exclusion) - std::max(lower, exclusion);
+    if (inside > 0) sum += p.porosity[k] * inside, height += inside;
+    lower = upper;
+  }
   return height > 0 ? sum / height : 0.0;
 }
-
-}  // namespace
 
 ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKind> model, bool transient) {
   using namespace continuum;
@@ -63,11 +68,13 @@ ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKin
   } else {
     out.profile = rate ? solve_steady_rate(column, V, spec) : solve_steady_stress(column, mu_applied, spec);
     out.state = out.profile.status == SolveStatus::converged ? "steady" : "failed";
-    if (!rate && out.profile.status == SolveStatus::converged && out.profile.wall_velocity <= 0.0)
+    // Stopped: I below stopped_inertial_number, the DEM's run.stop_inertial_number default
+    // (a Newton result is never exactly zero; a wall-fed creep below yield counts as stopped).
+    if (!rate && out.profile.status == SolveStatus::converged && out.profile.inertial_number < stopped_inertial_number)
       out.state = "stopped";
     out.steps = out.profile.iterations;
   }
-  out.porosity = global_porosity(out.profile, 6.0);
+  out.porosity = summary_porosity(out.profile, 6.0);
   out.critical_inertial_number = critical_inertial_number(scene.laws);
   out.regime = out.profile.inertial_number < out.critical_inertial_number ? "localized" : "distributed";
   out.band_fraction =

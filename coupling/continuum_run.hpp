@@ -26,6 +26,10 @@ struct ContinuumRun {
 };
 
 /// Solve the scene's continuum problem. `model` overrides [model] kind.
+/// Mean porosity of a profile over [exclusion, H - exclusion], each cell weighted by the part
+/// of its height inside (cells of a transient differ in height).
+double summary_porosity(const continuum::SteadyProfile& profile, double exclusion);
+
 ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKind> model, bool transient);
 
 void write_continuum_result(const std::string& path, const std::string& scene_toml, const ContinuumRun& run);

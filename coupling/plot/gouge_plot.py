@@ -249,7 +249,8 @@ def main():
         code = {"converged": 0, "grid-dependent": 1, "failed": 2}
         M = np.full((len(methods), len(Is)), np.nan)
         for r in rows:
-            M[methods.index(r["method"]), Is.index(float(r["inertial_number"]))] = code[r["outcome"]]
+            # "... (32->128)": a quick map's transient rows, checked on the coarser pair of grids
+            M[methods.index(r["method"]), Is.index(float(r["inertial_number"]))] = code[r["outcome"].split(" (")[0]]
         fig, ax = plt.subplots(figsize=(6, 3))
         cmap = matplotlib.colors.ListedColormap(["#4c9f70", "#e0a030", "#c0392b"])
         ax.imshow(M, cmap=cmap, vmin=-0.5, vmax=2.5, aspect="auto")

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "test_columns.hpp"
 
@@ -139,8 +140,12 @@ TEST(SteadySolver, RateControlFindsThePhysicalBranchAndCountsRoots) {
   EXPECT_NEAR(p.wall_velocity, V, 1e-9 * V);
   EXPECT_NEAR(analytic_wall_velocity(c, p.friction) / V, 1.0, 1e-3);  // grid error of the cosh integral
   EXPECT_EQ(p.roots, 1);
-  // Just above mu_s, V(mu) first falls (the wall term) then rises (g_loc): a V between its
-  // minimum and V(mu_s+) has two roots; the solver must return the upper, rate-strengthening one.
+  ASSERT_EQ(p.branches.size(), 1u);
+  EXPECT_NEAR(p.branches[0], p.friction, 1e-3 * p.friction);  // the grid error above
+  // Below mu_s, V(mu) = 2 mu xi g_w tanh(H / 2 xi) rises from 0 to V(mu_s) = mu_s g_w H (the
+  // creeping branch); just above mu_s it first falls (the wall term) then rises (g_loc). A V
+  // between that minimum and V(mu_s) has three roots: one creeping, two flowing; the solver
+  // returns the upper, rate-strengthening one.
   const double mu_s = c.law.friction.mu_qs;
   double v_min = 1e300, mu_at_min = mu_s;
   for (int k = 1; k <= 2000; ++k) {
@@ -148,11 +153,29 @@ TEST(SteadySolver, RateControlFindsThePhysicalBranchAndCountsRoots) {
     if (analytic_wall_velocity(c, mu) < v_min) v_min = analytic_wall_velocity(c, mu), mu_at_min = mu;
   }
   const double v_s = analytic_wall_velocity(c, mu_s + 1e-12);
+  EXPECT_NEAR(v_s, mu_s * c.bottom.fluidity * c.thickness, 1e-6 * v_s);
+  EXPECT_NEAR(analytic_wall_velocity(c, mu_s - 1e-12), v_s, 1e-6 * v_s);  // continuous across mu_s
   ASSERT_LT(v_min, v_s);
-  const SteadyProfile q = solve_steady_rate(c, 0.5 * (v_min + v_s), ModelSpec{});
+  const double v3 = 0.5 * (v_min + v_s);
+  const SteadyProfile q = solve_steady_rate(c, v3, ModelSpec{});
   ASSERT_EQ(q.status, SolveStatus::converged) << q.message;
-  EXPECT_EQ(q.roots, 2);
-  EXPECT_GT(q.friction, mu_at_min);
+  EXPECT_EQ(q.roots, 3);
+  ASSERT_EQ(q.branches.size(), 3u);
+  EXPECT_LT(q.branches[0], mu_s);
+  EXPECT_GT(q.branches[1], mu_s);
+  EXPECT_LT(q.branches[1], mu_at_min);
+  EXPECT_GT(q.branches[2], mu_at_min);
+  for (double mu : q.branches) EXPECT_NEAR(analytic_wall_velocity(c, mu) / v3, 1.0, 1e-9) << mu;
+  EXPECT_NEAR(q.friction, q.branches[2], 1e-3 * q.branches[2]);
+  // Below the minimum only the creeping root is left: one branch, below mu_s, and the solver
+  // returns it (a wall-fed creep of a layer below yield) instead of failing.
+  const double v1 = 0.5 * v_min;
+  const SteadyProfile r = solve_steady_rate(c, v1, ModelSpec{});
+  ASSERT_EQ(r.roots, 1);
+  EXPECT_LT(r.branches[0], mu_s);
+  ASSERT_EQ(r.status, SolveStatus::converged) << r.message;
+  EXPECT_NEAR(r.wall_velocity, v1, 1e-9 * v1);
+  EXPECT_NEAR(r.friction, r.branches[0], 1e-3 * r.branches[0]);
 }
 
 TEST(SteadySolver, FailureReportsTheSundialsFlagAndNeverNaN) {
@@ -168,4 +191,47 @@ TEST(SteadySolver, FailureReportsTheSundialsFlagAndNeverNaN) {
 }
 
 }  // namespace
+TEST(SteadySolver, RateJacobianStaysInItsBandWithWallFluidityRatios) {
+  // The band solver keeps entries within 3 of the diagonal; KINSOL's grouped difference
+  // quotients credit anything farther to a wrong column. Perturb every unknown of a random
+  // state in turn: only rows within the band may change. (With a wall fluidity ratio the
+  // top wall's ghost once read mu from u[1], 3n - 4 columns away.)
+  Column c = ngf_column(16);
+  c.bottom.fluidity_ratio = 2.0;
+  c.top.fluidity_ratio = 0.5;
+  const int n = c.cells, size = 3 * n;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.5, 1.5);
+  std::vector<double> u(size), f0(size), f1(size);
+  for (int j = 0; j < n; ++j)
+    u[3 * j] = 1e-3 * unit(rng), u[3 * j + 1] = 0.28 + 0.05 * unit(rng), u[3 * j + 2] = 1e-3 * j;
+  steady_rate_residual(c, 1e-2, u.data(), f0.data());
+  int outside = 0;
+  for (int col = 0; col < size; ++col) {
+    std::vector<double> v = u;
+    v[col] *= 1.0 + 1e-6;
+    steady_rate_residual(c, 1e-2, v.data(), f1.data());
+    for (int row = 0; row < size; ++row)
+      if (std::abs(row - col) > 3 && f1[row] != f0[row]) ++outside, ADD_FAILURE() << "row " << row << " col " << col;
+  }
+  EXPECT_EQ(outside, 0);
+}
+
+TEST(SteadySolver, AStalledNewtonIsNotConverged) {
+  // A tolerance below the round-off floor (~1e-15 here): KINSOL stops with a step below its
+  // step tolerance (flag 2 >= 0) at a residual above the tolerance. That is a failure (the
+  // fall-back attempts then fail too, and the message names the last flag).
+  Column c = ngf_column(128);
+  ModelSpec spec;
+  spec.residual_tolerance = 1e-16;
+  const SteadyProfile p = solve_steady_rate(c, 1e-2, spec);
+  EXPECT_EQ(p.status, SolveStatus::failed);
+  EXPECT_GT(p.residual_norm, spec.residual_tolerance);
+  EXPECT_NE(p.message.find("SUNDIALS flag"), std::string::npos) << p.message;
+  spec.residual_tolerance = 1e-12;  // reachable: converged, and the residual meets it
+  const SteadyProfile q = solve_steady_rate(c, 1e-2, spec);
+  ASSERT_EQ(q.status, SolveStatus::converged) << q.message;
+  EXPECT_LE(q.residual_norm, 1e-12);
+}
+
 }  // namespace gouge::continuum

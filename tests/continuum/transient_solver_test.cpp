@@ -178,4 +178,21 @@ TEST(SteadyLocalizing, BandBelowCriticalInertialNumberAndNoneAbove) {
 }
 
 }  // namespace
+TEST(TransientSolver, ARunEndedBeforeSteadyIsNotCalledConverged) {
+  // Strain 0.5 from rest: the start-up is far from over. The final profile is kept but marked
+  // unsteady, with a message; with a long end strain the same run is steady and converged.
+  Column c = column(32);
+  ModelSpec spec;
+  spec.end_strain = 0.5;
+  TransientOptions o;
+  o.wall_velocity = 5e-3;
+  o.dilatancy = false;
+  const TransientResult r = solve_transient(c, spec, o);
+  ASSERT_EQ(r.state, TransientState::transient) << r.message;
+  EXPECT_EQ(r.final_profile.status, SolveStatus::unsteady);
+  EXPECT_NE(r.final_profile.message.find("not steady"), std::string::npos);
+  spec.end_strain = 200.0;
+  EXPECT_EQ(solve_transient(c, spec, o).final_profile.status, SolveStatus::converged);
+}
+
 }  // namespace gouge::continuum

@@ -63,4 +63,32 @@ TEST(ModelAuto, CheaperChoiceIsWithinTheStatedAccuracyOfTheFullModel) {
 }
 
 }  // namespace
+TEST(ContinuumRun, StoppedMeansSlowerThanTheStatedThreshold) {
+  // Below yield with dirichlet walls the steady SBC state creeps (walls feed fluidity): I is
+  // small but never exactly 0. It is "stopped" when I < 1e-5 (the DEM's stop threshold), and
+  // "steady" above yield. (With the default wall fluidity 1e-4 the creep at mu = 0.2 is
+  // I ~ 3e-4: steady; with 1e-6, ~3e-6: stopped.)
+  Scene below = parse_scene(
+      "[layer]\nthickness = 48\n[loading]\nmode = \"stress\"\nstress_ratio = 0.20\n[model]\nkind = \"ngf\"\n"
+      "wall_condition = \"dirichlet\"\nwall_fluidity = 1e-6\n");
+  const ContinuumRun creep = run_continuum(below, std::nullopt, false);
+  ASSERT_GT(creep.profile.wall_velocity, 0.0);  // a creep, not an exact zero
+  EXPECT_LT(creep.profile.inertial_number, 1e-5);
+  EXPECT_EQ(creep.state, "stopped");
+  Scene above = parse_scene("[layer]\nthickness = 48\n[loading]\nmode = \"stress\"\nstress_ratio = 0.30\n");
+  EXPECT_EQ(run_continuum(above, std::nullopt, false).state, "steady");
+}
+
+TEST(ContinuumRun, SummaryPorosityWeighsCellsByHeight) {
+  // Two cells of heights 1 and 3 (centres 0.5 and 2.5), porosities 0.1 and 0.3: the layer's
+  // porosity is (0.1 x 1 + 0.3 x 3) / 4 = 0.25 (a plain mean of cells would say 0.2).
+  continuum::SteadyProfile p;
+  p.thickness = 4.0;
+  p.y = {0.5, 2.5};
+  p.porosity = {0.1, 0.3};
+  EXPECT_NEAR(summary_porosity(p, 0.0), 0.25, 1e-15);
+  // Excluding 0.5 at each wall: 0.5 of the first cell and 2.5 of the second.
+  EXPECT_NEAR(summary_porosity(p, 0.5), (0.1 * 0.5 + 0.3 * 2.5) / 3.0, 1e-15);
+}
+
 }  // namespace gouge
