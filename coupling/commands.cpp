@@ -111,11 +111,30 @@ int run_command_line(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "performance figures");
   bench_cmd->add_option("what", bench.what, "dem | continuum | precision | stability")
       ->check(CLI::IsMember({"dem", "continuum", "precision", "stability"}));
-  bench_cmd->add_option("--output", bench.output, "precision, stability: write the table as CSV");
+  bench_cmd->add_option("-o,--output", bench.output, "precision, stability: write the table as CSV");
   bench_cmd->add_flag("--quick", bench.quick, "fewer steps (a smoke run)");
   bench_cmd->add_flag("--no-reference", bench.skip_reference, "skip the LAMMPS / SciPy side-by-side run");
 
   auto* units_cmd = app.add_subcommand("units", "print the unit system and the paper's SI example (quartz)");
+
+  // The common flags on every subcommand: --quiet everywhere; --threads and -o where they apply,
+  // elsewhere refused with a hint instead of CLI11's "unknown option".
+  bool quiet_unused = false;
+  for (CLI::App* cmd : {fit_cmd, compare_cmd, plot_cmd, bench_cmd, units_cmd})
+    cmd->add_flag("--quiet", quiet_unused, "no progress on stderr (this command prints none; notes stay)");
+  auto refuse = [](CLI::App* cmd, const std::string& flag, const std::string& hint) {
+    cmd->add_option_function<std::string>(
+           flag, [flag, hint](const std::string&) { throw std::invalid_argument(flag + ": " + hint); },
+           "(not used here: " + hint + ")")
+        ->group("");
+  };
+  for (CLI::App* cmd : {solve_cmd, fit_cmd, compare_cmd, plot_cmd, bench_cmd, units_cmd})
+    refuse(cmd, "--threads",
+           std::string("gouge ") + cmd->get_name() +
+               " runs on one thread; --threads applies to gouge dem (gouge sweep: `processes` in the sweep file)");
+  refuse(sweep_cmd, "--threads", "a DEM sweep runs `processes` (sweep file) single-thread gouge dem processes");
+  refuse(sweep_cmd, "-o,--output", "the sweep file's `output` key names the results folder");
+  refuse(units_cmd, "-o,--output", "gouge units prints to stdout only");
 
   try {
     app.parse(argc, argv);

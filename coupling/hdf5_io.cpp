@@ -34,7 +34,18 @@ void close_id(hid_t id) {
   }
 }
 
+// HDF5 prints its error stack to stderr by default: a page for one missing attribute. gouge
+// turns each failure into one message naming the call and object instead.
+void quiet_hdf5_errors() {
+  static const bool done = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)done;
+}
+
 H5Handle file_access_without_locking() {
+  quiet_hdf5_errors();
   H5Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
   check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
   return fapl;
@@ -149,6 +160,10 @@ bool has_attribute(hid_t object, const std::string& name) { return H5Aexists(obj
 double read_double_attribute(hid_t object, const std::string& name) {
   if (!has_attribute(object, name)) throw std::invalid_argument("attribute " + name + " is missing");
   H5Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "H5Aopen(" + name + ")"));
+  H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
+  const H5T_class_t kind = H5Tget_class(type);
+  if (kind != H5T_FLOAT && kind != H5T_INTEGER)
+    throw std::invalid_argument("attribute " + name + " is not a number (expected a float or integer scalar)");
   double value = 0;
   check(H5Aread(attr, H5T_NATIVE_DOUBLE, &value), "H5Aread(" + name + ")");
   return value;
@@ -158,9 +173,14 @@ std::string read_string_attribute(hid_t object, const std::string& name) {
   if (!has_attribute(object, name)) throw std::invalid_argument("attribute " + name + " is missing");
   H5Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "H5Aopen(" + name + ")"));
   H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
+  if (H5Tget_class(type) != H5T_STRING)
+    throw std::invalid_argument("attribute " + name + " is not a string (expected a fixed- or variable-length string)");
   if (H5Tis_variable_str(type) > 0) {
+    // Variable length (h5py's default for str): the memory type must carry the file's
+    // character set (UTF-8 from h5py), or HDF5 refuses the conversion.
     H5Handle mem(check(H5Tcopy(H5T_C_S1), "H5Tcopy"));
     H5Tset_size(mem, H5T_VARIABLE);
+    H5Tset_cset(mem, H5Tget_cset(type));
     char* raw = nullptr;
     check(H5Aread(attr, mem, &raw), "H5Aread(" + name + ")");
     std::string out = raw ? raw : "";

@@ -12,7 +12,26 @@ double ResultFile::get(const std::string& key) const {
   return it->second;
 }
 
+namespace {
+ResultFile read_layout(const std::string& path);
+}
+
 ResultFile read_result(const std::string& path) {
+  // Every failure names the file and the object (docs/result_layout.md lists what is needed).
+  try {
+    return read_layout(path);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw std::invalid_argument(path + ": " + what + " (see docs/result_layout.md)");
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(path + ": " + e.what() + " (see docs/result_layout.md)");
+  }
+}
+
+namespace {
+
+ResultFile read_layout(const std::string& path) {
   using namespace io;
   ResultFile r;
   r.path = path;
@@ -35,7 +54,8 @@ ResultFile read_result(const std::string& path) {
     char name[256];
     H5Aget_name(attr, sizeof name, name);
     H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
-    if (H5Tget_class(type) == H5T_FLOAT) r.summary[name] = read_double_attribute(summary, name);
+    const H5T_class_t kind = H5Tget_class(type);
+    if (kind == H5T_FLOAT || kind == H5T_INTEGER) r.summary[name] = read_double_attribute(summary, name);
   }
   r.y = read_dataset(file, "/profiles/y");
   r.velocity_x = read_dataset(file, "/profiles/velocity_x");
@@ -46,7 +66,14 @@ ResultFile read_result(const std::string& path) {
     r.snapshot_velocity = read_dataset_2d(file, "/snapshots/velocity_x");
     r.snapshot_porosity = read_dataset_2d(file, "/snapshots/porosity");
   }
+  for (const char* required :
+       {"inertial_number", "friction", "porosity", "normal_stress", "wall_velocity", "thickness"})
+    if (!r.summary.count(required))
+      throw std::invalid_argument(path + ": /summary has no attribute " + std::string(required) +
+                                  " (required; see docs/result_layout.md)");
   return r;
 }
+
+}  // namespace
 
 }  // namespace gouge

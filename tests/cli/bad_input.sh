@@ -36,4 +36,14 @@ printf '[loading]\nmode = "stress"\nnormal_stress = 1e-3\nstress_ratio = 0.3\n[m
 "$gouge" solve "$dir/sbc.toml" -o "$dir/sbc.h5" > /dev/null 2>&1
 expect 2 "unknown key model.bogus" "$gouge" compare "$dir/sbc.h5" --set model.bogus=1
 expect 0 "SBC: I reference" "$gouge" compare "$dir/sbc.h5" --set model.cells=64
+# The common flags: --quiet on every subcommand; --threads and -o where they apply, elsewhere
+# refused with a hint (exit 2), not CLI11's bare "extra arguments".
+expect 0 "velocity profile" "$gouge" compare "$dir/sbc.h5" --quiet
+expect 2 "applies to gouge dem" "$gouge" compare "$dir/sbc.h5" --threads 2
+expect 2 "applies to gouge dem" "$gouge" fit "$dir/sbc.h5" --threads 2
+expect 2 "output\` key names" "$gouge" sweep "$dir/sbc.toml" -o "$dir/out"
+expect 0 "quartz" "$gouge" units --quiet
+# Non-finite values are refused naming the key, and a leaking wall spacing names its range.
+expect 2 "grains.size_width = inf: expected a finite number" "$gouge" dem "$dir/sbc.toml" --set grains.size_width=inf
+expect 2 "walls.spacing = 1.7: allowed range [0.5, 1.52]" "$gouge" dem "$dir/sbc.toml" --set walls.spacing=1.7
 exit $fail
