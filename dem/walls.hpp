@@ -14,7 +14,7 @@ namespace gouge::dem {
 
 struct WallSpec {
   bool touching = false;  ///< neighbours in contact; otherwise `spacing` applies
-  double spacing = 1.0;   ///< centre distance of neighbouring wall grains, d
+  double spacing = 1.2;   ///< centre distance of neighbouring wall grains, d (calibrated: docs/physics.md)
 };
 
 struct WallLine {
