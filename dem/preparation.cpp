@@ -185,13 +185,14 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   s.step = 0;
   initialise_forces(s);
   const double phi = prepared_porosity(s);
-  if (!(std::abs(phi - options.dense_porosity) <= options.porosity_tolerance)) {
+  const double tolerance = options.tolerance_for(spec.layer.thickness);
+  if (!(std::abs(phi - options.dense_porosity) <= tolerance)) {
     char why[320];
     std::snprintf(why, sizeof why,
                   "sample preparation (L = %g, H = %g, seed %llu) ended at porosity %.4f, outside the dense-state "
                   "band %.3f +- %.3f; the sample is not used",
                   spec.layer.length, spec.layer.thickness, static_cast<unsigned long long>(spec.seed), phi,
-                  options.dense_porosity, options.porosity_tolerance);
+                  options.dense_porosity, tolerance);
     throw PreparationFailed(why);
   }
   return s;

@@ -33,9 +33,12 @@ struct PreparationOptions {
   double compaction_speed = 0.02;  ///< d/t0
   int threads = 1;
   /// The dense state a prepared sample must reach: its porosity (prepared_porosity) within
-  /// `porosity_tolerance` of `dense_porosity`, Eq. 8 at the pre-shear's I = 1e-2 (0.190).
+  /// `porosity_tolerance` of `dense_porosity`, Eq. 8 at the pre-shear's I = 1e-2 (0.190), for
+  /// H >= 16; thinner layers, whose wall layers are most of the measured zone (rough walls
+  /// loosen the first 2-3 d), get twice the tolerance.
   double dense_porosity = 0.190;
   double porosity_tolerance = 0.02;
+  double tolerance_for(double thickness) const { return thickness >= 16.0 ? porosity_tolerance : 2.0 * porosity_tolerance; }
 };
 
 /// A preparation that did not reach the dense state (the sample is not handed to a run).

@@ -25,10 +25,16 @@ double total_energy(const System& s) {
   return kinetic_energy(s) + elastic_energy(s) + s.loading.normal_stress * s.box.length * s.top.y;
 }
 
-/// The small layer made frictionless and elastic, settled to equilibrium under N = 1e-4.
+/// A small layer made frictionless and elastic, settled to equilibrium under N = 1e-4. Walls
+/// of spacing 1.0 (no gaps): with gapped walls a grain can rattle in a gap, its contact
+/// opening and closing, and each such event adds an error of its own (see below).
 const System& elastic_layer() {
   static const System settled = [] {
-    System s = testing::small_layer();
+    SampleSpec spec;
+    spec.layer = {12.0, 10.0};
+    spec.seed = 7;
+    spec.walls.spacing = 1.0;
+    System s = prepare_sample(spec);
     s.law.gamma_t = s.law.mu_g = 0.0;
     std::fill(s.list.spring.begin(), s.list.spring.end(), 0.0);
     s.loading.mode = LoadingMode::stress;

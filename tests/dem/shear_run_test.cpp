@@ -48,10 +48,13 @@ TEST(ShearRun, SameSeedGivesBitwiseIdenticalRuns) {
 }
 
 TEST(ShearRun, TwoThreadsGiveTheSameForcesAsOne) {
-  // Force sums are ordered differently, so states differ at rounding level and drift apart
-  // chaotically later; after 300 steps positions agree to 1e-12.
+  // The same state stepped on 1 and on 2 threads: force sums are ordered differently, so
+  // states differ at rounding level and drift apart chaotically later; after 300 steps
+  // positions agree to 1e-12. (Both start from one start_shear: its 20000 settling steps would
+  // already amplify the rounding differences to ~1e-11.)
   DemScene scene = tiny_rbc();
-  ShearRun one = start_shear(scene, testing::small_layer(), 1), two = start_shear(scene, testing::small_layer(), 2);
+  ShearRun one = start_shear(scene, testing::small_layer(), 1), two = one;
+  use_threads(two.system, 2);
   for (int k = 0; k < 300; ++k) {
     step(one.system);
     step(two.system);
@@ -232,7 +235,7 @@ TEST(Preparation, ReachesTheDenseStateAtSeveralShapes) {
   for (const auto& [length, thickness] : {std::pair{24.0, 16.0}, std::pair{40.0, 8.0}, std::pair{12.0, 40.0}}) {
     const System& s = testing::small_layer(length, thickness, 11);
     const PreparationOptions band;
-    EXPECT_NEAR(prepared_porosity(s), band.dense_porosity, band.porosity_tolerance) << length << " x " << thickness;
+    EXPECT_NEAR(prepared_porosity(s), band.dense_porosity, band.tolerance_for(thickness)) << length << " x " << thickness;
     EXPECT_NEAR(s.thickness(), thickness, 0.1 * thickness) << length << " x " << thickness;
   }
 }
