@@ -47,7 +47,7 @@ ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKin
     const Column probe = make_column(scene.laws, spec, N, H);
     const double inertial = rate ? inertial_number_of(V / H, N) : inertial_number_for(scene.laws.friction, mu_applied);
     const double mu = rate ? friction(scene.laws.friction, inertial) : mu_applied;
-    const ModelChoice choice = choose_model(probe, scene.laws, rate, mu, inertial, spec.auto_accuracy);
+    const ModelChoice choice = choose_model(probe, scene.laws, rate, mu, inertial, spec.auto_accuracy, spec, V);
     spec.kind = choice.kind;
     out.reason = choice.reason;
   }

@@ -36,6 +36,7 @@ add_test(NAME cli_resume_extends COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/re
 add_test(NAME cli_resume_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_threads.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_stability_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stability_quick.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_h5py_interop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/h5py_interop.sh $<TARGET_FILE:gouge>)
+add_test(NAME cli_dilating_profile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dilating_profile.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_sweep_and_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh $<TARGET_FILE:gouge>)
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli_sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_mpi.sh $<TARGET_FILE:gouge>

@@ -1,8 +1,10 @@
 // `compare` of a continuum result against itself, and `--model auto`'s choice.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
+#include "continuum/model_choice.hpp"
 #include "coupling/compare_command.hpp"
 #include "coupling/continuum_run.hpp"
 
@@ -55,9 +57,23 @@ TEST(ModelAuto, CheaperChoiceIsWithinTheStatedAccuracyOfTheFullModel) {
     }
   }
   EXPECT_GE(cheaper, 2);  // the test must exercise the cheap branch
-  // Below I_c auto takes the localizing model; near mu_qs under SBC it flags the DEM.
-  Scene slow = parse_scene("[layer]\nthickness = 48\n[loading]\ninertial_number = 1e-3\n[model]\nkind = \"auto\"\n");
-  EXPECT_EQ(run_continuum(slow, std::nullopt, false).model, continuum::ModelKind::localizing);
+  // Below I_c the localizing model is taken only when its friction meets the accuracy against
+  // Eq. 5: at H = 48, I = 1e-3 it gives 0.291 where Eq. 5 gives 0.261 (11%): refused at 2%,
+  // taken at 20%.
+  const std::string slow_toml =
+      "[layer]\nthickness = 48\n[loading]\ninertial_number = 1e-3\n[model]\nkind = \"auto\"\n";
+  const ContinuumRun strict = run_continuum(parse_scene(slow_toml), std::nullopt, false);
+  EXPECT_NE(strict.model, continuum::ModelKind::localizing) << strict.reason;
+  EXPECT_NE(strict.reason.find("misses Eq. 5"), std::string::npos) << strict.reason;
+  const ContinuumRun loose = run_continuum(parse_scene(slow_toml, {"model.auto_accuracy=0.2"}), std::nullopt, false);
+  EXPECT_EQ(loose.model, continuum::ModelKind::localizing) << loose.reason;
+  const double eq5 = continuum::friction(continuum::FrictionLaw{}, 1e-3);
+  EXPECT_LT(std::abs(loose.profile.friction - eq5) / eq5, 0.2);
+  // Whatever auto picks for mu meets the accuracy against NGF on the same scene.
+  const ContinuumRun full = run_continuum(parse_scene(slow_toml), continuum::ModelKind::ngf, false);
+  if (strict.model == continuum::ModelKind::local) {
+    EXPECT_LT(std::abs(strict.profile.friction - full.profile.friction) / full.profile.friction, 0.02);
+  }
   Scene near = parse_scene("[loading]\nmode = \"stress\"\nstress_ratio = 0.262\n[model]\nkind = \"auto\"\n");
   EXPECT_NE(run_continuum(near, std::nullopt, false).reason.find("only the DEM"), std::string::npos);
 }
@@ -89,6 +105,21 @@ TEST(ContinuumRun, SummaryPorosityWeighsCellsByHeight) {
   EXPECT_NEAR(summary_porosity(p, 0.0), 0.25, 1e-15);
   // Excluding 0.5 at each wall: 0.5 of the first cell and 2.5 of the second.
   EXPECT_NEAR(summary_porosity(p, 0.5), (0.1 * 0.5 + 0.3 * 2.5) / 3.0, 1e-15);
+}
+
+TEST(ModelAuto, TheWallTailEstimateCountsEachWallAndIgnoresANeumannWallsFluidity) {
+  // Two dirichlet walls of equal g_w carry twice the tail share of one; a neumann wall adds
+  // nothing, whatever fluidity value it holds (it is not used).
+  using namespace continuum;
+  Column c = make_column(Laws{}, ModelSpec{}, 1e-4, 48.0);
+  c.bottom.kind = c.top.kind = WallKind::dirichlet;
+  c.bottom.fluidity = c.top.fluidity = 4e-4;
+  const double both = wall_tail_share(c, 0.30);
+  ASSERT_GT(both, 0.0);
+  c.bottom.kind = WallKind::neumann;
+  EXPECT_NEAR(wall_tail_share(c, 0.30), 0.5 * both, 1e-15 * both);
+  c.bottom.fluidity = 1.0;  // unused by a neumann wall
+  EXPECT_NEAR(wall_tail_share(c, 0.30), 0.5 * both, 1e-15 * both);
 }
 
 }  // namespace gouge

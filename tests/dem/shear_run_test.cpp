@@ -235,7 +235,8 @@ TEST(Preparation, ReachesTheDenseStateAtSeveralShapes) {
   for (const auto& [length, thickness] : {std::pair{24.0, 16.0}, std::pair{40.0, 8.0}, std::pair{12.0, 40.0}}) {
     const System& s = testing::small_layer(length, thickness, 11);
     const PreparationOptions band;
-    EXPECT_NEAR(prepared_porosity(s), band.dense_porosity, band.tolerance_for(thickness)) << length << " x " << thickness;
+    EXPECT_NEAR(prepared_porosity(s), band.dense_porosity, band.tolerance_for(thickness))
+        << length << " x " << thickness;
     EXPECT_NEAR(s.thickness(), thickness, 0.1 * thickness) << length << " x " << thickness;
   }
 }
