@@ -109,6 +109,10 @@ int run_dem(const DemOptions& o) {
       dem::PreparationOptions prep;
       prep.threads = 1;
       sample = dem::prepare_sample(scene.dem.sample, prep);
+      if (!o.quiet)
+        std::fprintf(stderr, "prepared sample: H = %.3f, porosity %.4f (dense-state band %.3f +- %.3f)\n",
+                     sample.thickness(), dem::prepared_porosity(sample), prep.dense_porosity,
+                     prep.tolerance_for(scene.dem.sample.layer.thickness));
       io::save_sample(sample_path, sample);
     }
     run = dem::start_shear(scene.dem, std::move(sample), threads);

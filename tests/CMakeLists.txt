@@ -19,7 +19,7 @@ add_executable(coupling_tests
   coupling/fitting_test.cpp
   coupling/scene_file_test.cpp
 )
-target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS})
+target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coupling_tests PRIVATE gouge_coupling ${HDF5_C_LIBRARIES} GTest::gtest_main)
 gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

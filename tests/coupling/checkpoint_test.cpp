@@ -12,6 +12,7 @@
 #include "coupling/hdf5_io.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
+#include "temp_dir.hpp"
 
 namespace gouge {
 namespace {
@@ -37,9 +38,7 @@ struct StopAfterFirstCheckpoint : dem::RunObserver {
   bool keep_going(const dem::ShearRun&) override { return !saved; }
 };
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("gouge-test-" + name)).string();
-}
+std::string temp_path(const std::string& name) { return testing::temp_file(name); }
 
 TEST(Checkpoint, ResumedRunIsBitwiseIdenticalToUnbrokenRun) {
   const dem::DemScene scene = tiny_scene();

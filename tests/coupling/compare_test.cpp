@@ -7,6 +7,7 @@
 #include "continuum/model_choice.hpp"
 #include "coupling/compare_command.hpp"
 #include "coupling/continuum_run.hpp"
+#include "temp_dir.hpp"
 
 namespace gouge {
 namespace {
@@ -15,7 +16,7 @@ TEST(Compare, ContinuumResultAgainstItselfGivesZeroError) {
   Scene scene = parse_scene("[layer]\nthickness = 24\n[loading]\ninertial_number = 3e-2\n[model]\ncells = 128\n");
   const ContinuumRun run = run_continuum(scene, std::nullopt, false);
   ASSERT_EQ(run.state, "steady");
-  const std::string path = (std::filesystem::temp_directory_path() / "gouge-self.h5").string();
+  const std::string path = testing::temp_file("self.h5");
   write_continuum_result(path, to_toml(scene), run);
   CompareOptions o;
   o.input = path;

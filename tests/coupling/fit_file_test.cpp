@@ -8,14 +8,15 @@
 
 #include "coupling/fit_command.hpp"
 #include "coupling/scene_file.hpp"
+#include "temp_dir.hpp"
 
 namespace gouge {
 namespace {
 
 std::string write_temp(const std::string& text, const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const std::string path = testing::temp_file(name);
   std::ofstream(path) << text;
-  return path.string();
+  return path;
 }
 
 FitReport report_with_tails(double alpha) {
