@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 GOUGE_WERROR=ON bash scripts/build.sh
 find dem continuum coupling common tests \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
   xargs -0 clang-format --dry-run --Werror
-cd build && ctest --output-on-failure -j2 --timeout 600
+cd build && ctest --output-on-failure --no-tests=error -j2 --timeout 600

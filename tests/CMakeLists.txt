@@ -41,4 +41,11 @@ add_test(NAME cli_sweep_and_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sw
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli_sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_mpi.sh $<TARGET_FILE:gouge>
                                       ${MPIEXEC_EXECUTABLE})
+else()
+  # MPI installed (scripts/setup.sh installs it) but not found by CMake: fail loudly instead of
+  # letting the MPI sweep test vanish.
+  find_program(GOUGE_MPIRUN NAMES mpirun mpiexec)
+  if(GOUGE_MPIRUN)
+    add_test(NAME cli_sweep_mpi COMMAND sh -c "echo '${GOUGE_MPIRUN} exists but CMake found no MPI for C: gouge sweep --mpi was not built'; exit 1")
+  endif()
 endif()
