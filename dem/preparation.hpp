@@ -38,7 +38,9 @@ struct PreparationOptions {
   /// loosen the first 2-3 d), get twice the tolerance.
   double dense_porosity = 0.190;
   double porosity_tolerance = 0.02;
-  double tolerance_for(double thickness) const { return thickness >= 16.0 ? porosity_tolerance : 2.0 * porosity_tolerance; }
+  double tolerance_for(double thickness) const {
+    return thickness >= 16.0 ? porosity_tolerance : 2.0 * porosity_tolerance;
+  }
 };
 
 /// A preparation that did not reach the dense state (the sample is not handed to a run).
