@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -74,7 +75,7 @@ ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKin
       out.state = "stopped";
     out.steps = out.profile.iterations;
   }
-  out.porosity = summary_porosity(out.profile, 6.0);
+  out.porosity = summary_porosity(out.profile, std::min(6.0, 0.25 * out.profile.thickness));  // as the DEM's default
   out.critical_inertial_number = critical_inertial_number(scene.laws);
   out.regime = out.profile.inertial_number < out.critical_inertial_number ? "localized" : "distributed";
   out.band_fraction =

@@ -1,6 +1,14 @@
 #include "coupling/result_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "coupling/hdf5_io.hpp"
 
@@ -16,9 +24,37 @@ namespace {
 ResultFile read_layout(const std::string& path);
 }
 
+namespace {
+/// HDF5 1.10's reader crashes on some damaged files (fuzzing found a SEGV and a use-after-free
+/// inside its attribute code). A file from another tool is therefore read once in a child
+/// process first: if the library crashes there, the file is refused by name instead of taking
+/// gouge down.
+void survive_in_child(const std::string& path) {
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) return;  // no child: read directly
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 2);
+    try {
+      read_layout(path);
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw std::invalid_argument(path + ": a damaged HDF5 file (the HDF5 library crashed reading it, signal " +
+                                std::to_string(WTERMSIG(status)) + ")");
+}
+}  // namespace
+
 ResultFile read_result(const std::string& path) {
   // Every failure names the file and the object (docs/result_layout.md lists what is needed).
   try {
+    survive_in_child(path);
     return read_layout(path);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
@@ -48,11 +84,20 @@ ResultFile read_layout(const std::string& path) {
   }
   H5Handle summary = open_group(file, "summary");
   r.state = read_string_attribute(summary, "state");
-  const int count = H5Aget_num_attrs(summary);
-  for (int k = 0; k < count; ++k) {
-    H5Handle attr(check(H5Aopen_idx(summary, static_cast<unsigned>(k)), "H5Aopen_idx"));
-    char name[256];
-    H5Aget_name(attr, sizeof name, name);
+  // Attribute names by iteration, then each read by name (H5Aopen_idx on a damaged attribute
+  // table crashed inside HDF5 1.10 under fuzzing).
+  std::vector<std::string> names;
+  hsize_t position = 0;
+  const herr_t listed = H5Aiterate2(
+      summary, H5_INDEX_NAME, H5_ITER_NATIVE, &position,
+      [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+        static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+        return 0;
+      },
+      &names);
+  if (listed < 0) throw std::invalid_argument("/summary: its attributes cannot be listed");
+  for (const std::string& name : names) {
+    H5Handle attr(check(H5Aopen(summary, name.c_str(), H5P_DEFAULT), "H5Aopen(" + name + ")"));
     H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
     const H5T_class_t kind = H5Tget_class(type);
     if (kind == H5T_FLOAT || kind == H5T_INTEGER) r.summary[name] = read_double_attribute(summary, name);

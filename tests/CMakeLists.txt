@@ -49,3 +49,13 @@ else()
     add_test(NAME cli_sweep_mpi COMMAND sh -c "echo '${GOUGE_MPIRUN} exists but CMake found no MPI for C: gouge sweep --mpi was not built'; exit 1")
   endif()
 endif()
+
+if(GOUGE_FUZZ)
+  # Fuzz targets (tests/fuzz, seed corpora in tests/fuzz/corpus): scripts/sanitize.sh runs a
+  # short smoke of each, scripts/fuzz.sh a long run.
+  foreach(target scene fit_file checkpoint result)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE gouge_coupling)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
