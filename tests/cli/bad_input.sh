@@ -46,4 +46,8 @@ expect 0 "quartz" "$gouge" units --quiet
 # Non-finite values are refused naming the key, and a leaking wall spacing names its range.
 expect 2 "grains.size_width = inf: expected a finite number" "$gouge" dem "$dir/sbc.toml" --set grains.size_width=inf
 expect 2 "walls.spacing = 1.7: allowed range [0.5, 1.52]" "$gouge" dem "$dir/sbc.toml" --set walls.spacing=1.7
+# A damaged file on which the HDF5 library itself crashes (found by fuzz_result) is refused by name.
+damaged=$(ls "$(dirname "$0")"/../fuzz/corpus/result/hdf5-crash-*.h5 | head -1)
+expect 2 "a damaged HDF5 file" "$gouge" fit "$damaged"
+expect 2 "a damaged HDF5 file" "$gouge" compare "$damaged"
 exit $fail
