@@ -20,7 +20,8 @@ add_executable(coupling_tests
   coupling/scene_file_test.cpp
 )
 target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coupling_tests PRIVATE gouge_coupling ${HDF5_C_LIBRARIES} GTest::gtest_main)
+target_compile_definitions(coupling_tests PRIVATE GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(coupling_tests PRIVATE gouge_coupling ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus GTest::gtest_main)
 gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:gouge>)

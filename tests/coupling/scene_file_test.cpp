@@ -2,8 +2,16 @@
 #include "coupling/scene_file.hpp"
 
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace gouge {
 namespace {
@@ -39,6 +47,62 @@ TEST(SceneFile, OverridesAndRoundTrip) {
   EXPECT_EQ(s.model.bottom.kind, continuum::WallKind::dirichlet);
   // The effective scene parses back to the same scene.
   EXPECT_EQ(to_toml(parse_scene(to_toml(s))), to_toml(s));
+}
+
+TEST(SceneFile, EveryKeySurvivesTheRoundTrip) {
+  // Each numeric key, set in turn to 1.1 x its default (or 0.9 x when that is refused): after
+  // to_toml and a parse back it holds the new value (a key that to_toml dropped, or wrote from
+  // the wrong field, would come back at its default).
+  // The keys come from docs/scene.md, not from to_toml itself: a documented key missing from
+  // the effective scene fails, unless it is one of the alternatives that to_toml writes in
+  // another form (restitution as gamma_n, I or tau/N as the resolved loading, the wall keys
+  // per wall under model.bottom / model.top).
+  const std::string defaults = to_toml(parse_scene(""));
+  const toml::table base = toml::parse(defaults);
+  const std::vector<std::string> alternatives = {
+      "grains.restitution",  "loading.inertial_number", "loading.stress_ratio",      "model.wall_condition",
+      "model.wall_fluidity", "model.wall_friction",     "model.wall_fluidity_ratio", "model.robin_length"};
+  std::ifstream doc(std::string(GOUGE_SOURCE_DIR) + "/docs/scene.md");
+  ASSERT_TRUE(doc) << "docs/scene.md not found";
+  std::vector<std::string> paths;
+  const std::regex row(R"(^\| ([a-z_]+(\.[a-z_]+)+) \|)");
+  for (std::string line; std::getline(doc, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, row)) continue;
+    const std::string key = m[1];
+    if (std::find(alternatives.begin(), alternatives.end(), key) != alternatives.end()) continue;
+    ASSERT_TRUE(base.at_path(key)) << key << " (docs/scene.md) is missing from the effective scene";
+    if (base.at_path(key).is_number()) paths.push_back(key);
+  }
+  ASSERT_GE(paths.size(), 40u);
+  int checked = 0;
+  for (const std::string& path : paths) {
+    const double value = base.at_path(path).value<double>().value_or(0.0);
+    const bool integer = base.at_path(path).is_integer();
+    for (double factor : {1.1, 0.9}) {
+      double changed = value == 0.0 ? 0.01 : value * factor;
+      if (integer) changed = std::max(value + 1.0, std::round(changed));
+      std::ostringstream set;
+      set.precision(17);
+      set << path << "=" << changed;
+      std::string text = set.str();
+      if (integer) text = path + "=" + std::to_string(static_cast<long long>(changed));
+      Scene once;
+      try {
+        once = parse_scene("", {text});
+      } catch (const std::invalid_argument&) {
+        continue;  // outside its range (or tied to another key): try the other factor
+      }
+      const toml::table back = toml::parse(to_toml(parse_scene(to_toml(once))));
+      const auto read = back.at_path(path).value<double>();
+      ASSERT_TRUE(read.has_value()) << path << " is missing after the round trip";
+      EXPECT_NEAR(*read, changed, 1e-12 * std::abs(changed)) << path;
+      ++checked;
+      break;
+    }
+  }
+  std::printf("round trip: %d of %zu numeric keys changed and read back\n", checked, paths.size());
+  EXPECT_GE(checked, 40) << "keys exercised: " << checked << " of " << paths.size();
 }
 
 TEST(SceneFile, RestitutionParameterisation) {
