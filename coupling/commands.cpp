@@ -60,7 +60,11 @@ int run_command_line(int argc, char** argv) {
   solve_cmd->add_option("scene", solve_scene, "scene file (TOML)")->required();
   solve_cmd->add_option("-o,--output", solve_output, "result file (HDF5)")->capture_default_str();
   solve_cmd->add_option("--set", solve_sets, "override a scene key: key=value (repeatable)");
-  solve_cmd->add_option("--model", solve_model, "local | ngf | localizing | auto (default: [model] kind)")
+  solve_cmd
+      ->add_option("--model", solve_model,
+                   "local | ngf | localizing | auto (default: [model] kind). localizing: a rate-weakening "
+                   "friction law on the equilibrium phi(I) (Eq. 8), NGF-regularised: bands below I_c, none above; "
+                   "no evolving porosity, friction up to 13% above Eq. 5 below I_c (docs/continuum.md)")
       ->check(CLI::IsMember({"local", "ngf", "localizing", "auto"}));
   solve_cmd->add_option("--laws", solve_laws, "fit file (TOML) whose [laws] replace the scene's");
   solve_cmd->add_flag("--transient", solve_transient, "start-up from rest with IDA instead of the steady state");
