@@ -45,9 +45,14 @@ void survive_in_child(const std::string& path) {
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
+  // The child exits 0 whatever the reader says; anything else is the library failing (a
+  // signal, or a crash handler that exits with a code of its own, as sanitizers do).
   if (WIFSIGNALED(status))
     throw std::invalid_argument(path + ": a damaged HDF5 file (the HDF5 library crashed reading it, signal " +
                                 std::to_string(WTERMSIG(status)) + ")");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::invalid_argument(path + ": a damaged HDF5 file (the HDF5 library failed reading it, status " +
+                                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
 }
 }  // namespace
 
