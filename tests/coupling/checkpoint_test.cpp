@@ -12,6 +12,7 @@
 #include "coupling/hdf5_io.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
+#include "dem/test_systems.hpp"
 #include "temp_dir.hpp"
 
 namespace gouge {
@@ -143,15 +144,6 @@ TEST(ResultFile, HoldsTheContractLayout) {
 namespace gouge {
 namespace {
 
-// Pairs with a tangential spring, as (i, j, lambda).
-std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> springs_of(const dem::System& s) {
-  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
-  for (std::uint32_t i = 0; i + 1 < s.list.start.size(); ++i)
-    for (std::uint32_t k = s.list.start[i]; k < s.list.start[i + 1]; ++k)
-      if (s.list.spring[k] != 0.0) v.emplace_back(i, s.list.partner[k], s.list.spring[k]);
-  return v;
-}
-
 TEST(Checkpoint, ResumeOnAnotherThreadCountKeepsEverySpring) {
   // A 2-thread run checkpointed, resumed on 1 thread: the list and every spring are as stored,
   // and one step later each spring equals the unbroken 2-thread run's to rounding (the force
@@ -163,14 +155,14 @@ TEST(Checkpoint, ResumeOnAnotherThreadCountKeepsEverySpring) {
   dem::run_shear(run, stopper);
   std::string toml;
   dem::ShearRun resumed = io::load_checkpoint(stopper.path, toml);
-  const auto stored = springs_of(resumed.system);
+  const auto stored = dem::testing::springs_of(resumed.system);
   ASSERT_GT(stored.size(), 10u);
-  EXPECT_EQ(stored, springs_of(run.system));
+  EXPECT_EQ(stored, dem::testing::springs_of(run.system));
   dem::use_threads(resumed.system, 1);
-  EXPECT_EQ(springs_of(resumed.system), stored);
+  EXPECT_EQ(dem::testing::springs_of(resumed.system), stored);
   dem::step(resumed.system);
   dem::step(run.system);
-  const auto a = springs_of(resumed.system), b = springs_of(run.system);
+  const auto a = dem::testing::springs_of(resumed.system), b = dem::testing::springs_of(run.system);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(std::get<0>(a[k]), std::get<0>(b[k]));

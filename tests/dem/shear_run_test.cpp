@@ -131,23 +131,15 @@ TEST(Preparation, SampleIsDenseAndRelaxed) {
   EXPECT_LT(s.last_contacts.max_overlap, 1e-3);
 }
 
-std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> springs_of(const System& s) {
-  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
-  for (std::uint32_t i = 0; i + 1 < s.list.start.size(); ++i)
-    for (std::uint32_t k = s.list.start[i]; k < s.list.start[i + 1]; ++k)
-      if (s.list.spring[k] != 0.0) v.emplace_back(i, s.list.partner[k], s.list.spring[k]);
-  return v;
-}
-
 TEST(ShearRun, AdoptedSampleKeepsEverySpring) {
   // The prepared sample's contacts carry springs from its frictional settling; taking it over
   // for a run (another skin, thread split, the forces recomputed) keeps each of them exactly.
   DemScene scene = tiny_rbc();
   scene.run.skin = 0.5;
   const System& sample = testing::small_layer();
-  const auto before = springs_of(sample);
+  const auto before = testing::springs_of(sample);
   ASSERT_GT(before.size(), 20u);
-  for (int threads : {1, 2}) EXPECT_EQ(springs_of(adopt_sample(scene, sample, threads)), before) << threads;
+  for (int threads : {1, 2}) EXPECT_EQ(testing::springs_of(adopt_sample(scene, sample, threads)), before) << threads;
 }
 
 TEST(ShearRun, ProfileSlabsFollowTheWalls) {

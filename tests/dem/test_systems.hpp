@@ -1,5 +1,7 @@
 #pragma once
 // Small hand-made systems for DEM tests: free disks in a periodic box, no walls.
+#include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "common/units.hpp"
@@ -34,6 +36,15 @@ inline System free_disks(const std::vector<Disk>& disks, double box_length, cons
   }
   initialise_forces(s);
   return s;
+}
+
+/// Listed pairs with a tangential spring, as (i, j, lambda) in list order.
+inline std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> springs_of(const System& s) {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
+  for (std::uint32_t i = 0; i + 1 < s.list.start.size(); ++i)
+    for (std::uint32_t k = s.list.start[i]; k < s.list.start[i + 1]; ++k)
+      if (s.list.spring[k] != 0.0) v.emplace_back(i, s.list.partner[k], s.list.spring[k]);
+  return v;
 }
 
 inline double momentum_x(const System& s) {
