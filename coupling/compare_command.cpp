@@ -70,6 +70,7 @@ Comparison compare(const CompareOptions& o) {
     if (std::abs(d) > worst) worst = std::abs(d), c.profile_worst_y = s;
   }
   c.profile_rms = used ? std::sqrt(sum / used) : 0.0;
+  c.profile_points = used;
   // Tails at each wall, by the same routine on both profiles.
   const double ref_bulk = fit::central_shear_rate(ref.y, ref.shear_rate, H),
                model_bulk = fit::central_shear_rate(p.y, p.shear_rate, p.thickness);
@@ -108,8 +109,8 @@ Comparison compare(const CompareOptions& o) {
 int run_compare(const CompareOptions& o) {
   const Comparison c = compare(o);
   std::printf("compare %s against %s:\n", o.input.c_str(), c.model.c_str());
-  std::printf("  velocity profile: RMS(v/V) difference %.4f, largest at y/H = %.3f\n", c.profile_rms,
-              c.profile_worst_y);
+  std::printf("  velocity profile: RMS(v/V) difference %.4f over %zu slabs, largest at y/H = %.3f\n", c.profile_rms,
+              c.profile_points, c.profile_worst_y);
   const char* wall_name[2] = {"bottom", "top"};
   for (int w = 0; w < 2; ++w)
     std::printf("  tail decay length at the %s wall: reference %.3g +- %.2g d (%s), model %.3g +- %.2g d (%s)\n",

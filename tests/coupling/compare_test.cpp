@@ -7,12 +7,16 @@
 #include "continuum/model_choice.hpp"
 #include "coupling/compare_command.hpp"
 #include "coupling/continuum_run.hpp"
+#include "coupling/hdf5_io.hpp"
 #include "temp_dir.hpp"
 
 namespace gouge {
 namespace {
 
-TEST(Compare, ContinuumResultAgainstItselfGivesZeroError) {
+TEST(Compare, ContinuumResultAgainstItselfAndAgainstAKnownOffset) {
+  // Against itself: zero difference over every slab (the count is asserted, so an empty
+  // comparison cannot pass). Then the stored velocity shifted by 0.01 V in every slab: the RMS
+  // of v/V is exactly 0.01 over the same slabs.
   Scene scene = parse_scene("[layer]\nthickness = 24\n[loading]\ninertial_number = 3e-2\n[model]\ncells = 128\n");
   const ContinuumRun run = run_continuum(scene, std::nullopt, false);
   ASSERT_EQ(run.state, "steady");
@@ -21,11 +25,21 @@ TEST(Compare, ContinuumResultAgainstItselfGivesZeroError) {
   CompareOptions o;
   o.input = path;
   const Comparison c = compare(o);
+  EXPECT_EQ(c.profile_points, run.profile.y.size());
   EXPECT_NEAR(c.profile_rms, 0.0, 1e-12);
   EXPECT_NEAR(c.model_friction, c.reference_friction, 1e-12);
   EXPECT_NEAR(c.model_tail[0].length, c.reference_tail[0].length, 1e-9);
   EXPECT_EQ(c.reference_regime, "distributed");
-  std::filesystem::remove(path);
+  {
+    io::H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    io::H5Handle set(H5Dopen2(file, "/profiles/velocity_x", H5P_DEFAULT));
+    std::vector<double> v = run.profile.velocity;
+    for (double& x : v) x += 0.01 * run.profile.wall_velocity;
+    ASSERT_GE(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  }
+  const Comparison shifted = compare(o);
+  EXPECT_EQ(shifted.profile_points, run.profile.y.size());
+  EXPECT_NEAR(shifted.profile_rms, 0.01, 1e-9);
 }
 
 TEST(ModelAuto, CheaperChoiceIsWithinTheStatedAccuracyOfTheFullModel) {
