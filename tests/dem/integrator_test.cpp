@@ -163,17 +163,10 @@ TEST(NeighbourList, SpringsSurviveRebuilds) {
   initialise_forces(s);
   for (int k = 0; k < 200; ++k) step(s);
   // Springs by pair before and after a forced rebuild.
-  auto springs = [](const System& q) {
-    std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> v;
-    for (std::uint32_t i = 0; i < q.grains.size(); ++i)
-      for (std::uint32_t k = q.list.start[i]; k < q.list.start[i + 1]; ++k)
-        if (q.list.spring[k] != 0.0) v.emplace_back(i, q.list.partner[k], q.list.spring[k]);
-    return v;
-  };
-  const auto before = springs(s);
+  const auto before = testing::springs_of(s);
   ASSERT_FALSE(before.empty());
   build_neighbour_list(s.list, s.grains, s.box, 1);
-  EXPECT_EQ(springs(s), before);
+  EXPECT_EQ(testing::springs_of(s), before);
 }
 
 TEST(SpatialSort, RelabelsTheSameStateAndStepsTheSame) {
