@@ -97,8 +97,6 @@ struct Newton {
   double tolerance = 0.0;  ///< the scaled residual norm asked for
 };
 
-double tolerance_of(const Newton& k) { return k.tolerance; }
-
 Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& spec, KINSysFn fn, void* user,
                    const Vector* constraints) {
   Newton k;
@@ -134,8 +132,7 @@ bool newton_solve(Newton& k, const Vector& u, const Vector& uscale, const Vector
   // flags >= 0 too) whose residual does meet the tolerance: a Newton that stalled above it has
   // not converged.
   if (flag == KIN_SUCCESS) return true;
-  const double tolerance = tolerance_of(k);
-  if ((flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) && out.residual_norm <= tolerance) return true;
+  if ((flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) && out.residual_norm <= k.tolerance) return true;
   if (flag >= 0) {
     out.message = std::string(what) + ": Newton stalled (SUNDIALS flag " + std::to_string(flag) + ") after " +
                   std::to_string(iterations) + " Newton iterations at scaled residual " +

@@ -45,8 +45,8 @@ dem::System tiled(const dem::System& s, int tiles) {
   h.bottom_count = g.bottom_count * k;
   h.top_count = g.top_count * k;
   h.resize(g.size() * k);
-  dem::Grains source = g;
-  const auto from_arrays = source.arrays(), to_arrays = h.arrays();
+  const auto from_arrays = g.arrays();
+  const auto to_arrays = h.arrays();
   auto copy = [&](std::size_t from, std::size_t count, std::size_t to) {
     for (std::size_t c = 0; c < k; ++c)
       for (std::size_t i = 0; i < count; ++i) {

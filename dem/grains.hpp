@@ -42,6 +42,9 @@ struct Grains {
   std::vector<std::vector<double>*> arrays() {
     return {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia, &inv_contact_mass};
   }
+  std::vector<const std::vector<double>*> arrays() const {
+    return {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia, &inv_contact_mass};
+  }
 };
 
 }  // namespace gouge::dem
