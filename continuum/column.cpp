@@ -29,19 +29,6 @@ Column make_column(const Laws& laws, const ModelSpec& model, double normal_stres
   return c;
 }
 
-WallValue resolve_wall(const WallCondition& wall, const LocalLaw& law, double mu, double pressure) {
-  WallValue v;
-  v.kind = wall.kind;
-  v.robin_length = wall.robin_length;
-  if (wall.wall_friction)
-    v.fluidity = local_fluidity(law, *wall.wall_friction, pressure);
-  else if (wall.fluidity_ratio)
-    v.fluidity = *wall.fluidity_ratio * local_fluidity(law, std::abs(mu), pressure);
-  else
-    v.fluidity = wall.fluidity;
-  return v;
-}
-
 double fluidity_scale(const Column& c, double mu) {
   const double g_loc = local_fluidity(c.law, std::abs(mu), c.normal_stress);
   const double gb = resolve_wall(c.bottom, c.law, mu, c.normal_stress).fluidity;

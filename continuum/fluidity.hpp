@@ -36,35 +36,44 @@ struct LocalLaw {
 LocalLaw local_law(const Laws& laws, const ModelSpec& model);
 
 /// mu_loc(I).
-inline double local_friction(const LocalLaw& law, double inertial_number) {
-  double mu = friction(law.friction, inertial_number);
+template <class T>
+Real<T> local_friction(const LocalLaw& law, const T& inertial_number) {
+  Real<T> mu = friction(law.friction, inertial_number);
   if (law.barrier > 0.0) {
-    const double excess = porosity(law.dilatancy, inertial_number) - law.dilatancy.phi_qs;
-    const double deficit = 1.0 - excess / law.critical_porosity_excess;
+    const Real<T> excess = porosity(law.dilatancy, inertial_number) - law.dilatancy.phi_qs;
+    const Real<T> deficit = 1.0 - excess / law.critical_porosity_excess;
     if (deficit > 0.0) mu += law.barrier * deficit;
   }
   return mu;
 }
 
 /// Inertial number of a shear rate under pressure P (d = 1).
-inline double inertial_number_of(double shear_rate, double pressure) {
-  return std::abs(shear_rate) / std::sqrt(pressure / units::grain_density);
+template <class T>
+Real<T> inertial_number_of(const T& shear_rate, double pressure) {
+  using std::abs;
+  return abs(Real<T>(shear_rate)) / std::sqrt(pressure / units::grain_density);
 }
 
 /// g_loc(mu, P) for the monotonic law: Eq. 5's inverse, times Eq. 6's shift
 /// (1 + c_N P^k / (mu - mu_qs)) when the law carries one; 0 at or below mu_qs.
-inline double local_fluidity(const LocalLaw& law, double mu, double pressure) {
+template <class T>
+Real<T> local_fluidity(const LocalLaw& law, const T& mu, double pressure) {
   const FrictionLaw& f = law.friction;
-  if (mu <= f.mu_qs) return 0.0;
-  double inertial = inertial_number_for(f, mu);
-  if (law.sbc_shift > 0) inertial *= 1.0 + law.sbc_shift * std::pow(pressure, law.sbc_exponent) / (mu - f.mu_qs);
-  return std::sqrt(pressure / units::grain_density) * inertial / mu;
+  if (!(mu > f.mu_qs)) return Real<T>(0.0);
+  Real<T> inertial = inertial_number_for(f, mu);
+  if (law.sbc_shift > 0)
+    inertial *= 1.0 + law.sbc_shift * std::pow(pressure, law.sbc_exponent) / (Real<T>(mu) - f.mu_qs);
+  return std::sqrt(pressure / units::grain_density) * inertial / Real<T>(mu);
 }
 
 /// Cooperativity coefficient |mu - mu_s|^(2 alpha) of the Kamrin-Koval form.
-inline double cooperativity(double mu, double mu_s, double alpha) {
-  if (alpha == 0.5) return std::abs(mu - mu_s);
-  return std::pow(std::abs(mu - mu_s), 2.0 * alpha);
+template <class T>
+Real<T> cooperativity(const T& mu, double mu_s, double alpha) {
+  using std::abs;
+  using std::pow;
+  const Real<T> distance = abs(Real<T>(mu) - mu_s);
+  if (alpha == 0.5) return distance;
+  return pow(distance, 2.0 * alpha);
 }
 
 /// Decay length xi = A d / |mu - mu_s|^alpha (d = 1).
@@ -73,11 +82,12 @@ inline double cooperativity_length(double amplitude, double mu, double mu_s, dou
 }
 
 /// S(g) of the chosen form at friction mu (>= 0) and pressure P.
-inline double fluidity_source(FluidityForm form, const LocalLaw& law, double alpha, double g, double mu,
-                              double pressure) {
+template <class T>
+Real<T> fluidity_source(FluidityForm form, const LocalLaw& law, double alpha, const T& g, const T& mu,
+                        double pressure) {
   if (form == FluidityForm::kamrin_koval)
     return cooperativity(mu, law.friction.mu_qs, alpha) * (g - local_fluidity(law, mu, pressure));
-  const double inertial = inertial_number_of(mu * g, pressure);
+  const Real<T> inertial = inertial_number_of(mu * g, pressure);
   return (local_friction(law, inertial) - mu) * g;
 }
 

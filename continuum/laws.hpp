@@ -6,8 +6,15 @@
 //   Eq. 11 critical inertial number I_c = phi^-1(phi_c), phi_c = phi_qs + (phi_c - phi_qs) (Eq. 12)
 // Units: non-dimensional (common/units.hpp). Solvers take these structs as parameters.
 #include <cmath>
+#include <type_traits>
 
 namespace gouge::continuum {
+
+/// The result type of a law evaluated at T: double for any arithmetic argument, else T (the
+/// dual numbers of continuum/dual.hpp, for exact Jacobians). The laws are templates so that
+/// the solvers differentiate the very functions they solve with.
+template <class T>
+using Real = std::conditional_t<std::is_arithmetic_v<T>, double, T>;
 
 /// Eq. 5 with the paper's fit (95% CI: 0.258 +- 0.002, 0.85 +- 0.05, 0.81 +- 0.04).
 struct FrictionLaw {
@@ -33,16 +40,21 @@ struct Laws {
 };
 
 /// Eq. 5.
-inline double friction(const FrictionLaw& law, double inertial_number) {
-  return law.mu_qs + law.a * std::pow(inertial_number, law.b);
+template <class T>
+Real<T> friction(const FrictionLaw& law, const T& inertial_number) {
+  using std::pow;
+  return law.mu_qs + law.a * pow(Real<T>(inertial_number), law.b);
 }
 /// d mu / d I of Eq. 5.
 inline double friction_slope(const FrictionLaw& law, double inertial_number) {
   return law.a * law.b * std::pow(inertial_number, law.b - 1.0);
 }
 /// Inverse of Eq. 5: I for mu; 0 at or below mu_qs.
-inline double inertial_number_for(const FrictionLaw& law, double mu) {
-  return mu > law.mu_qs ? std::pow((mu - law.mu_qs) / law.a, 1.0 / law.b) : 0.0;
+template <class T>
+Real<T> inertial_number_for(const FrictionLaw& law, const T& mu) {
+  using std::pow;
+  if (!(mu > law.mu_qs)) return Real<T>(0.0);
+  return pow((Real<T>(mu) - law.mu_qs) / law.a, 1.0 / law.b);
 }
 
 /// Eq. 6: inertial number under SBC at friction mu and normal stress N; 0 at or below mu_qs.
@@ -53,8 +65,10 @@ inline double sbc_inertial_number(const Laws& laws, double mu, double normal_str
 }
 
 /// Eq. 8.
-inline double porosity(const DilatancyLaw& law, double inertial_number) {
-  return law.phi_qs + law.a * std::pow(inertial_number, law.b);
+template <class T>
+Real<T> porosity(const DilatancyLaw& law, const T& inertial_number) {
+  using std::pow;
+  return law.phi_qs + law.a * pow(Real<T>(inertial_number), law.b);
 }
 /// Inverse of Eq. 8; 0 at or below phi_qs.
 inline double inertial_number_for_porosity(const DilatancyLaw& law, double phi) {

@@ -52,6 +52,9 @@ struct ModelSpec {
   double absolute_tolerance = 1e-9;   ///< IDA, relative to each variable's scale
   double residual_tolerance = 1e-10;  ///< KINSOL scaled residual norm
   int max_iterations = 200;
+  /// Newton's and IDA's band Jacobians: exact (dual-number derivatives of the residual code,
+  /// continuum/dual.hpp) or SUNDIALS's internal difference quotients (the slower reference).
+  bool exact_jacobian = true;
   /// Accuracy `auto` must reach on the quantity asked (relative), see docs/continuum.md.
   double auto_accuracy = 0.02;
 };

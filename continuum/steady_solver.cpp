@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "continuum/dual.hpp"
 #include "continuum/sundials_support.hpp"
 
 namespace gouge::continuum {
@@ -15,15 +16,34 @@ struct StressProblem {
   WallValue bottom, top;
 };
 
-/// F_j = A^2 lap g - S(g_j) at fixed mu (SBC), scaled by the caller's fscale.
-void stress_residual(const StressProblem& p, const double* g, double* f) {
+/// Row j of the SBC residual F_j = A^2 lap g - S(g_j) at fixed mu, from g_{j-1}, g_j, g_{j+1}
+/// (the neighbours beyond a wall are its ghosts).
+template <class T>
+T stress_row(const StressProblem& p, int j, const T& below, const T& g, const T& above) {
   const Column& c = *p.column;
-  const int n = c.cells;
   const double h = c.cell_width();
+  const T lo = j > 0 ? below : ghost_fluidity(p.bottom, g, h);
+  const T hi = j + 1 < c.cells ? above : ghost_fluidity(p.top, g, h);
+  return fluidity_residual(c, lo, g, hi, T(p.mu));
+}
+
+void stress_residual(const StressProblem& p, const double* g, double* f) {
+  const int n = p.column->cells;
+  for (int j = 0; j < n; ++j) f[j] = stress_row(p, j, j > 0 ? g[j - 1] : 0.0, g[j], j + 1 < n ? g[j + 1] : 0.0);
+}
+
+/// The exact tridiagonal Jacobian, row j from g_{j-1}, g_j, g_{j+1} seeded.
+template <class Put>
+void stress_jacobian(const StressProblem& p, const double* g, Put&& put) {
+  using D = Dual<3>;
+  const int n = p.column->cells;
   for (int j = 0; j < n; ++j) {
-    const double below = j > 0 ? g[j - 1] : ghost_fluidity(p.bottom, g[0], h);
-    const double above = j + 1 < n ? g[j + 1] : ghost_fluidity(p.top, g[n - 1], h);
-    f[j] = fluidity_residual(c, below, g[j], above, p.mu);
+    const D row =
+        stress_row(p, j, D::seed(j > 0 ? g[j - 1] : 0.0, 0), D::seed(g[j], 1), D::seed(j + 1 < n ? g[j + 1] : 0.0, 2));
+    for (int k = 0; k < 3; ++k) {
+      const int col = j + k - 1;
+      if (col >= 0 && col < n) put(j, col, row.d[k]);
+    }
   }
 }
 
@@ -32,30 +52,80 @@ int stress_callback(N_Vector u, N_Vector f, void* user) {
   return 0;
 }
 
+int stress_jacobian_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
+  SUNMatZero(J);
+  stress_jacobian(*static_cast<const StressProblem*>(user), N_VGetArrayPointer(u),
+                  [J](long row, long col, double v) { SM_ELEMENT_B(J, row, col) = v; });
+  return 0;
+}
+
 struct RateProblem {
   const Column* column;
   double wall_velocity;
 };
 
-// Unknowns per cell j: [3j] g_j, [3j+1] mu_j, [3j+2] w_j (velocity at the face above cell j).
-void rate_residual(const RateProblem& p, const double* u, double* f) {
+/// What the three rows of cell j read: (g, w) of the cell below, (g, mu, w) of the cell, (g,
+/// mu) of the cell above. Unknowns per cell j: [3j] g_j, [3j+1] mu_j, [3j+2] w_j (velocity at
+/// the face above cell j).
+template <class T>
+struct RateStencil {
+  T g_below, w_below, g, mu, w, g_above, mu_above;
+};
+constexpr int rate_stencil_size = 7;
+/// Offsets of the stencil's unknowns from 3j, in RateStencil's order.
+constexpr int rate_stencil_offset[rate_stencil_size] = {-3, -1, 0, 1, 2, 3, 4};
+
+template <class T>
+void rate_rows(const RateProblem& p, int j, const RateStencil<T>& s, T* f) {
   const Column& c = *p.column;
   const int n = c.cells;
   const double h = c.cell_width();
+  const double V = p.wall_velocity;
   // Each wall reads the friction of its own cell: a wall value that depends on mu (a fluidity
   // ratio or a wall friction) then stays inside the Jacobian's band (the top wall reading
-  // u[1] sat 3n - 4 columns off the diagonal, and KINSOL's grouped difference quotients
-  // credited it to a wrong column).
-  const WallValue bottom = resolve_wall(c.bottom, c.law, u[1], c.normal_stress);
-  const WallValue top = resolve_wall(c.top, c.law, u[3 * (n - 1) + 1], c.normal_stress);
+  // u[1] sat 3n - 4 columns off the diagonal).
+  T below = s.g_below, above = s.g_above;
+  if (j == 0) below = ghost_fluidity(resolve_wall(c.bottom, c.law, s.mu, c.normal_stress), s.g, h);
+  if (j + 1 == n) above = ghost_fluidity(resolve_wall(c.top, c.law, s.mu, c.normal_stress), s.g, h);
+  f[0] = fluidity_residual(c, below, s.g, above, s.mu);
+  f[1] = j + 1 < n ? T(s.mu_above - s.mu) : T((s.w - V) / V);
+  f[2] = (s.w - s.w_below - h * s.mu * s.g) / V;
+}
+
+/// Cell j's stencil read from u; unknowns beyond the column read 0 (rate_rows never uses them).
+RateStencil<double> rate_stencil(const double* u, int j, int n) {
+  RateStencil<double> s{};
+  double* slot = &s.g_below;
+  for (int k = 0; k < rate_stencil_size; ++k) {
+    const long at = 3L * j + rate_stencil_offset[k];
+    slot[k] = at >= 0 && at < 3L * n ? u[at] : 0.0;
+  }
+  if (j == 0) s.w_below = 0.0;  // the bottom wall is at rest
+  return s;
+}
+
+void rate_residual(const RateProblem& p, const double* u, double* f) {
+  const int n = p.column->cells;
+  for (int j = 0; j < n; ++j) rate_rows(p, j, rate_stencil(u, j, n), f + 3 * j);
+}
+
+template <class Put>
+void rate_jacobian(const RateProblem& p, const double* u, Put&& put) {
+  using D = Dual<rate_stencil_size>;
+  const int n = p.column->cells;
   for (int j = 0; j < n; ++j) {
-    const double g = u[3 * j], mu_j = u[3 * j + 1], w = u[3 * j + 2];
-    const double below = j > 0 ? u[3 * (j - 1)] : ghost_fluidity(bottom, g, h);
-    const double above = j + 1 < n ? u[3 * (j + 1)] : ghost_fluidity(top, g, h);
-    f[3 * j] = fluidity_residual(c, below, g, above, mu_j);
-    f[3 * j + 1] = j + 1 < n ? u[3 * (j + 1) + 1] - mu_j : (w - p.wall_velocity) / p.wall_velocity;
-    const double w_below = j > 0 ? u[3 * (j - 1) + 2] : 0.0;
-    f[3 * j + 2] = (w - w_below - h * mu_j * g) / p.wall_velocity;
+    const RateStencil<double> v = rate_stencil(u, j, n);
+    RateStencil<D> s;
+    const double* from = &v.g_below;
+    D* to = &s.g_below;
+    for (int k = 0; k < rate_stencil_size; ++k) to[k] = D::seed(from[k], k);
+    D rows[3];
+    rate_rows(p, j, s, rows);
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < rate_stencil_size; ++k) {
+        const long col = 3L * j + rate_stencil_offset[k];
+        if (col >= 0 && col < 3L * n && rows[r].d[k] != 0.0) put(3L * j + r, col, rows[r].d[k]);
+      }
   }
 }
 
@@ -64,6 +134,13 @@ int rate_callback(N_Vector u, N_Vector f, void* user) {
   const double* x = N_VGetArrayPointer(u);
   if (!(x[1] > 0.0)) return 1;  // recoverable: friction must stay positive
   rate_residual(*p, x, N_VGetArrayPointer(f));
+  return 0;
+}
+
+int rate_jacobian_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
+  SUNMatZero(J);
+  rate_jacobian(*static_cast<const RateProblem*>(user), N_VGetArrayPointer(u),
+                [J](long row, long col, double v) { SM_ELEMENT_B(J, row, col) = v; });
   return 0;
 }
 
@@ -97,8 +174,8 @@ struct Newton {
   double tolerance = 0.0;  ///< the scaled residual norm asked for
 };
 
-Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& spec, KINSysFn fn, void* user,
-                   const Vector* constraints) {
+Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& spec, KINSysFn fn, KINLsJacFn jacobian,
+                   void* user, const Vector* constraints) {
   Newton k;
   k.mem.reset(KINCreate(ctx));
   if (!k.mem) throw SolverError("KINCreate", -1);
@@ -108,6 +185,7 @@ Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& s
   k.matrix.reset(SUNBandMatrix(N_VGetLength(u.get()), band, band, ctx));
   k.solver.reset(SUNLinSol_Band(u.get(), k.matrix.get(), ctx));
   check(KINSetLinearSolver(k.mem.get(), k.solver.get(), k.matrix.get()), "KINSetLinearSolver");
+  if (spec.exact_jacobian) check(KINSetJacFn(k.mem.get(), jacobian), "KINSetJacFn");
   check(KINSetFuncNormTol(k.mem.get(), spec.residual_tolerance), "KINSetFuncNormTol");
   k.tolerance = spec.residual_tolerance;
   check(KINSetScaledStepTol(k.mem.get(), 1e-14), "KINSetScaledStepTol");
@@ -201,6 +279,28 @@ void steady_rate_residual(const Column& c, double V, const double* u, double* f)
   rate_residual(RateProblem{&c, V}, u, f);
 }
 
+std::vector<double> steady_rate_jacobian(const Column& c, double V, const double* u) {
+  const long size = 3L * c.cells;
+  std::vector<double> J(size * size, 0.0);
+  rate_jacobian(RateProblem{&c, V}, u, [&](long row, long col, double v) { J[row * size + col] = v; });
+  return J;
+}
+
+void steady_stress_residual(const Column& c, double mu, const double* g, double* f) {
+  const StressProblem p{&c, mu, resolve_wall(c.bottom, c.law, mu, c.normal_stress),
+                        resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  stress_residual(p, g, f);
+}
+
+std::vector<double> steady_stress_jacobian(const Column& c, double mu, const double* g) {
+  const long n = c.cells;
+  const StressProblem p{&c, mu, resolve_wall(c.bottom, c.law, mu, c.normal_stress),
+                        resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  std::vector<double> J(n * n, 0.0);
+  stress_jacobian(p, g, [&](long row, long col, double v) { J[row * n + col] = v; });
+  return J;
+}
+
 SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& spec,
                                   const std::vector<double>* initial) {
   SteadyProfile out;
@@ -224,7 +324,7 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
     data(fscale)[j] = 1.0 / (g_ref * (c.diffusivity() / (h * h) + cooperativity(mu, c.law.friction.mu_qs, 0.5) + 1e-3));
     data(constraints)[j] = 1.0;  // g >= 0
   }
-  Newton k = make_newton(ctx, u, 1, spec, stress_callback, &problem, &constraints);
+  Newton k = make_newton(ctx, u, 1, spec, stress_callback, stress_jacobian_callback, &problem, &constraints);
   if (newton_solve(k, u, uscale, fscale, out, "steady SBC") && finite(data(u), n)) {
     fill_profile(out, c, mu, std::vector<double>(data(u), data(u) + n));
     out.status = SolveStatus::converged;
@@ -263,7 +363,7 @@ SteadyProfile rate_attempt(const Column& c, double V, const ModelSpec& spec, con
   }
   // Rescale w by V so the velocity chain is O(1).
   for (int j = 0; j < n; ++j) data(uscale)[3 * j + 2] = 1.0 / V;
-  Newton k = make_newton(ctx, u, 3, spec, rate_callback, &problem, &constraints);
+  Newton k = make_newton(ctx, u, 3, spec, rate_callback, rate_jacobian_callback, &problem, &constraints);
   if (newton_solve(k, u, uscale, fscale, out, "steady RBC") && finite(data(u), size)) {
     std::vector<double> g(n);
     for (int j = 0; j < n; ++j) g[j] = data(u)[3 * j];

@@ -46,6 +46,11 @@ SteadyProfile solve_steady_rate(const Column& column, double wall_velocity, cons
 /// The residual the steady RBC solve drives to zero, unknowns (g_j, mu_j, w_j) interleaved per
 /// cell (3 n values); exposed so that tests can check that its Jacobian lies in bandwidth 3.
 void steady_rate_residual(const Column& column, double wall_velocity, const double* u, double* f);
+/// Its exact Jacobian (the one Newton uses), dense and row-major (3n x 3n), for tests.
+std::vector<double> steady_rate_jacobian(const Column& column, double wall_velocity, const double* u);
+/// The steady SBC residual at friction mu (n values, unknowns g_j) and its exact Jacobian.
+void steady_stress_residual(const Column& column, double mu, const double* g, double* f);
+std::vector<double> steady_stress_jacobian(const Column& column, double mu, const double* g);
 
 /// Closed-form V(mu) for uniform mu, kamrin_koval form, equal dirichlet walls g_w:
 ///   g = g_loc + (g_w - g_loc) cosh((y - H/2)/xi) / cosh(H/(2 xi)),

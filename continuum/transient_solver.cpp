@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "continuum/dual.hpp"
 #include "continuum/sundials_support.hpp"
 
 namespace gouge::continuum {
@@ -26,7 +27,13 @@ const char* to_string(TransientState state) {
 
 namespace {
 
-constexpr int fields = 4;  // v, mu, g, phi per cell
+constexpr int fields = 4;  // unknowns per cell
+// Their order, and the order of a cell's four residual rows, keep the iteration matrix in the
+// narrowest band (3 below, 6 above the diagonal; v, mu, g, phi with rows in that order needed
+// 7 and 5, twice the LU work).
+constexpr int at_mu = 0, at_g = 1, at_phi = 2, at_v = 3;
+constexpr int row_fluidity = 0, row_constitutive = 1, row_dilatancy = 2, row_momentum = 3;
+constexpr int band_below = 3, band_above = 6;
 
 struct Problem {
   const Column* column;
@@ -41,68 +48,123 @@ struct Problem {
   double rate_floor;
 };
 
-double cell_height(const Problem& p, double phi) { return p.solid / (1.0 - phi); }
+template <class T>
+T cell_height(const Problem& p, const T& phi) {
+  return p.solid / (1.0 - phi);
+}
 
 double drive_velocity(const Problem& p, double t) { return p.options.wall_velocity * (1.0 - std::exp(-t / p.ramp)); }
 
-void residual(const Problem& p, double t, const double* u, const double* up, double* r) {
+/// What the four rows of cell j read: v, g, phi of the cell below; v, mu, g, phi of the cell
+/// and their time derivatives; mu, g, phi of the cell above. Unknowns per cell j at fields j +
+/// (0 v, 1 mu, 2 g, 3 phi).
+template <class T>
+struct CellStencil {
+  T v_below, g_below, phi_below, v, mu, g, phi, mu_above, g_above, phi_above;
+  T v_dot, g_dot, phi_dot;
+};
+constexpr int stencil_size = 10;  // the unknowns of y; their derivatives in y' share the slots of v, g, phi
+constexpr int stencil_offset[stencil_size] = {at_v - fields,  at_g - fields, at_phi - fields, at_v, at_mu, at_g, at_phi,
+                                              at_mu + fields, at_g + fields, at_phi + fields};
+constexpr int slot_v = 3, slot_g = 5, slot_phi = 6;  // where the cell's own v, g, phi sit in the stencil
+
+template <class T>
+void cell_rows(const Problem& p, double t, int j, const CellStencil<T>& s, T* rj) {
+  using std::abs;
+  using std::sqrt;
   const Column& c = *p.column;
   const int n = c.cells;
   const double N = c.normal_stress;
-  const WallValue bottom = resolve_wall(c.bottom, c.law, u[1], N);
-  const WallValue top = resolve_wall(c.top, c.law, u[fields * (n - 1) + 1], N);
-  for (int j = 0; j < n; ++j) {
-    const double* x = u + fields * j;
-    const double* xp = up + fields * j;
-    double* rj = r + fields * j;
-    const double v = x[0], mu = x[1], g = x[2], phi = x[3];
-    const double h = cell_height(p, phi);
-    const double v_below = j > 0 ? u[fields * (j - 1)] : 0.0;
-    const double rate = (v - v_below) / h;
-    // Momentum at the face above cell j.
-    if (!p.options.inertia) {
-      const double mu_applied = p.options.shear_stress / N;
-      rj[0] = (v - v_below - h * mu_applied * (g + p.g_floor)) / p.velocity_scale;
-      rj[1] = mu - mu_applied;
-    } else if (j + 1 < n) {
-      rj[0] = p.face_mass * xp[0] - N * (u[fields * (j + 1) + 1] - mu);
-    } else if (p.options.drive == Drive::rate) {
-      rj[0] = (v - drive_velocity(p, t)) / std::max(p.options.wall_velocity, 1e-300);
-    } else {
-      rj[0] = (p.options.wall_mass + 0.5 * p.face_mass) * xp[0] - (p.options.shear_stress - N * mu);
-    }
-    // Constitutive (algebraic) row, in units of the shear rate.
-    if (p.options.inertia) rj[1] = rate - mu * (g + p.g_floor);
-    // Fluidity dynamics with a finite-volume Laplacian on the material cells.
-    double flux_below, flux_above;
-    if (j > 0) {
-      const double hb = cell_height(p, u[fields * (j - 1) + 3]);
-      flux_below = (g - u[fields * (j - 1) + 2]) / (0.5 * (h + hb));
-    } else {
-      flux_below = (g - ghost_fluidity(bottom, g, h)) / h;
-    }
-    if (j + 1 < n) {
-      const double ha = cell_height(p, u[fields * (j + 1) + 3]);
-      flux_above = (u[fields * (j + 1) + 2] - g) / (0.5 * (h + ha));
-    } else {
-      flux_above = (ghost_fluidity(top, g, h) - g) / h;
-    }
-    const double lap = (flux_above - flux_below) / h;
-    rj[2] =
-        p.fluidity_time * xp[2] - (c.diffusivity() * lap - fluidity_source(c.form, c.law, c.alpha, g, std::abs(mu), N));
-    // Dilatancy.
-    if (p.options.dilatancy) {
-      // |gammadot| smoothed over 1e-9 of the inertial rate: the kink at rest otherwise stalls
-      // Newton in cells that start or stop shearing.
-      const double speed = std::sqrt(rate * rate + p.rate_floor * p.rate_floor);
-      const double target = porosity(c.law.dilatancy, inertial_number_of(speed, N));
-      rj[3] = xp[3] - speed / p.gamma_phi * (target - phi);
-    } else {
-      rj[3] = xp[3];
-    }
+  const T h = cell_height(p, s.phi);
+  const T rate = (s.v - s.v_below) / h;
+  // Momentum at the face above cell j.
+  if (!p.options.inertia) {
+    const double mu_applied = p.options.shear_stress / N;
+    rj[row_constitutive] = (s.v - s.v_below - h * mu_applied * (s.g + p.g_floor)) / p.velocity_scale;
+    rj[row_momentum] = s.mu - mu_applied;
+  } else if (j + 1 < n) {
+    rj[row_momentum] = p.face_mass * s.v_dot - N * (s.mu_above - s.mu);
+  } else if (p.options.drive == Drive::rate) {
+    rj[row_momentum] = (s.v - drive_velocity(p, t)) / std::max(p.options.wall_velocity, 1e-300);
+  } else {
+    rj[row_momentum] = (p.options.wall_mass + 0.5 * p.face_mass) * s.v_dot - (p.options.shear_stress - N * s.mu);
   }
+  // Constitutive (algebraic) row, in units of the shear rate.
+  if (p.options.inertia) rj[row_constitutive] = rate - s.mu * (s.g + p.g_floor);
+  // Fluidity dynamics with a finite-volume Laplacian on the material cells. Each wall reads the
+  // friction of its own cell (inside the band).
+  T flux_below, flux_above;
+  if (j > 0)
+    flux_below = (s.g - s.g_below) / (0.5 * (h + cell_height(p, s.phi_below)));
+  else
+    flux_below = (s.g - ghost_fluidity(resolve_wall(c.bottom, c.law, s.mu, N), s.g, value(h))) / h;
+  if (j + 1 < n)
+    flux_above = (s.g_above - s.g) / (0.5 * (h + cell_height(p, s.phi_above)));
+  else
+    flux_above = (ghost_fluidity(resolve_wall(c.top, c.law, s.mu, N), s.g, value(h)) - s.g) / h;
+  const T lap = (flux_above - flux_below) / h;
+  rj[row_fluidity] = p.fluidity_time * s.g_dot -
+                     (c.diffusivity() * lap - fluidity_source(c.form, c.law, c.alpha, s.g, T(abs(s.mu)), N));
+  // Dilatancy.
+  if (p.options.dilatancy) {
+    // |gammadot| smoothed over 1e-9 of the inertial rate: the kink at rest otherwise stalls
+    // Newton in cells that start or stop shearing.
+    const T speed = sqrt(rate * rate + p.rate_floor * p.rate_floor);
+    const T target = porosity(c.law.dilatancy, inertial_number_of(speed, N));
+    rj[row_dilatancy] = s.phi_dot - speed / p.gamma_phi * (target - s.phi);
+  } else {
+    rj[row_dilatancy] = s.phi_dot;
+  }
+}
+
+CellStencil<double> cell_stencil(const double* u, const double* up, int j, int n) {
+  CellStencil<double> s{};
+  double* slot = &s.v_below;
+  for (int k = 0; k < stencil_size; ++k) {
+    const long at = static_cast<long>(fields) * j + stencil_offset[k];
+    slot[k] = at >= 0 && at < static_cast<long>(fields) * n ? u[at] : 0.0;
+  }
+  if (j == 0) s.v_below = 0.0;  // the bottom wall is at rest
+  s.v_dot = up[fields * j + at_v];
+  s.g_dot = up[fields * j + at_g];
+  s.phi_dot = up[fields * j + at_phi];
+  return s;
+}
+
+void residual(const Problem& p, double t, const double* u, const double* up, double* r) {
+  const int n = p.column->cells;
+  for (int j = 0; j < n; ++j) cell_rows(p, t, j, cell_stencil(u, up, j, n), r + fields * j);
   // Top wall travel.
-  r[fields * n] = up[fields * n] - u[fields * (n - 1)];
+  r[fields * n] = up[fields * n] - u[fields * (n - 1) + at_v];
+}
+
+/// The exact iteration matrix dF/dy + cj dF/dy', entry by entry through put(row, col, value).
+template <class Put>
+void jacobian(const Problem& p, double t, double cj, const double* u, const double* up, Put&& put) {
+  using D = Dual<stencil_size>;
+  const int n = p.column->cells;
+  for (int j = 0; j < n; ++j) {
+    const CellStencil<double> v = cell_stencil(u, up, j, n);
+    CellStencil<D> s;
+    const double* from = &v.v_below;
+    D* to = &s.v_below;
+    for (int k = 0; k < stencil_size; ++k) to[k] = D::seed(from[k], k);
+    // y' enters F only through v', g', phi' of the cell: seeded cj in the slots of v, g, phi.
+    s.v_dot = D::seed(v.v_dot, slot_v, cj);
+    s.g_dot = D::seed(v.g_dot, slot_g, cj);
+    s.phi_dot = D::seed(v.phi_dot, slot_phi, cj);
+    D rows[fields];
+    cell_rows(p, t, j, s, rows);
+    for (int r = 0; r < fields; ++r)
+      for (int k = 0; k < stencil_size; ++k) {
+        const long col = static_cast<long>(fields) * j + stencil_offset[k];
+        if (col >= 0 && col < static_cast<long>(fields) * n && rows[r].d[k] != 0.0)
+          put(static_cast<long>(fields) * j + r, col, rows[r].d[k]);
+      }
+  }
+  const long last = static_cast<long>(fields) * n;
+  put(last, last, cj);
+  put(last, last - fields + at_v, -1.0);
 }
 
 int residual_callback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
@@ -110,12 +172,56 @@ int residual_callback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user)
   const double* u = N_VGetArrayPointer(y);
   const int n = p->column->cells;
   for (int j = 0; j < n; ++j)
-    if (!(u[fields * j + 3] < 0.99) || !std::isfinite(u[fields * j])) return 1;  // retry with a smaller step
+    if (!(u[fields * j + at_phi] < 0.99) || !std::isfinite(u[fields * j + at_v]))
+      return 1;  // retry with a smaller step
   residual(*p, t, u, N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
   return 0;
 }
 
+int jacobian_callback(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* user, N_Vector,
+                      N_Vector, N_Vector) {
+  SUNMatZero(J);
+  jacobian(*static_cast<const Problem*>(user), t, cj, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
+           [J](long row, long col, double v) { SM_ELEMENT_B(J, row, col) = v; });
+  return 0;
+}
+
+Problem make_problem(const Column& c, const ModelSpec& spec, const TransientOptions& o) {
+  const double N = c.normal_stress;
+  const double t_inertial = std::sqrt(units::grain_density / N);
+  const double phi0 = o.initial_porosity >= 0 ? o.initial_porosity : c.law.dilatancy.phi_qs;
+  const double mu_target = o.drive == Drive::stress
+                               ? o.shear_stress / N
+                               : friction(c.law.friction, inertial_number_of(o.wall_velocity / c.thickness, N));
+  const double g_scale = fluidity_scale(c, mu_target);
+  return Problem{&c,
+                 o,
+                 spec.fluidity_time * t_inertial,
+                 c.cell_width() * (1.0 - phi0),
+                 units::grain_density * c.cell_width() * (1.0 - phi0),
+                 1e-12 * g_scale,
+                 o.ramp_time * t_inertial,
+                 spec.dilatancy_strain,
+                 std::sqrt(N / units::grain_density),
+                 1e-9 * std::sqrt(N / units::grain_density)};
+}
+
 }  // namespace
+
+long transient_size(const Column& c) { return static_cast<long>(fields) * c.cells + 1; }
+
+void transient_residual(const Column& c, const ModelSpec& spec, const TransientOptions& o, double t, const double* y,
+                        const double* yp, double* r) {
+  residual(make_problem(c, spec, o), t, y, yp, r);
+}
+
+std::vector<double> transient_jacobian(const Column& c, const ModelSpec& spec, const TransientOptions& o, double t,
+                                       double cj, const double* y, const double* yp) {
+  const long size = transient_size(c);
+  std::vector<double> J(size * size, 0.0);
+  jacobian(make_problem(c, spec, o), t, cj, y, yp, [&](long row, long col, double v) { J[row * size + col] = v; });
+  return J;
+}
 
 double band_fraction(const std::vector<double>& rate, double mean_rate) {
   if (rate.empty()) return 0.0;
@@ -182,16 +288,7 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
 
   if (!o.inertia && o.drive != Drive::stress)
     throw std::invalid_argument("transient: quasistatic momentum (no inertia) needs a stress drive");
-  Problem p{&c,
-            o,
-            spec.fluidity_time * t_inertial,
-            c.cell_width() * (1.0 - phi0),
-            units::grain_density * c.cell_width() * (1.0 - phi0),
-            1e-12 * g_scale,
-            o.ramp_time * t_inertial,
-            spec.dilatancy_strain,
-            std::sqrt(N / units::grain_density),
-            1e-9 * std::sqrt(N / units::grain_density)};
+  Problem p = make_problem(c, spec, o);
 
   Context ctx;
   Vector y = make_vector(size, ctx), yp = make_vector(size, ctx), id = make_vector(size, ctx),
@@ -200,25 +297,25 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   const double g0 = o.initial_fluidity > 0 ? o.initial_fluidity : 1e-3 * g_scale;
   for (int j = 0; j < n; ++j) {
     double* x = data(y) + fields * j;
-    x[0] = 0.0;
-    x[1] = 0.0;
-    x[2] = g0;
-    x[3] = phi0;
+    x[at_v] = 0.0;
+    x[at_mu] = 0.0;
+    x[at_g] = g0;
+    x[at_phi] = phi0;
     double* i = data(id) + fields * j;
-    i[0] = ((j + 1 == n && o.drive == Drive::rate) || !o.inertia) ? 0.0 : 1.0;
-    i[1] = 0.0;
-    i[2] = 1.0;
-    i[3] = 1.0;
+    i[at_v] = ((j + 1 == n && o.drive == Drive::rate) || !o.inertia) ? 0.0 : 1.0;
+    i[at_mu] = 0.0;
+    i[at_g] = 1.0;
+    i[at_phi] = 1.0;
     double* a = data(atol) + fields * j;
-    a[0] = spec.absolute_tolerance * v_scale;
-    a[1] = spec.absolute_tolerance;
-    a[2] = spec.absolute_tolerance * g_scale;
-    a[3] = spec.absolute_tolerance;
+    a[at_v] = spec.absolute_tolerance * v_scale;
+    a[at_mu] = spec.absolute_tolerance;
+    a[at_g] = spec.absolute_tolerance * g_scale;
+    a[at_phi] = spec.absolute_tolerance;
     double* k = data(constraints) + fields * j;
-    k[0] = 0.0;
-    k[1] = 0.0;
-    k[2] = 1.0;  // g >= 0
-    k[3] = 0.0;
+    k[at_v] = 0.0;
+    k[at_mu] = 0.0;
+    k[at_g] = 1.0;  // g >= 0
+    k[at_phi] = 0.0;
   }
   data(y)[size - 1] = 0.0;
   data(id)[size - 1] = 1.0;
@@ -240,10 +337,10 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   check(IDASetSuppressAlg(mem.get(), SUNTRUE), "IDASetSuppressAlg");
   check(IDASetConstraints(mem.get(), constraints.get()), "IDASetConstraints");
   check(IDASetMaxNumSteps(mem.get(), 200000), "IDASetMaxNumSteps");
-  // Bandwidths: the momentum row reaches mu_{j+1} (+5); the porosity row reaches v_{j-1} (-7).
-  Matrix matrix(SUNBandMatrix(size, 5, 7, ctx));
+  Matrix matrix(SUNBandMatrix(size, band_above, band_below, ctx));
   LinearSolver solver(SUNLinSol_Band(y.get(), matrix.get(), ctx));
   check(IDASetLinearSolver(mem.get(), solver.get(), matrix.get()), "IDASetLinearSolver");
+  if (spec.exact_jacobian) check(IDASetJacFn(mem.get(), jacobian_callback), "IDASetJacFn");
 
   const double t_first = 1e-2 * t_inertial;
   int flag = IDACalcIC(mem.get(), IDA_YA_YDP_INIT, t_first);
@@ -265,9 +362,9 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     std::vector<double> v_centre(n);
     double v_below = 0, y_base = 0;
     for (int j = 0; j < n; ++j) {
-      const double phi = u[fields * j + 3], h = cell_height(p, phi);
-      v_centre[j] = 0.5 * (v_below + u[fields * j]);
-      v_below = u[fields * j];
+      const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
+      v_centre[j] = 0.5 * (v_below + u[fields * j + at_v]);
+      v_below = u[fields * j + at_v];
       mass += p.solid;
       momentum += p.solid * v_centre[j];
       y_base += h;
@@ -278,7 +375,7 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     // Global porosity excluding 6 d at each wall.
     double ex_sum = 0, ex_h = 0, yb = 0;
     for (int j = 0; j < n; ++j) {
-      const double phi = u[fields * j + 3], h = cell_height(p, phi);
+      const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
       if (yb + 0.5 * h >= 6.0 && yb + 0.5 * h <= height - 6.0) {
         ex_sum += phi * h;
         ex_h += h;
@@ -287,9 +384,9 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     }
     out.time.push_back(t);
     out.strain.push_back(u[size - 1] / c.thickness);
-    out.top_velocity_x.push_back(u[fields * (n - 1)]);
+    out.top_velocity_x.push_back(u[fields * (n - 1) + at_v]);
     out.thickness.push_back(height);
-    out.friction_boundary.push_back(u[fields * (n - 1) + 1]);
+    out.friction_boundary.push_back(u[fields * (n - 1) + at_mu]);
     out.porosity.push_back(ex_h > 0 ? ex_sum / ex_h : phi_sum / phi_height);
     out.com_velocity_x.push_back(momentum / mass);
     out.velocity_frames.push_back(std::move(v_centre));
@@ -314,13 +411,13 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     // the ramp. Stopped (SBC): the top wall is slower than 1e-9 of the inertial velocity.
     double change = 0, norm = 0;
     for (int j = 0; j < n; ++j) {
-      change = std::max(change, std::abs(u[fields * j] - previous[fields * j]));
-      norm = std::max(norm, std::abs(u[fields * j]));
+      change = std::max(change, std::abs(u[fields * j + at_v] - previous[fields * j + at_v]));
+      norm = std::max(norm, std::abs(u[fields * j + at_v]));
     }
     previous.assign(u, u + size);
     const double inertial_velocity = std::sqrt(N / units::grain_density);
     if (o.drive == Drive::stress && t_reached > 10 * p.fluidity_time &&
-        std::abs(u[fields * (n - 1)]) < 1e-9 * inertial_velocity) {
+        std::abs(u[fields * (n - 1) + at_v]) < 1e-9 * inertial_velocity) {
       out.state = TransientState::stopped;
       break;
     }
@@ -352,20 +449,20 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   if (f.status == SolveStatus::unsteady)
     f.message = "transient: not steady by the end strain (model.end_strain); the last profile is kept";
   f.normal_stress = N;
-  f.friction = u[fields * (n - 1) + 1];
+  f.friction = u[fields * (n - 1) + at_mu];
   double base = 0, v_below = 0;
   for (int j = 0; j < n; ++j) {
-    const double phi = u[fields * j + 3], h = cell_height(p, phi);
+    const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
     f.y.push_back(base + 0.5 * h);
     base += h;
-    f.velocity.push_back(0.5 * (v_below + u[fields * j]));
-    f.shear_rate.push_back((u[fields * j] - v_below) / h);
-    v_below = u[fields * j];
-    f.fluidity.push_back(u[fields * j + 2]);
+    f.velocity.push_back(0.5 * (v_below + u[fields * j + at_v]));
+    f.shear_rate.push_back((u[fields * j + at_v] - v_below) / h);
+    v_below = u[fields * j + at_v];
+    f.fluidity.push_back(u[fields * j + at_g]);
     f.porosity.push_back(phi);
   }
   f.thickness = base;
-  f.wall_velocity = u[fields * (n - 1)];
+  f.wall_velocity = u[fields * (n - 1) + at_v];
   f.inertial_number = units::inertial_number(f.wall_velocity, base, N);
   return out;
 }

@@ -1,9 +1,10 @@
 #pragma once
-// Transients of the column (IDA: DAE, consistent initial conditions by IDACalcIC, band
-// Jacobian by difference quotients).
+// Transients of the column (IDA: DAE, consistent initial conditions by IDACalcIC, exact band
+// Jacobian from dual numbers, or SUNDIALS's difference quotients with model.jacobian).
 //
-// Unknowns per cell j, interleaved: v_j (x velocity of the face above cell j), mu_j (friction
-// = tau_j / N, algebraic), g_j (fluidity), phi_j (porosity); one more: X, the top wall's travel.
+// Unknowns per cell j, interleaved in this order: mu_j (friction = tau_j / N, algebraic), g_j
+// (fluidity), phi_j (porosity), v_j (x velocity of the face above cell j); one more, last: X,
+// the top wall's travel.
 //   momentum   m dv_j/dt = N (mu_{j+1} - mu_j),  m = rho (1 - phi) h: solid mass per length
 //              between cell centres (constant: cells are material cells)
 //   fluidity   gammadot_j - mu_j (g_j + g_floor) = 0        (algebraic, gammadot = dv/dy)
@@ -56,6 +57,14 @@ struct TransientResult {
 };
 
 TransientResult solve_transient(const Column& column, const ModelSpec& spec, const TransientOptions& options);
+
+/// The DAE IDA integrates, F(t, y, y') = 0 (unknowns as above, transient_size values), and its
+/// exact iteration matrix dF/dy + cj dF/dy' (dense, row-major), for tests.
+long transient_size(const Column& column);
+void transient_residual(const Column& column, const ModelSpec& spec, const TransientOptions& options, double t,
+                        const double* y, const double* yp, double* r);
+std::vector<double> transient_jacobian(const Column& column, const ModelSpec& spec, const TransientOptions& options,
+                                       double t, double cj, const double* y, const double* yp);
 
 /// Width of the narrowest window holding `share` of the velocity jump across a profile (the
 /// localization index of docs/continuum.md) and the window's centre.

@@ -269,6 +269,7 @@ Scene scene_from_table(const toml::table& root) {
                     "residual_tolerance",
                     "max_iterations",
                     "auto_accuracy",
+                    "jacobian",
                     "top",
                     "bottom"};
     allowed.insert(wall_keys.begin(), wall_keys.end());
@@ -292,6 +293,12 @@ Scene scene_from_table(const toml::table& root) {
     m.cells = static_cast<int>(cells);
     read_number(model, "model.", "nonlocal_amplitude", m.nonlocal_amplitude);
     read_number(model, "model.", "nonlocal_exponent", m.nonlocal_exponent);
+    std::string jacobian = "exact";
+    read_string(model, "model.", "jacobian", jacobian);
+    if (jacobian == "exact" || jacobian == "difference_quotient")
+      m.exact_jacobian = jacobian == "exact";
+    else
+      throw std::invalid_argument("model.jacobian = \"" + jacobian + "\": allowed exact, difference_quotient");
     std::string form = "kamrin_koval";
     read_string(model, "model.", "fluidity_form", form);
     if (form == "kamrin_koval")
@@ -446,6 +453,7 @@ std::string to_toml(const Scene& s) {
       {"residual_tolerance", m.residual_tolerance},
       {"max_iterations", m.max_iterations},
       {"auto_accuracy", m.auto_accuracy},
+      {"jacobian", m.exact_jacobian ? "exact" : "difference_quotient"},
       {"bottom", wall_table(m.bottom)},
       {"top", wall_table(m.top)}};
   toml::table root{{"grains", grains}, {"layer", layer}, {"walls", walls}, {"loading", loading},

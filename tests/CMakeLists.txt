@@ -29,6 +29,7 @@ add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inp
 add_executable(continuum_tests
   continuum/laws_test.cpp
   continuum/steady_solver_test.cpp
+  continuum/jacobian_test.cpp
   continuum/transient_solver_test.cpp
 )
 target_link_libraries(continuum_tests PRIVATE gouge_continuum GTest::gtest_main)
