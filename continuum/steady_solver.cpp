@@ -14,7 +14,18 @@ struct StressProblem {
   const Column* column;
   double mu;
   WallValue bottom, top;
+  // mu is uniform under SBC, so the Kamrin-Koval source |mu - mu_s|^(2 alpha) (g - g_loc) is
+  // linear in g with coefficients computed once per solve, not once per cell and evaluation.
+  double cooperativity = 0, local_fluidity = 0;
 };
+
+StressProblem stress_problem(const Column& c, double mu) {
+  StressProblem p{&c, mu, resolve_wall(c.bottom, c.law, mu, c.normal_stress),
+                  resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  p.cooperativity = cooperativity(std::abs(mu), c.law.friction.mu_qs, c.alpha);
+  p.local_fluidity = local_fluidity(c.law, std::abs(mu), c.normal_stress);
+  return p;
+}
 
 /// Row j of the SBC residual F_j = A^2 lap g - S(g_j) at fixed mu, from g_{j-1}, g_j, g_{j+1}
 /// (the neighbours beyond a wall are its ghosts).
@@ -24,6 +35,8 @@ T stress_row(const StressProblem& p, int j, const T& below, const T& g, const T&
   const double h = c.cell_width();
   const T lo = j > 0 ? below : ghost_fluidity(p.bottom, g, h);
   const T hi = j + 1 < c.cells ? above : ghost_fluidity(p.top, g, h);
+  if (c.form == FluidityForm::kamrin_koval)
+    return c.diffusivity() * (lo - 2.0 * g + hi) / (h * h) - p.cooperativity * (g - p.local_fluidity);
   return fluidity_residual(c, lo, g, hi, T(p.mu));
 }
 
@@ -251,7 +264,7 @@ std::vector<double> analytic_branches(const Column& c, double V, double mu_max) 
   const double mu_s = c.law.friction.mu_qs;
   // Grid: logarithmic in |mu - mu_s| on both sides (the structure is near mu_s), from 1e-9.
   std::vector<double> grid;
-  constexpr int per_side = 600;
+  constexpr int per_side = 200;
   for (int k = per_side; k >= 0; --k) grid.push_back(mu_s - 1e-9 * std::pow(mu_s / 1e-9, k / double(per_side)));
   grid.front() = 1e-6 * mu_s;
   for (int k = 0; k <= per_side; ++k)
@@ -287,15 +300,13 @@ std::vector<double> steady_rate_jacobian(const Column& c, double V, const double
 }
 
 void steady_stress_residual(const Column& c, double mu, const double* g, double* f) {
-  const StressProblem p{&c, mu, resolve_wall(c.bottom, c.law, mu, c.normal_stress),
-                        resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  const StressProblem p = stress_problem(c, mu);
   stress_residual(p, g, f);
 }
 
 std::vector<double> steady_stress_jacobian(const Column& c, double mu, const double* g) {
   const long n = c.cells;
-  const StressProblem p{&c, mu, resolve_wall(c.bottom, c.law, mu, c.normal_stress),
-                        resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  const StressProblem p = stress_problem(c, mu);
   std::vector<double> J(n * n, 0.0);
   stress_jacobian(p, g, [&](long row, long col, double v) { J[row * n + col] = v; });
   return J;
@@ -311,8 +322,7 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
     return out;
   }
   Context ctx;
-  StressProblem problem{&c, mu, resolve_wall(c.bottom, c.law, mu, c.normal_stress),
-                        resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  StressProblem problem = stress_problem(c, mu);
   const double g_ref = fluidity_scale(c, mu);
   const double h = c.cell_width();
   Vector u = make_vector(n, ctx), uscale = make_vector(n, ctx), fscale = make_vector(n, ctx),

@@ -1,11 +1,16 @@
-// Continuum timings beside the SciPy baseline (bench/continuum_scipy.py) on the same problems:
-// Kamrin-Koval NGF, Eq. 5, N = 1e-4, H = 96, A = 0.7, dirichlet g_w = 1e-4, 256 cells.
+// Continuum work-precision beside SciPy (bench/continuum_scipy.py) on the same equations and
+// grid: Kamrin-Koval NGF, Eq. 5, N = 1e-4, H = 96, A = 0.7, dirichlet g_w = 1e-4. gouge computes
+// every error, its own and SciPy's, against one reference per problem: the closed form for the
+// steady problems (the error is then the grid's, the same for both codes at the same cells), a
+// tight-tolerance gouge integration for the start-up (the error is then the integrator's).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,68 +37,220 @@ double median_seconds(F&& f, int repeat) {
   return t[t.size() / 2];
 }
 
-std::map<std::string, double> scipy_figures(bool quick) {
-  std::map<std::string, double> out;
+/// One line of the SciPy script: problem, setting (cells or rtol), seconds, answers.
+struct ScipyRow {
+  std::string problem;
+  double setting = 0, seconds = 0;
+  std::vector<double> answers;
+};
+
+std::vector<ScipyRow> scipy_rows(bool quick) {
+  std::vector<ScipyRow> out;
   const std::string script = std::string(GOUGE_SOURCE_DIR) + "/bench/continuum_scipy.py";
   if (std::system("/usr/bin/python3 -c 'import scipy' > /dev/null 2>&1") != 0) return out;
   const std::string cmd = "/usr/bin/python3 " + script + (quick ? " --quick" : "");
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   if (!pipe) return out;
-  char name[64];
-  double value;
-  while (std::fscanf(pipe.get(), "%63s %lf", name, &value) == 2) out[name] = value;
+  char buffer[1024];
+  while (std::fgets(buffer, sizeof buffer, pipe.get())) {
+    std::istringstream line(buffer);
+    ScipyRow row;
+    line >> row.problem;
+    if (row.problem == "sweep") {
+      line >> row.seconds;
+    } else {
+      line >> row.setting >> row.seconds;
+      for (double x; line >> x;) row.answers.push_back(x);
+    }
+    if (line.fail() && !line.eof()) continue;
+    out.push_back(row);
+  }
   return out;
+}
+
+const ScipyRow* find_row(const std::vector<ScipyRow>& rows, const std::string& problem, double setting) {
+  for (const auto& r : rows)
+    if (r.problem == problem && std::abs(r.setting - setting) <= 1e-9 * std::abs(setting)) return &r;
+  return nullptr;
+}
+
+Column bench_column(int cells) {
+  Column c;
+  c.law = local_law(Laws{}, ModelSpec{});
+  c.normal_stress = 1e-4;
+  c.thickness = 96.0;
+  c.cells = cells;
+  c.bottom.fluidity = c.top.fluidity = 1e-4;
+  return c;
+}
+
+/// The top friction at t = 1, 10, 100, 1000 inertial times (outputs fall on them exactly).
+std::vector<double> startup_frictions(const TransientResult& r, double t_inertial) {
+  std::vector<double> out;
+  for (double t : {1.0, 10.0, 100.0, 1000.0})
+    for (std::size_t k = 0; k < r.time.size(); ++k)
+      if (std::abs(r.time[k] - t * t_inertial) <= 1e-9 * t * t_inertial) {
+        out.push_back(r.friction_boundary[k]);
+        break;
+      }
+  return out;
+}
+
+double worst_relative(const std::vector<double>& a, const std::vector<double>& reference) {
+  if (a.size() != reference.size()) return NAN;
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - reference[k]) / reference[k]);
+  return worst;
+}
+
+/// SciPy's time at a given error, interpolated log-log between the SciPy points that bracket
+/// it; NAN outside SciPy's range (no extrapolation).
+double time_at_error(std::vector<std::pair<double, double>> points, double error) {
+  std::sort(points.begin(), points.end());
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const auto [e0, t0] = points[k];
+    const auto [e1, t1] = points[k + 1];
+    if (error >= e0 && error <= e1 && e0 > 0) {
+      const double w = e1 > e0 ? std::log(error / e0) / std::log(e1 / e0) : 0.0;
+      return std::exp(std::log(t0) + w * std::log(t1 / t0));
+    }
+  }
+  return NAN;
+}
+
+void print_ratio(double scipy_seconds, double gouge_seconds) {
+  if (std::isfinite(scipy_seconds))
+    std::printf(" %10.1f\n", scipy_seconds / gouge_seconds);
+  else
+    std::printf(" %10s\n", "n/a");
 }
 
 }  // namespace
 
 int run_continuum_bench(const BenchOptions& o) {
-  Column c;
-  c.law = local_law(Laws{}, ModelSpec{});
-  c.normal_stress = 1e-4;
-  c.thickness = 96.0;
-  c.cells = 256;
-  c.bottom.fluidity = c.top.fluidity = 1e-4;
-  ModelSpec spec;
-  const int repeat = o.quick ? 5 : 51;
+  const auto scipy = o.skip_reference ? std::vector<ScipyRow>{} : scipy_rows(o.quick);
+  const bool have_scipy = !scipy.empty();
+  const std::vector<int> grids =
+      o.quick ? std::vector<int>{16, 64, 256} : std::vector<int>{16, 32, 64, 128, 256, 512, 1024};
   double check = 0;  // keeps the optimiser from dropping the work
-  const double sbc = median_seconds([&] { check += solve_steady_stress(c, 0.30, spec).wall_velocity; }, repeat);
-  const double rbc = median_seconds([&] { check += solve_steady_rate(c, 1e-2, spec).friction; }, repeat);
-  // Full start-up: momentum, fluidity and porosity from rest to steady state (RBC, V = 1e-2).
+  std::printf("gouge bench continuum: KK-NGF, Eq. 5, N = 1e-4, H = 96, A = 0.7, dirichlet g_w = 1e-4\n");
+  std::printf("(median seconds per solve; errors by gouge for both codes; ratio = SciPy / gouge at that error)\n\n");
+
+  // Steady SBC at mu = 0.30 against the closed form V(mu).
+  const double V_exact = analytic_wall_velocity(bench_column(16), 0.30);
+  std::printf("steady SBC, mu = 0.30: error of V against the closed form\n");
+  std::printf("%8s %12s %12s %12s %12s %10s\n", "cells", "gouge err", "gouge s", "SciPy err", "SciPy s", "ratio");
+  for (int cells : grids) {
+    const Column c = bench_column(cells);
+    SteadyProfile p;
+    const double t = median_seconds([&] { p = solve_steady_stress(c, 0.30, ModelSpec{}); }, o.quick ? 21 : 201);
+    check += p.wall_velocity;
+    std::printf("%8d %12.3e %12.3e", cells, std::abs(p.wall_velocity - V_exact) / V_exact, t);
+    const ScipyRow* r = find_row(scipy, "sbc", cells);
+    if (r && !r->answers.empty()) {
+      std::printf(" %12.3e %12.3e", std::abs(r->answers[0] - V_exact) / V_exact, r->seconds);
+      print_ratio(r->seconds, t);
+    } else {
+      std::printf(" %12s %12s %10s\n", "not run", "not run", "n/a");
+    }
+  }
+
+  // Steady RBC at V = 1e-2 (mu unknown) against the closed-form root.
+  const std::vector<double> roots = analytic_branches(bench_column(16), 1e-2, 1.0);
+  const double mu_exact = roots.empty() ? NAN : roots.back();
+  std::printf("\nsteady RBC, V = 1e-2 (mu unknown): error of mu against the closed-form root %.12f\n", mu_exact);
+  std::printf("%8s %12s %12s %12s %12s %10s %14s\n", "cells", "gouge err", "gouge s", "SciPy err", "SciPy s", "ratio",
+              "gouge DQ-Jac s");
+  for (int cells : grids) {
+    const Column c = bench_column(cells);
+    SteadyProfile p;
+    ModelSpec dq;
+    dq.exact_jacobian = false;
+    const double t = median_seconds([&] { p = solve_steady_rate(c, 1e-2, ModelSpec{}); }, o.quick ? 5 : 51);
+    const double t_dq = median_seconds([&] { check += solve_steady_rate(c, 1e-2, dq).friction; }, o.quick ? 5 : 51);
+    check += p.friction;
+    std::printf("%8d %12.3e %12.3e", cells, std::abs(p.friction - mu_exact) / mu_exact, t);
+    const ScipyRow* r = find_row(scipy, "rbc", cells);
+    if (r && !r->answers.empty()) {
+      std::printf(" %12.3e %12.3e", std::abs(r->answers[0] - mu_exact) / mu_exact, r->seconds);
+      std::printf(" %10.1f %14.3e\n", r->seconds / t, t_dq);
+    } else {
+      std::printf(" %12s %12s %10s %14.3e\n", "not run", "not run", "n/a", t_dq);
+    }
+  }
+
+  // Start-up from rest (momentum, fluidity, porosity), 256 cells, to t = 1000 inertial times:
+  // error of the top friction at t = 1, 10, 100, 1000 against gouge at rtol 1e-10.
+  const Column c = bench_column(256);
+  const double t_inertial = std::sqrt(units::grain_density / c.normal_stress);
+  TransientOptions startup;
+  startup.wall_velocity = 1e-2;
+  startup.max_time = 1000.0 * t_inertial;
+  ModelSpec tight;
+  tight.relative_tolerance = 1e-10;
+  tight.absolute_tolerance = 1e-13;
+  const std::vector<double> reference = startup_frictions(solve_transient(c, tight, startup), t_inertial);
+  std::vector<std::pair<double, double>> scipy_points;
+  for (const auto& r : scipy)
+    if (r.problem == "startup") scipy_points.emplace_back(worst_relative(r.answers, reference), r.seconds);
+  std::printf("\nstart-up from rest to t = 1000 t_i (momentum + fluidity + porosity), 256 cells: worst relative\n");
+  std::printf("error of the top friction at t = 1, 10, 100, 1000 t_i against gouge at rtol 1e-10\n");
+  std::printf("%8s %12s %12s %14s %10s %14s\n", "rtol", "gouge err", "gouge s", "SciPy s @err", "ratio",
+              "gouge DQ-Jac s");
+  const std::vector<double> tolerances =
+      o.quick ? std::vector<double>{1e-3, 1e-5} : std::vector<double>{1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+  for (double rtol : tolerances) {
+    ModelSpec spec, dq;
+    spec.relative_tolerance = dq.relative_tolerance = rtol;
+    spec.absolute_tolerance = dq.absolute_tolerance = 1e-3 * rtol;
+    dq.exact_jacobian = false;
+    TransientResult r;
+    const double t = median_seconds([&] { r = solve_transient(c, spec, startup); }, o.quick ? 1 : 3);
+    const double t_dq = median_seconds([&] { check += solve_transient(c, dq, startup).steps; }, o.quick ? 1 : 3);
+    const double error = worst_relative(startup_frictions(r, t_inertial), reference);
+    const double t_scipy = time_at_error(scipy_points, error);
+    std::printf("%8.0e %12.3e %12.3e", rtol, error, t);
+    if (std::isfinite(t_scipy))
+      std::printf(" %14.3e %10.1f %14.3e\n", t_scipy, t_scipy / t, t_dq);
+    else
+      std::printf(" %14s %10s %14.3e\n", have_scipy ? "outside range" : "not run", "n/a", t_dq);
+  }
+  if (have_scipy) {
+    std::printf("SciPy solve_ivp BDF points (rtol: error, s):");
+    for (const auto& r : scipy)
+      if (r.problem == "startup")
+        std::printf("  %.0e: %.3e, %.3e", r.setting, worst_relative(r.answers, reference), r.seconds);
+    std::printf("\n");
+  }
+
+  // The targets, at the defaults.
   TransientOptions full;
   full.wall_velocity = 1e-2;
-  const double startup_full = median_seconds([&] { check += solve_transient(c, spec, full).steps; }, o.quick ? 1 : 5);
-  // Fluidity start-up alone (quasistatic momentum, SBC mu = 0.30), SciPy's solve_ivp problem.
-  TransientOptions alone;
-  alone.drive = Drive::stress;
-  alone.shear_stress = 0.30 * c.normal_stress;
-  alone.inertia = false;
-  alone.dilatancy = false;
-  const double startup_alone = median_seconds([&] { check += solve_transient(c, spec, alone).steps; }, o.quick ? 1 : 5);
-  // 1e4 SBC points over mu in [0.262, 0.40] (each from scratch, as a sweep would).
+  const double startup_full =
+      median_seconds([&] { check += solve_transient(c, ModelSpec{}, full).steps; }, o.quick ? 1 : 5);
   const int points = o.quick ? 1000 : 10000;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < points; ++k)
-    check += solve_steady_stress(c, 0.262 + (0.40 - 0.262) * k / (points - 1), spec).friction;
+    check += solve_steady_stress(c, 0.262 + (0.40 - 0.262) * k / (points - 1), ModelSpec{}).friction;
   const double sweep = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e4 / points;
-
-  const auto ref = o.skip_reference ? std::map<std::string, double>{} : scipy_figures(o.quick);
-  std::printf("gouge bench continuum: KK-NGF, Eq. 5, N=1e-4, H=96, A=0.7, g_w=1e-4, 256 cells (median s per solve)\n");
-  std::printf("%-44s %12s %12s %10s %10s\n", "problem", "gouge", "SciPy", "speed-up", "target");
-  auto row = [&](const char* name, const char* key, double ours, const char* target) {
-    const auto it = ref.find(key);
-    if (it != ref.end())
-      std::printf("%-44s %12.3e %12.3e %10.1f %10s\n", name, ours, it->second, it->second / ours, target);
-    else
-      std::printf("%-44s %12.3e %12s %10s %10s\n", name, ours, "n/a", "n/a", target);
-  };
-  row("steady SBC (mu = 0.30)", "sbc", sbc, "2e-4 s");
-  row("steady RBC (V = 1e-2, mu unknown)", "rbc", rbc, "1e-3 s");
-  row("fluidity start-up alone (SBC, quasistatic)", "startup", startup_alone, "-");
-  row("full start-up (momentum+fluidity+porosity)", "startup", startup_full, "2e-2 s");
-  row("1e4-point SBC sweep", "sweep", sweep, "2 s");
-  if (ref.empty() && !o.skip_reference)
-    std::printf("(SciPy baseline not run: needs /usr/bin/python3 with python3-scipy, from the repository root)\n");
+  Column far = c;  // a dirichlet g_w far from g_loc (g_loc(0.30) = 1.1e-3)
+  far.bottom.fluidity = far.top.fluidity = 0.1;
+  const double sbc_far = median_seconds([&] { check += solve_steady_stress(far, 0.30, ModelSpec{}).friction; }, 51);
+  const double sbc = median_seconds([&] { check += solve_steady_stress(c, 0.30, ModelSpec{}).friction; }, 51);
+  const double rbc = median_seconds([&] { check += solve_steady_rate(c, 1e-2, ModelSpec{}).friction; }, 21);
+  double scipy_sweep = NAN;
+  for (const auto& r : scipy)
+    if (r.problem == "sweep") scipy_sweep = r.seconds;
+  std::printf("\ntargets (256 cells, default tolerances)         gouge s     target\n");
+  std::printf("full start-up, rest to strain 20               %10.3e   2.0e-02\n", startup_full);
+  std::printf("steady SBC, g_w = 1e-4                         %10.3e   1.0e-04\n", sbc);
+  std::printf("steady SBC, g_w = 0.1 (far from g_loc)         %10.3e   1.0e-04\n", sbc_far);
+  std::printf("steady RBC, V = 1e-2                           %10.3e   5.0e-04\n", rbc);
+  std::printf("1e4-point SBC sweep                            %10.3e   1.0e+00", sweep);
+  if (std::isfinite(scipy_sweep)) std::printf("   (SciPy %.3e, ratio %.1f)", scipy_sweep, scipy_sweep / sweep);
+  std::printf("\n");
+  if (!have_scipy && !o.skip_reference)
+    std::printf("(SciPy not run: needs /usr/bin/python3 with python3-scipy, from the repository root)\n");
   if (check == 0.12345) std::printf("\n");
   return 0;
 }
