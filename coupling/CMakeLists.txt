@@ -6,6 +6,7 @@ add_library(gouge_coupling
   commands.cpp
   compare_command.cpp
   continuum_run.cpp
+  continuum_sweep.cpp
   dem_command.cpp
   dem_result.cpp
   fit_command.cpp

@@ -17,7 +17,16 @@ namespace gouge {
 /// run.stop_inertial_number default).
 constexpr double stopped_inertial_number = 1e-5;
 
-namespace {}  // namespace
+namespace {
+
+/// CPU time of the calling thread (a solve runs on one thread; sweeps run several at once).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
 
 double summary_porosity(const continuum::SteadyProfile& p, double exclusion) {
   // Cell edges from the centres (edge_0 = 0, edge_{k+1} = 2 y_k - edge_k): a transient's cells
@@ -35,7 +44,7 @@ double summary_porosity(const continuum::SteadyProfile& p, double exclusion) {
 ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKind> model, bool transient) {
   using namespace continuum;
   ContinuumRun out;
-  const auto clock0 = std::clock();
+  const double cpu0 = thread_cpu_seconds();
   const auto wall0 = std::chrono::steady_clock::now();
   const double N = scene.dem.loading.normal_stress, H = scene.dem.sample.layer.thickness;
   ModelSpec spec = scene.model;
@@ -80,9 +89,57 @@ ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKin
   out.regime = out.profile.inertial_number < out.critical_inertial_number ? "localized" : "distributed";
   out.band_fraction =
       band_fraction(out.profile.shear_rate, out.profile.wall_velocity / std::max(out.profile.thickness, 1e-300));
-  out.cpu_seconds = static_cast<double>(std::clock() - clock0) / CLOCKS_PER_SEC;
+  out.cpu_seconds = thread_cpu_seconds() - cpu0;
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;
+}
+
+ResultFile continuum_result(const std::string& toml, const ContinuumRun& run) {
+  ResultFile r;
+  r.engine = "continuum";
+  r.state = run.state;
+  r.scene_toml = toml;
+  const auto& p = run.profile;
+  r.text = {{"state", run.state},
+            {"message", p.message},
+            {"model", continuum::to_string(run.model)},
+            {"model_reason", run.reason},
+            {"regime", run.regime}};
+  r.summary = {{"inertial_number", p.inertial_number},
+               {"friction", p.friction},
+               {"porosity", run.porosity},
+               {"normal_stress", p.normal_stress},
+               {"wall_velocity", p.wall_velocity},
+               {"thickness", p.thickness},
+               {"critical_inertial_number", run.critical_inertial_number},
+               {"band_fraction", run.band_fraction},
+               {"roots", static_cast<double>(p.roots)},
+               {"steps", static_cast<double>(run.steps)},
+               {"cpu_seconds", run.cpu_seconds},
+               {"wall_seconds", run.wall_seconds},
+               {"threads", 1.0}};
+  r.y = p.y;
+  r.velocity_x = p.velocity;
+  r.shear_rate = p.shear_rate;
+  r.porosity = p.porosity;
+  r.profiles = {{"y", p.y},
+                {"velocity_x", p.velocity},
+                {"shear_rate", p.shear_rate},
+                {"porosity", p.porosity},
+                {"fluidity", p.fluidity},
+                {"stress_xy", std::vector<double>(p.y.size(), p.friction * p.normal_stress)},
+                {"stress_yy", std::vector<double>(p.y.size(), p.normal_stress)}};
+  if (run.transient) {
+    const auto& t = *run.transient;
+    r.series = {{"time", t.time},
+                {"strain", t.strain},
+                {"top_velocity_x", t.top_velocity_x},
+                {"thickness", t.thickness},
+                {"friction_boundary", t.friction_boundary},
+                {"porosity", t.porosity},
+                {"com_velocity_x", t.com_velocity_x}};
+  }
+  return r;
 }
 
 void write_continuum_result(const std::string& path, const std::string& toml, const ContinuumRun& run) {
@@ -92,52 +149,23 @@ void write_continuum_result(const std::string& path, const std::string& toml, co
       if (!std::isfinite(v))
         throw std::runtime_error("continuum solve failed with non-finite values: " + run.profile.message);
   }
+  const ResultFile r = continuum_result(toml, run);
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     H5Handle file = create_file(tmp);
-    write_scene_group(file, toml, std::string("continuum"));
-    const auto& p = run.profile;
+    write_scene_group(file, toml, r.engine);
     {
       H5Handle g = create_group(file, "summary");
-      write_attribute(g, "state", run.state);
-      write_attribute(g, "message", p.message);
-      write_attribute(g, "model", std::string(continuum::to_string(run.model)));
-      write_attribute(g, "model_reason", run.reason);
-      write_attribute(g, "inertial_number", p.inertial_number);
-      write_attribute(g, "friction", p.friction);
-      write_attribute(g, "porosity", run.porosity);
-      write_attribute(g, "normal_stress", p.normal_stress);
-      write_attribute(g, "wall_velocity", p.wall_velocity);
-      write_attribute(g, "thickness", p.thickness);
-      write_attribute(g, "critical_inertial_number", run.critical_inertial_number);
-      write_attribute(g, "regime", run.regime);
-      write_attribute(g, "band_fraction", run.band_fraction);
-      write_attribute(g, "roots", static_cast<double>(p.roots));
-      write_attribute(g, "steps", static_cast<double>(run.steps));
-      write_attribute(g, "cpu_seconds", run.cpu_seconds);
-      write_attribute(g, "wall_seconds", run.wall_seconds);
-      write_attribute(g, "threads", 1.0);
+      for (const auto& [name, value] : r.text) write_attribute(g, name, value);
+      for (const auto& [name, value] : r.summary) write_attribute(g, name, value);
     }
     {
       H5Handle g = create_group(file, "profiles");
-      write_dataset(g, "y", p.y);
-      write_dataset(g, "velocity_x", p.velocity);
-      write_dataset(g, "shear_rate", p.shear_rate);
-      write_dataset(g, "porosity", p.porosity);
-      write_dataset(g, "fluidity", p.fluidity);
-      write_dataset(g, "stress_xy", std::vector<double>(p.y.size(), p.friction * p.normal_stress));
-      write_dataset(g, "stress_yy", std::vector<double>(p.y.size(), p.normal_stress));
+      for (const auto& [name, values] : r.profiles) write_dataset(g, name, values);
     }
-    if (run.transient) {
-      const auto& t = *run.transient;
+    if (!r.series.empty()) {
       H5Handle g = create_group(file, "series");
-      write_dataset(g, "time", t.time);
-      write_dataset(g, "strain", t.strain);
-      write_dataset(g, "top_velocity_x", t.top_velocity_x);
-      write_dataset(g, "thickness", t.thickness);
-      write_dataset(g, "friction_boundary", t.friction_boundary);
-      write_dataset(g, "porosity", t.porosity);
-      write_dataset(g, "com_velocity_x", t.com_velocity_x);
+      for (const auto& [name, values] : r.series) write_dataset(g, name, values);
     }
   }
   std::filesystem::rename(tmp, path);

@@ -7,6 +7,7 @@
 #include "continuum/model_choice.hpp"
 #include "continuum/steady_solver.hpp"
 #include "continuum/transient_solver.hpp"
+#include "coupling/result_reader.hpp"
 #include "coupling/scene_file.hpp"
 
 namespace gouge {
@@ -32,6 +33,9 @@ double summary_porosity(const continuum::SteadyProfile& profile, double exclusio
 
 ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKind> model, bool transient);
 
+/// The result of a run as the result file holds it (what write_continuum_result writes and
+/// read_result reads back; the Python module returns it without a file).
+ResultFile continuum_result(const std::string& scene_toml, const ContinuumRun& run);
 void write_continuum_result(const std::string& path, const std::string& scene_toml, const ContinuumRun& run);
 
 }  // namespace gouge

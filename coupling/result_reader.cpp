@@ -72,6 +72,34 @@ ResultFile read_result(const std::string& path) {
 
 namespace {
 
+/// Names of the 1D numeric datasets directly under a group (others, such as 2D snapshots, are
+/// read by name where they are needed).
+std::vector<std::string> one_dimensional_datasets(hid_t file, const std::string& group) {
+  using namespace io;
+  H5Handle g = open_group(file, group);
+  std::vector<std::string> names, out;
+  hsize_t position = 0;
+  const herr_t listed = H5Literate(
+      g, H5_INDEX_NAME, H5_ITER_NATIVE, &position,
+      [](hid_t, const char* name, const H5L_info_t*, void* all) -> herr_t {
+        static_cast<std::vector<std::string>*>(all)->emplace_back(name);
+        return 0;
+      },
+      &names);
+  if (listed < 0) throw std::invalid_argument("/" + group + ": its members cannot be listed");
+  for (const std::string& name : names) {
+    H5O_info_t info;
+    if (H5Oget_info_by_name2(g, name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_DATASET)
+      continue;
+    H5Handle set(check(H5Dopen2(g, name.c_str(), H5P_DEFAULT), "H5Dopen2(" + name + ")"));
+    H5Handle space(check(H5Dget_space(set), "H5Dget_space"));
+    H5Handle type(check(H5Dget_type(set), "H5Dget_type"));
+    const H5T_class_t kind = H5Tget_class(type);
+    if (H5Sget_simple_extent_ndims(space) == 1 && (kind == H5T_FLOAT || kind == H5T_INTEGER)) out.push_back(name);
+  }
+  return out;
+}
+
 ResultFile read_layout(const std::string& path) {
   using namespace io;
   ResultFile r;
@@ -106,6 +134,13 @@ ResultFile read_layout(const std::string& path) {
     H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
     const H5T_class_t kind = H5Tget_class(type);
     if (kind == H5T_FLOAT || kind == H5T_INTEGER) r.summary[name] = read_double_attribute(summary, name);
+    if (kind == H5T_STRING) r.text[name] = read_string_attribute(summary, name);
+  }
+  for (const char* group : {"profiles", "series"}) {
+    if (!has_object(file, std::string("/") + group)) continue;
+    auto& into = std::string(group) == "profiles" ? r.profiles : r.series;
+    for (const std::string& name : one_dimensional_datasets(file, group))
+      into[name] = read_dataset(file, std::string("/") + group + "/" + name);
   }
   r.y = read_dataset(file, "/profiles/y");
   r.velocity_x = read_dataset(file, "/profiles/velocity_x");

@@ -356,15 +356,35 @@ Scene scene_from_table(const toml::table& root) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::vector<std::string>& overrides, const std::string& source) {
-  toml::table root;
+namespace {
+
+toml::table parse_table(const std::string& text, const std::string& source) {
   try {
-    root = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << source << ": TOML syntax error at line " << e.source().begin.line << ": " << e.description();
     throw std::invalid_argument(msg.str());
   }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::vector<std::string>& overrides, const std::string& source) {
+  toml::table root = parse_table(text, source);
+  for (const auto& o : overrides) apply_override(root, o);
+  return scene_from_table(root);
+}
+
+struct SceneTemplate::Table {
+  toml::table root;
+};
+
+SceneTemplate::SceneTemplate(const std::string& text, const std::string& source)
+    : table_(std::make_shared<const Table>(Table{parse_table(text, source)})) {}
+
+Scene SceneTemplate::with(const std::vector<std::string>& overrides) const {
+  toml::table root = table_->root;
   for (const auto& o : overrides) apply_override(root, o);
   return scene_from_table(root);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The scene file (TOML) of the user contract: parsing with unknown-key and type checks,
 // `--set key=value` overrides, validation, and the effective scene written back as TOML.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,18 @@ struct Scene {
 Scene parse_scene(const std::string& toml_text, const std::vector<std::string>& overrides = {},
                   const std::string& source = "scene");
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// A scene's TOML parsed once; each with() applies `--set` overrides to a copy and validates it
+/// (sweeps over many points parse the text once). Thread-safe: with() is const.
+class SceneTemplate {
+ public:
+  explicit SceneTemplate(const std::string& toml_text, const std::string& source = "scene");
+  Scene with(const std::vector<std::string>& overrides) const;
+
+ private:
+  struct Table;
+  std::shared_ptr<const Table> table_;
+};
 
 /// The full effective scene (all defaults filled in) as TOML.
 std::string to_toml(const Scene& scene);
