@@ -45,6 +45,18 @@ if(GOUGE_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 
+# The Python module (coupling/python, docs/python.md), built for Debian's /usr/bin/python3: the
+# libraries are then position-independent so that the module can link them.
+option(GOUGE_PYTHON "Build the Python module when pybind11 is found" ON)
+if(GOUGE_PYTHON)
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the interpreter the Python module is built for")
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  endif()
+endif()
+
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE GOUGE_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT GOUGE_GIT_HASH)

@@ -40,3 +40,9 @@ endif()
 
 add_executable(gouge main.cpp)
 target_link_libraries(gouge PRIVATE gouge_coupling CLI11::CLI11)
+
+if(pybind11_FOUND)
+  pybind11_add_module(gouge_python NO_EXTRAS python/module.cpp)
+  set_target_properties(gouge_python PROPERTIES OUTPUT_NAME gouge LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(gouge_python PRIVATE gouge_coupling tomlplusplus::tomlplusplus)
+endif()

@@ -17,5 +17,7 @@ int run_dem_bench(const BenchOptions& options);
 int run_continuum_bench(const BenchOptions& options);
 int run_precision_bench(const BenchOptions& options);
 int run_stability_map(const BenchOptions& options);
+/// 1e4 steady SBC points of one scene through the in-process sweep (what gouge.sweep calls).
+int run_sweep_bench(const BenchOptions& options);
 
 }  // namespace gouge

@@ -18,6 +18,7 @@
 #include "continuum/steady_solver.hpp"
 #include "continuum/transient_solver.hpp"
 #include "coupling/bench.hpp"
+#include "coupling/continuum_sweep.hpp"
 
 namespace gouge {
 
@@ -403,6 +404,35 @@ int run_stability_map(const BenchOptions& o) {
       if (csv) std::fprintf(csv, "%s,%g,%.4g,%s,%s,%s\n", m.name, I, H / xi, outcome.c_str(), mu_text, band_text);
     }
   if (csv) std::fclose(csv);
+  return 0;
+}
+
+}  // namespace gouge
+
+namespace gouge {
+
+// The sweep bench/python_sweep.py times from Python: steady SBC, H = 96, N = 1e-4, default
+// model (KK-NGF, 256 cells, dirichlet g_w = 1e-4), stress ratio over [0.262, 0.40].
+int run_sweep_bench(const BenchOptions& o) {
+  const SceneTemplate scene("[layer]\nthickness = 96\n[loading]\nmode = \"stress\"\nnormal_stress = 1e-4\n",
+                            "bench sweep scene");
+  const int points = o.quick ? 1000 : 10000;
+  SweepAxis axis{"loading.stress_ratio", {}};
+  char value[32];
+  for (int k = 0; k < points; ++k) {
+    std::snprintf(value, sizeof value, "%.17g", 0.262 + (0.40 - 0.262) * k / (points - 1));
+    axis.values.emplace_back(value);
+  }
+  std::printf("gouge bench sweep: %d steady SBC points (H = 96, N = 1e-4, KK-NGF, 256 cells)\n", points);
+  for (int threads : {1, 0}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const ContinuumSweep r = sweep_continuum(scene, {axis}, std::nullopt, threads);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::size_t steady = 0;
+    for (const auto& s : r.state) steady += s == "steady";
+    std::printf("threads %s: %.4f s (%.2f us per point), %zu of %d steady\n", threads ? "1" : "all", seconds,
+                1e6 * seconds / points, steady, points);
+  }
   return 0;
 }
 

@@ -207,6 +207,7 @@ int run_bench(const BenchOptions& o) {
   if (o.what == "continuum") return run_continuum_bench(o);
   if (o.what == "precision") return run_precision_bench(o);
   if (o.what == "stability") return run_stability_map(o);
+  if (o.what == "sweep") return run_sweep_bench(o);
   return run_dem_bench(o);
 }
 

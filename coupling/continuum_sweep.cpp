@@ -11,7 +11,8 @@
 namespace gouge {
 
 ContinuumSweep sweep_continuum(const SceneTemplate& base, const std::vector<SweepAxis>& axes,
-                               std::optional<continuum::ModelKind> model, int threads) {
+                               std::optional<continuum::ModelKind> model, int threads,
+                               const std::vector<std::string>& common, const std::function<void(Scene&)>& adjust) {
   ContinuumSweep out;
   std::size_t points = 1;
   for (const auto& axis : axes) {
@@ -24,13 +25,14 @@ ContinuumSweep sweep_continuum(const SceneTemplate& base, const std::vector<Swee
   std::vector<Scene> scenes;
   scenes.reserve(points);
   for (std::size_t i = 0; i < points; ++i) {
-    std::vector<std::string> sets;
+    std::vector<std::string> sets = common;
     std::size_t rest = i;
     for (std::size_t a = axes.size(); a-- > 0;) {
       sets.push_back(axes[a].key + "=" + axes[a].values[rest % axes[a].values.size()]);
       rest /= axes[a].values.size();
     }
     scenes.push_back(base.with(sets));
+    if (adjust) adjust(scenes.back());
   }
   for (auto* v : {&out.friction, &out.inertial_number, &out.wall_velocity, &out.porosity, &out.thickness,
                   &out.band_fraction, &out.cpu_seconds})

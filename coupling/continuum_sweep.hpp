@@ -1,6 +1,7 @@
 #pragma once
 // Many steady continuum solves of one scene over a grid of `--set` values, in-process and on
 // several threads: what `gouge.sweep` calls from Python and `gouge bench sweep` times.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,9 +24,13 @@ struct ContinuumSweep {
   std::vector<std::string> state, model;
 };
 
-/// threads: 0 picks the hardware's count. Throws std::invalid_argument naming the key of the
-/// first grid point whose scene is refused (before any solve runs).
+/// threads: 0 picks the hardware's count. `common` overrides apply to every point before the
+/// axes' values, `adjust` (if set) to every point's scene after them (e.g. fitted laws).
+/// Throws std::invalid_argument naming the key of the first grid point whose scene is refused
+/// (before any solve runs).
 ContinuumSweep sweep_continuum(const SceneTemplate& scene, const std::vector<SweepAxis>& axes,
-                               std::optional<continuum::ModelKind> model, int threads);
+                               std::optional<continuum::ModelKind> model, int threads,
+                               const std::vector<std::string>& common = {},
+                               const std::function<void(Scene&)>& adjust = {});
 
 }  // namespace gouge

@@ -28,6 +28,7 @@ class OutputObserver : public dem::RunObserver {
     std::snprintf(detail, sizeof detail, "strain %.3f/%.3g  t=%.4g  mu=%.3f", run.strain(), run.scene.run.strain,
                   run.system.time, run.series.back().friction_boundary);
     progress_.update(std::min(1.0, run.strain() / run.scene.run.strain), detail);
+    if (options_.on_sample) options_.on_sample(run.strain(), run.scene.run.strain, run.series.back().friction_boundary);
   }
   void trajectory_frame(const dem::ShearRun& run) override {
     if (trajectory_) trajectory_->append(run);
@@ -53,7 +54,8 @@ class OutputObserver : public dem::RunObserver {
 }  // namespace
 
 int run_dem(const DemOptions& o) {
-  const Scene scene = load_scene(o.scene_path, o.overrides);
+  const Scene scene = o.scene_text.empty() ? load_scene(o.scene_path, o.overrides)
+                                           : parse_scene(o.scene_text, o.overrides, o.scene_path);
   const std::string toml = to_toml(scene);
   if (o.threads < 0 || o.threads > 256)
     throw std::invalid_argument("--threads = " + std::to_string(o.threads) + ": allowed range [1, 256] or auto");

@@ -1,5 +1,6 @@
 #pragma once
 // `gouge dem`: prepare (or reuse) a sample, shear it, checkpoint, write the result file.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,11 @@ struct DemOptions {
   bool resume = false;
   bool quiet = false;
   std::string cache_dir;  ///< empty: io::default_cache_dir()
+  /// The scene as TOML text instead of scene_path (scene_path then only names it in messages).
+  std::string scene_text;
+  /// Called at every sample with (strain, target strain, boundary friction); may throw to stop
+  /// the run (its last checkpoint stays).
+  std::function<void(double, double, double)> on_sample;
 };
 
 /// Returns the process exit status (0 ok, 1 run failed); throws std::invalid_argument on bad input.

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-15}
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DGOUGE_SANITIZE=ON -DGOUGE_FUZZ=ON -DGOUGE_MPI=OFF > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
+  -DGOUGE_SANITIZE=ON -DGOUGE_FUZZ=ON -DGOUGE_MPI=OFF -DGOUGE_PYTHON=OFF > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
 cmake --build build-asan -j"$(nproc)" --target continuum_tests coupling_tests dem_tests fuzz_scene fuzz_fit_file \
   fuzz_checkpoint fuzz_result >> build-asan.log 2>&1 || { tail -40 build-asan.log; exit 1; }
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -61,3 +61,13 @@ if(GOUGE_FUZZ)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# The Python module (docs/python.md), by Debian's pytest under /usr/bin/python3.
+if(TARGET gouge_python)
+  add_test(NAME python_module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GOUGE_CLI=$<TARGET_FILE:gouge>;PYTHONDONTWRITEBYTECODE=1")
+elseif(GOUGE_PYTHON)
+  add_test(NAME python_module_not_built
+    COMMAND sh -c "echo 'the Python module was not built: pybind11-dev missing (scripts/setup.sh installs it)'; exit 1")
+endif()
