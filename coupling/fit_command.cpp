@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +16,8 @@ FitReport fit_runs(const FitOptions& o) {
   if (o.inputs.empty()) throw std::invalid_argument("gouge fit: no result files given (the fit set is empty)");
   FitReport report;
   std::vector<double> I_rbc, mu_rbc, mu_err, I_all, phi, phi_err;
+  std::vector<std::size_t> rbc_group, all_group;  // replicate groups: the same scene but for run.seed
+  std::map<std::string, std::size_t> groups;
   std::vector<double> sbc_mu, sbc_N, sbc_I, sbc_I_err;
   std::vector<double> band_I, inside, outside;
   std::vector<double> tail_mu, tail_length, tail_err, wall_ratio;
@@ -29,6 +32,10 @@ FitReport fit_runs(const FitOptions& o) {
       continue;
     }
     ++report.runs;
+    Scene replicate = r.scene;
+    replicate.dem.sample.seed = 0;
+    const std::size_t group = groups.emplace(to_toml(replicate), groups.size()).first->second;
+    all_group.push_back(group);
     const double I = r.get("inertial_number");
     I_all.push_back(I);
     phi.push_back(r.get("porosity"));
@@ -37,6 +44,7 @@ FitReport fit_runs(const FitOptions& o) {
       I_rbc.push_back(I);
       mu_rbc.push_back(r.get("friction"));
       mu_err.push_back(std::max(r.get("friction_err"), 1e-4));
+      rbc_group.push_back(group);
     } else {
       sbc_mu.push_back(r.get("friction"));
       sbc_N.push_back(r.get("normal_stress"));
@@ -67,6 +75,12 @@ FitReport fit_runs(const FitOptions& o) {
     throw std::invalid_argument("gouge fit: none of the files holds a steady run (the fit set is empty)");
   report.inertial_min = *std::min_element(I_all.begin(), I_all.end());
   report.inertial_max = *std::max_element(I_all.begin(), I_all.end());
+  // Errors include the sample-to-sample scatter the replicates show, added in quadrature to
+  // every run's time-batch error (runs without replicates get the pooled value too).
+  report.friction_scatter = fit::sample_scatter(mu_rbc, mu_err, rbc_group);
+  report.porosity_scatter = fit::sample_scatter(phi, phi_err, all_group);
+  for (double& e : mu_err) e = std::hypot(e, report.friction_scatter.sigma);
+  for (double& e : phi_err) e = std::hypot(e, report.porosity_scatter.sigma);
   auto power = [&](const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& s, double c,
                    double a, double b) {
     return o.bootstrap > 0 ? fit::fit_power_law_bootstrap(x, y, s, c, a, b, o.bootstrap, 1)
@@ -119,6 +133,12 @@ std::string fit_file_text(const FitReport& r) {
     << "\ninertial_number_range = [" << r.inertial_min << ", " << r.inertial_max << "]\n"
     << "friction_status = \"" << fit::to_string(r.friction.status) << "\"\nporosity_status = \""
     << fit::to_string(r.porosity.status) << "\"\nc_N_status = \"" << fit::to_string(r.c_N.status) << "\"\n";
+  t << "# sample-to-sample scatter from replicate runs (same scene, another seed), added in quadrature to every "
+       "run's batch error\nreplicate_groups = "
+    << r.friction_scatter.groups << "\nreplicate_runs = " << r.friction_scatter.runs
+    << "\nsample_scatter_friction = " << r.friction_scatter.sigma
+    << "\nreplicate_groups_porosity = " << r.porosity_scatter.groups
+    << "\nsample_scatter_porosity = " << r.porosity_scatter.sigma << "\n";
   t << "tails = " << r.tail_count << "\ntail_scaling_status = \"" << fit::to_string(r.tails.status) << "\"\n";
   if (r.tails.status == fit::FitStatus::converged)
     t << "tail_exponent = " << r.tails.alpha << "\ntail_exponent_err = " << r.tails.alpha_err
@@ -167,6 +187,9 @@ int run_fit(const FitOptions& o) {
                 r.friction.chi2_dof);
   else
     std::printf(" (%s)", r.friction.message.c_str());
+  if (r.friction_scatter.groups > 0)
+    std::printf(" (sample scatter %.4f from %zu replicate groups)", r.friction_scatter.sigma,
+                r.friction_scatter.groups);
   std::printf("; phi: %s", fit::to_string(r.porosity.status));
   if (r.porosity.status == fit::FitStatus::converged)
     std::printf(" phi_qs=%.5f a=%.3f b=%.3f", r.porosity.offset, r.porosity.amplitude, r.porosity.exponent);

@@ -31,6 +31,7 @@ struct FitReport {
   double wall_fluidity_ratio = 0, wall_fluidity_ratio_err = 0;
   double band_inertial_limit = 0;
   std::size_t runs = 0;
+  fit::SampleScatter friction_scatter, porosity_scatter;  ///< from replicate runs (seeds)
   double inertial_min = 0, inertial_max = 0;
 };
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -229,6 +230,28 @@ TailFit fit_tail(const std::vector<double>& y, const std::vector<double>& rate, 
   out.length_err = slope_err / (slope * slope);
   out.amplitude = sign * std::exp(intercept);
   out.status = FitStatus::converged;
+  return out;
+}
+
+SampleScatter sample_scatter(const std::vector<double>& values, const std::vector<double>& errors,
+                             const std::vector<std::size_t>& group) {
+  std::map<std::size_t, std::vector<std::size_t>> members;
+  for (std::size_t k = 0; k < values.size(); ++k) members[group[k]].push_back(k);
+  SampleScatter out;
+  double excess = 0, weight = 0;
+  for (const auto& [g, ks] : members) {
+    if (ks.size() < 2) continue;
+    const double n = static_cast<double>(ks.size());
+    double mean = 0, batch = 0;
+    for (std::size_t k : ks) mean += values[k] / n, batch += errors[k] * errors[k] / n;
+    double var = 0;
+    for (std::size_t k : ks) var += (values[k] - mean) * (values[k] - mean) / (n - 1);
+    excess += (n - 1) * (var - batch);
+    weight += n - 1;
+    ++out.groups;
+    out.runs += ks.size();
+  }
+  if (weight > 0) out.sigma = std::sqrt(std::max(0.0, excess / weight));
   return out;
 }
 

@@ -57,6 +57,17 @@ struct TailFit {
 TailFit fit_tail(const std::vector<double>& y, const std::vector<double>& shear_rate, double thickness, int wall,
                  double bulk, double max_distance, double floor_fraction = 0.05);
 
+/// Sample-to-sample scatter from replicates (runs that differ only in their seed): the pooled
+/// excess of each group's variance over its mean squared batch error,
+///   sigma_s^2 = max(0, sum_g (n_g - 1) (s_g^2 - mean_g err^2) / sum_g (n_g - 1)),
+/// s_g^2 the group's sample variance. A point alone in its group contributes nothing.
+struct SampleScatter {
+  double sigma = 0;
+  std::size_t groups = 0, runs = 0;  ///< groups with >= 2 runs, and the runs in them
+};
+SampleScatter sample_scatter(const std::vector<double>& values, const std::vector<double>& errors,
+                             const std::vector<std::size_t>& group);
+
 /// Mean of values and its standard error (sample std / sqrt(n); 0 for fewer than two values).
 struct MeanError {
   double mean = 0, error = 0;

@@ -63,7 +63,7 @@ LocalizationReport analyse_localization(const std::vector<std::vector<double>>& 
   out.null_threshold = null[null.size() / 20];
   std::vector<double> centres;
   for (std::size_t k = 0; k < out.index.size(); ++k)
-    if (out.index[k] < out.null_threshold) centres.push_back(out.centre[k]);
+    if (out.index[k] < std::min(out.null_threshold, banded_index)) centres.push_back(out.centre[k]);
   out.banded_fraction = static_cast<double>(centres.size()) / static_cast<double>(out.index.size());
   if (centres.size() > 1) {
     double m = 0, s = 0;

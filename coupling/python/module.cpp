@@ -21,6 +21,7 @@
 #include "coupling/continuum_run.hpp"
 #include "coupling/continuum_sweep.hpp"
 #include "coupling/dem_command.hpp"
+#include "coupling/localization.hpp"
 #include "coupling/result_reader.hpp"
 #include "coupling/scene_file.hpp"
 
@@ -312,6 +313,36 @@ Result dem(const py::object& scene, const std::string& output, int threads, bool
   return read(output);
 }
 
+std::vector<std::vector<double>> rows_of(const py::object& m, const char* what) {
+  if (m.is_none()) throw std::invalid_argument(std::string("gouge.localization: the result has no /snapshots/") + what);
+  const auto a = m.cast<py::array_t<double, py::array::forcecast>>();
+  const auto v = a.unchecked<2>();
+  std::vector<std::vector<double>> out(v.shape(0), std::vector<double>(v.shape(1)));
+  for (py::ssize_t i = 0; i < v.shape(0); ++i)
+    for (py::ssize_t j = 0; j < v.shape(1); ++j) out[i][j] = v(i, j);
+  return out;
+}
+
+/// coupling/localization.hpp on a DEM result's snapshots.
+py::dict localization(const Result& r) {
+  const auto velocity = rows_of(r.snapshot_velocity, "velocity_x");
+  const auto porosity = rows_of(r.snapshot_porosity, "porosity");
+  const auto y = r.profiles["y"].cast<std::vector<double>>();
+  const double V = r.summary["wall_velocity"].cast<double>(), H = r.summary["thickness"].cast<double>();
+  const LocalizationReport loc = analyse_localization(velocity, porosity, y, V, H);
+  py::dict out;
+  out["index"] = array(loc.index);
+  out["centre"] = array(loc.centre);
+  out["null_threshold"] = loc.null_threshold;
+  out["banded_index"] = banded_index;
+  out["banded_fraction"] = loc.banded_fraction;
+  out["centre_spread"] = loc.centre_spread;
+  out["porosity_inside"] = loc.porosity_inside;
+  out["porosity_outside"] = loc.porosity_outside;
+  out["frames"] = loc.frames;
+  return out;
+}
+
 Laws read_fit(const std::string& path) {
   Scene s;
   apply_fit_file(s, path);
@@ -414,6 +445,10 @@ PYBIND11_MODULE(gouge, m) {
         "(first key slowest). threads = 0: all cores.");
   m.def("read", &gouge::python::read, py::arg("path"),
         "Any gouge result file (DEM, continuum, LAMMPS engine) as a Result");
+  m.def("localization", &gouge::python::localization, py::arg("result"),
+        "Localization of a DEM result from its snapshots (coupling/localization.hpp): per-frame index "
+        "(narrowest window holding 80% of the velocity jump, share of H) and centre, banded_fraction, "
+        "centre_spread, porosity inside / outside the fast zones");
   m.def("read_fit", &gouge::python::read_fit, py::arg("path"),
         "The laws of a `gouge fit` file, with their 95% intervals");
   m.def("dem", &gouge::python::dem, py::arg("scene"), py::kw_only(), py::arg("output") = "dem.h5",

@@ -130,5 +130,68 @@ TEST(Localization, SeparatesASyntheticBandFromALinearProfileAgainstTheNull) {
   EXPECT_GT(banded.centre_spread, 4.0);     // the band migrates
 }
 
+TEST(Localization, SpatiallyCorrelatedFluctuationsOfUniformShearAreNotBands) {
+  // Uniform shear plus smooth fluctuations: sine modes 1-4 of H with the rms amplitudes the
+  // DEM's instantaneous profiles have at I = 1e-2, H = 96 (0.015, 0.03, 0.02, 0.015 V;
+  // data/rbc_H96/runs_high/scene3.h5). White noise of the measured second differences cannot
+  // reproduce them, so against that null alone many such frames counted as banded; the
+  // geometric bound keeps them out.
+  const double H = 96, V = 1.0;
+  std::vector<double> y;
+  for (int k = 0; k < 48; ++k) y.push_back(2.0 * k + 1.0);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<std::vector<double>> frames, porosity;
+  for (int f = 0; f < 80; ++f) {
+    std::vector<double> v, p(y.size(), 0.19);
+    const double a[4] = {0.015 * gauss(rng), 0.03 * gauss(rng), 0.02 * gauss(rng), 0.015 * gauss(rng)};
+    for (double yk : y) {
+      double fluctuation = 0;
+      for (int m = 0; m < 4; ++m) fluctuation += a[m] * std::sin((m + 1) * M_PI * yk / H);
+      v.push_back(V * (yk / H + fluctuation) + 0.002 * gauss(rng));
+    }
+    frames.push_back(v);
+    porosity.push_back(p);
+  }
+  const LocalizationReport r = analyse_localization(frames, porosity, y, V, H);
+  EXPECT_LT(r.null_threshold, 0.8);  // the white-noise null sits close to the uniform index ...
+  std::size_t below_null = 0;
+  for (double index : r.index) below_null += index < r.null_threshold;
+  EXPECT_GT(below_null, r.frames / 4);  // ... and these fluctuations fall below it often,
+  EXPECT_EQ(r.banded_fraction, 0.0);    // but none reaches a band's index
+}
+
+}  // namespace
+}  // namespace gouge
+
+namespace gouge {
+namespace {
+
+TEST(SampleScatter, RecoversTheScatterBetweenSeedsBeyondTheBatchErrors) {
+  // 40 groups of 3 "seeds": each run = group value + sample offset (sigma_s = 0.004) + batch
+  // noise (its stated error 0.002). The pooled excess variance estimates sigma_s^2 from 80
+  // degrees of freedom: relative error of sigma_s ~ 1/sqrt(2 * 80) x (1 + (0.002/0.004)^2) ~ 10%,
+  // so 30% is a 3-sigma bound. Lone runs do not count; no scatter beyond the errors gives ~0.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<double> values, errors, flat;
+  std::vector<std::size_t> group;
+  for (std::size_t g = 0; g < 40; ++g)
+    for (int s = 0; s < 3; ++s) {
+      const double base = 0.26 + 0.001 * g, batch = 0.002 * gauss(rng);
+      values.push_back(base + 0.004 * gauss(rng) + batch);
+      flat.push_back(base + batch);
+      errors.push_back(0.002);
+      group.push_back(g);
+    }
+  values.push_back(1.0), errors.push_back(0.002), group.push_back(99);  // alone: ignored
+  flat.push_back(1.0);
+  const fit::SampleScatter s = fit::sample_scatter(values, errors, group);
+  EXPECT_EQ(s.groups, 40u);
+  EXPECT_EQ(s.runs, 120u);
+  EXPECT_NEAR(s.sigma, 0.004, 0.3 * 0.004);
+  EXPECT_LT(fit::sample_scatter(flat, errors, group).sigma, 0.0015);  // batch errors explain it all
+}
+
 }  // namespace
 }  // namespace gouge
