@@ -89,7 +89,9 @@ std::vector<std::pair<std::string, Column>> variants() {
 TEST(ExactJacobian, SteadyStressMatchesDifferenceQuotients) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.5, 1.5);
-  for (const auto& [name, c] : variants()) {
+  for (const auto& variant : variants()) {  // (no structured bindings: lambdas capture them only from C++20)
+    const std::string& name = variant.first;
+    const Column& c = variant.second;
     for (double mu : {0.22, 0.29, 0.36}) {
       std::vector<double> g(c.cells), scale(c.cells, 1e-4);
       for (auto& x : g) x = 1e-4 * unit(rng);
@@ -106,7 +108,9 @@ TEST(ExactJacobian, SteadyRateMatchesDifferenceQuotients) {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> unit(0.5, 1.5);
   const double V = 1e-2;
-  for (const auto& [name, c] : variants()) {
+  for (const auto& variant : variants()) {  // (no structured bindings: lambdas capture them only from C++20)
+    const std::string& name = variant.first;
+    const Column& c = variant.second;
     const int n = c.cells;
     std::vector<double> u(3 * n), scale(3 * n);
     for (int j = 0; j < n; ++j) {
@@ -145,7 +149,9 @@ void random_transient_state(const Column& c, std::mt19937_64& rng, std::vector<d
 TEST(ExactJacobian, TransientIterationMatrixMatchesDifferenceQuotients) {
   std::mt19937_64 rng(13);
   const double cj = 7.5, t = 40.0;
-  for (const auto& [name, c] : variants()) {
+  for (const auto& variant : variants()) {  // (no structured bindings: lambdas capture them only from C++20)
+    const std::string& name = variant.first;
+    const Column& c = variant.second;
     TransientOptions rate, stress, quasistatic;
     rate.wall_velocity = 1e-2;
     stress.drive = quasistatic.drive = Drive::stress;
@@ -153,8 +159,10 @@ TEST(ExactJacobian, TransientIterationMatrixMatchesDifferenceQuotients) {
     quasistatic.inertia = false;
     TransientOptions rigid = rate;
     rigid.dilatancy = false;
-    for (const auto& [drive, o] : {std::pair{"rate", rate}, std::pair{"stress", stress},
-                                   std::pair{"quasistatic", quasistatic}, std::pair{"no dilatancy", rigid}}) {
+    for (const auto& case_ : {std::pair{"rate", rate}, std::pair{"stress", stress},
+                              std::pair{"quasistatic", quasistatic}, std::pair{"no dilatancy", rigid}}) {
+      const char* drive = case_.first;
+      const TransientOptions& o = case_.second;
       const ModelSpec spec;
       std::vector<double> y, yp, scale;
       random_transient_state(c, rng, y, yp, scale);
