@@ -13,13 +13,17 @@ unfinished ones resume from their committed checkpoints):
   data/walls           12 RBC runs, H = 48, 10 strains                        ~0.5 h
   data/rbc_H96 high    10 RBC runs, H = 96, N = 1e-4 and 1e-3, I = 3e-3..0.1  ~0.3 h
   data/rbc_H96 low     12 RBC runs, H = 96, N = 1e-3, I = 1e-4..1e-3, 3 seeds ~2.1 h
+  data/rbc_H96 width    2 RBC runs, H = 96, L = 96, N = 1e-3, I = 1e-3, 3e-2     ~0.5 h
   data/thickness, normal_stress, system_size, lowI_H96 (older, spacing 1.0)  ~1.5 h
 EST
-for s in data/walls/sweep.toml data/rbc_H96/sweep_high.toml data/rbc_H96/sweep_low.toml data/thickness/sweep.toml \
+for s in data/walls/sweep.toml data/rbc_H96/sweep_high.toml data/rbc_H96/sweep_low.toml data/rbc_H96/sweep_width.toml \
+  data/thickness/sweep.toml \
   data/normal_stress/sweep.toml data/system_size/sweep.toml data/lowI_H96/sweep.toml; do
   "$gouge" sweep "$s" --quiet
 done
 /usr/bin/python3 scripts/walls_table.py data/walls/runs > data/walls/table.md
+# RBC at H = 96: fits, regime, Figs. 2, 6, 7, 9b and the RBC section of docs/validation.md.
+PYTHONPATH=build/python /usr/bin/python3 scripts/rbc_campaign.py "$gouge" > /dev/null
 /usr/bin/python3 scripts/thickness_table.py data/thickness/runs "$gouge" > data/thickness/table.md
 "$gouge" plot data/thickness/runs/scene*.h5 --laws data/thickness/fit.toml --sweep data/example/sweep_thickness/table.csv \
   -o docs/figures/thickness
