@@ -71,3 +71,5 @@ elseif(GOUGE_PYTHON)
   add_test(NAME python_module_not_built
     COMMAND sh -c "echo 'the Python module was not built: pybind11-dev missing (scripts/setup.sh installs it)'; exit 1")
 endif()
+add_test(NAME cli_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_read_while_running COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_while_running.sh $<TARGET_FILE:gouge>)

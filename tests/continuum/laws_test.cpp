@@ -17,6 +17,9 @@ TEST(Laws, FrictionAndDilatancyInvertExactly) {
   }
   EXPECT_DOUBLE_EQ(inertial_number_for(mu, 0.2), 0.0);  // below yield
   EXPECT_NEAR(friction(mu, 1e-2), 0.258 + 0.85 * std::pow(1e-2, 0.81), 1e-15);
+  // The paper's numbers, typed from the paper: Eq. 5 at I = 1e-2 and Eq. 8 at I = 0.1.
+  EXPECT_NEAR(friction(mu, 1e-2), 0.27839008, 1e-8);
+  EXPECT_NEAR(porosity(phi, 0.1), 0.1858 + 0.224 * 0.14125375, 1e-8);
 }
 
 TEST(Laws, CriticalInertialNumberFromEq11) {

@@ -34,15 +34,25 @@ TEST(SteadySolver, UniformMuNgfMatchesCoshProfileWithSecondOrderConvergence) {
   EXPECT_NEAR(std::log2(e128 / e256), 2.0, 0.15);
 }
 
-TEST(SteadySolver, LocalModelGivesLinearProfileAndFrictionOfMeanRate) {
-  Column c = ngf_column(64);
-  c.kind = ModelKind::local;
+TEST(SteadySolver, LocalModelIsTheLocalLimitOfNgf) {
+  // The local model (g = g_loc everywhere) against KINSOL's NGF solve with a vanishing
+  // cooperativity (A = 1e-3: xi = A / sqrt(mu - mu_s) ~ 0.01 d, far below a cell of 0.625 d),
+  // where the nonlocal term only touches the wall cells: the same friction to 1e-4 relative
+  // and the same velocity profile to 1e-3 V. And its friction is Eq. 5 at the mean rate
+  // (I = V / (H sqrt(N / rho)) = 2e-3 / (40 x 0.00886) = 5.64e-3: mu = 0.258 + 0.85 I^0.81).
+  Column local = ngf_column(64);
+  local.kind = ModelKind::local;
+  Column ngf = ngf_column(64);
+  ngf.amplitude = 1e-3;
   const double V = 2e-3;
-  const SteadyProfile p = solve_steady_rate(c, V, ModelSpec{});
-  const double I = V / (c.thickness * std::sqrt(c.normal_stress / units::grain_density));
-  EXPECT_NEAR(p.friction, friction(c.law.friction, I), 1e-14);
-  for (int j = 0; j < c.cells; ++j) EXPECT_NEAR(p.velocity[j], V * p.y[j] / c.thickness, 1e-15);
-  EXPECT_NEAR(p.wall_velocity, V, 1e-15);
+  const SteadyProfile a = solve_steady_rate(local, V, ModelSpec{}), b = solve_steady_rate(ngf, V, ModelSpec{});
+  ASSERT_EQ(a.status, SolveStatus::converged);
+  ASSERT_EQ(b.status, SolveStatus::converged) << b.message;
+  EXPECT_NEAR(a.friction, 0.258 + 0.85 * std::pow(2e-3 / (40.0 * std::sqrt(1e-4 / (4.0 / M_PI))), 0.81), 1e-14);
+  EXPECT_NEAR(a.friction, b.friction, 1e-4 * a.friction);
+  ASSERT_EQ(a.velocity.size(), b.velocity.size());
+  for (std::size_t j = 0; j < a.velocity.size(); ++j) EXPECT_NEAR(a.velocity[j], b.velocity[j], 1e-3 * V) << j;
+  EXPECT_NEAR(a.wall_velocity, V, 1e-15);
 }
 
 TEST(SteadySolver, Eq6LocalLawGivesTheSbcInertialNumberOfThePaper) {
@@ -187,7 +197,9 @@ TEST(SteadySolver, FailureReportsTheSundialsFlagAndNeverNaN) {
   EXPECT_EQ(p.status, SolveStatus::failed);
   EXPECT_NE(p.message.find("SUNDIALS flag"), std::string::npos) << p.message;
   EXPECT_NE(p.message.find("Newton iterations"), std::string::npos);
-  for (double v : p.velocity) EXPECT_TRUE(std::isfinite(v));
+  // A failed solve returns no profile at all (the CLI then writes no file): nothing to be NaN.
+  EXPECT_TRUE(p.velocity.empty() && p.fluidity.empty() && p.y.empty()) << p.velocity.size() << " values";
+  EXPECT_TRUE(std::isfinite(p.friction));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -134,8 +135,69 @@ TEST(ResultFile, HoldsTheContractLayout) {
   io::H5Handle scene_group = io::open_group(file, "scene");
   EXPECT_EQ(io::read_string_attribute(scene_group, "toml"), "toml text");
   EXPECT_EQ(io::read_dataset(file, "/series/time").size(), run.series.size());
+  // The values, not only the names: each read back equal to what the run holds (the writer
+  // stores doubles; nothing may be reordered, truncated or recomputed on the way).
+  const dem::RunSummary s = dem::summarise(run);
+  EXPECT_EQ(io::read_double_attribute(summary, "friction"), s.friction);
+  EXPECT_EQ(io::read_double_attribute(summary, "friction_err"), s.friction_err);
+  EXPECT_EQ(io::read_double_attribute(summary, "porosity"), s.porosity);
+  EXPECT_EQ(io::read_double_attribute(summary, "inertial_number"), s.inertial_number);
+  EXPECT_EQ(io::read_double_attribute(summary, "wall_velocity"), s.wall_velocity);
+  EXPECT_EQ(io::read_double_attribute(summary, "thickness"), s.thickness);
+  EXPECT_EQ(io::read_double_attribute(summary, "normal_stress"), scene.loading.normal_stress);
+  EXPECT_EQ(io::read_double_attribute(summary, "grains"), static_cast<double>(run.system.grains.free_count));
+  EXPECT_EQ(io::read_double_attribute(summary, "steps"), static_cast<double>(run.system.step));
+  EXPECT_EQ(io::read_dataset(file, "/profiles/y"), s.y);
+  EXPECT_EQ(io::read_dataset(file, "/profiles/velocity_x"), s.velocity_x);
+  EXPECT_EQ(io::read_dataset(file, "/profiles/porosity"), s.porosity_profile);
+  EXPECT_EQ(io::read_dataset(file, "/profiles/stress_xy"), s.stress_xy);
+  const std::vector<double> time = io::read_dataset(file, "/series/time"),
+                            friction = io::read_dataset(file, "/series/friction_boundary");
+  ASSERT_EQ(time.size(), run.series.size());
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    EXPECT_EQ(time[k], run.series[k].time) << k;
+    EXPECT_EQ(friction[k], run.series[k].friction_boundary) << k;
+  }
+  const auto frames = io::read_dataset_2d(file, "/snapshots/velocity_x");
+  ASSERT_EQ(frames.size(), run.snapshots.velocity_x.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) EXPECT_EQ(frames[k], run.snapshots.velocity_x[k]) << k;
   std::filesystem::remove(path);
   EXPECT_THROW(io::open_file(path), std::invalid_argument);
+}
+
+TEST(SampleCache, ADifferentSeedSizeWallOrLawNeverSharesAFile) {
+  // The cache file is named by a hash of every input of the preparation: changing any one of
+  // them (seed, size, wall, contact law, preparation) must give another file; the same spec
+  // the same file.
+  const dem::SampleSpec base = tiny_scene().sample;
+  const std::string dir = testing::temp_file("cache");
+  const std::string base_path = io::sample_cache_path(base, dir);
+  EXPECT_EQ(io::sample_cache_path(base, dir), base_path);
+  std::vector<std::pair<const char*, dem::SampleSpec>> variants;
+  auto vary = [&](const char* what, auto change) {
+    dem::SampleSpec s = base;
+    change(s);
+    variants.emplace_back(what, s);
+  };
+  vary("seed", [](dem::SampleSpec& s) { s.seed += 1; });
+  vary("length", [](dem::SampleSpec& s) { s.layer.length += 1; });
+  vary("thickness", [](dem::SampleSpec& s) { s.layer.thickness += 1; });
+  vary("walls.spacing", [](dem::SampleSpec& s) { s.walls.spacing += 0.1; });
+  vary("walls.touching", [](dem::SampleSpec& s) { s.walls.touching = !s.walls.touching; });
+  vary("kn", [](dem::SampleSpec& s) { s.law.kn *= 2; });
+  vary("kt", [](dem::SampleSpec& s) { s.law.kt *= 2; });
+  vary("gamma_n", [](dem::SampleSpec& s) { s.law.gamma_n *= 2; });
+  vary("mu_g", [](dem::SampleSpec& s) { s.law.mu_g *= 2; });
+  vary("size_spread", [](dem::SampleSpec& s) { s.sizes.spread *= 0.5; });
+  vary("size_width", [](dem::SampleSpec& s) { s.sizes.width *= 0.5; });
+  vary("preparation_stress", [](dem::SampleSpec& s) { s.preparation_stress *= 2; });
+  vary("preshear_strain", [](dem::SampleSpec& s) { s.preshear_strain += 1; });
+  std::set<std::string> seen{base_path};
+  for (const auto& [what, spec] : variants) {
+    const std::string path = io::sample_cache_path(spec, dir);
+    EXPECT_NE(path, base_path) << what;
+    EXPECT_TRUE(seen.insert(path).second) << what << " collides with another variant";
+  }
 }
 
 }  // namespace

@@ -151,8 +151,23 @@ TEST(NeighbourList, CellListMatchesBruteForce) {
     build_neighbour_list(list, s.grains, s.box, 2);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> listed;
     for (std::uint32_t i = 0; i < s.grains.size(); ++i)
-      for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) listed.emplace_back(i, list.partner[k]);
-    EXPECT_EQ(listed, brute_force_pairs(s.grains, s.box, skin)) << "skin " << skin;
+      for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k)
+        listed.emplace_back(std::min(i, list.partner[k]), std::max(i, list.partner[k]));
+    // Brute force written out here, independent of the library's within(): every pair but
+    // wall-wall closer than r_i + r_j + skin, x periodic (minimum image).
+    const Grains& g = s.grains;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> expected;
+    for (std::uint32_t i = 0; i < g.size(); ++i)
+      for (std::uint32_t j = i + 1; j < g.size(); ++j) {
+        if (i >= g.free_count && j >= g.free_count) continue;
+        double dx = g.x[i] - g.x[j];
+        dx -= s.box.length * std::round(dx / s.box.length);
+        const double dy = g.y[i] - g.y[j], reach = g.radius[i] + g.radius[j] + skin;
+        if (dx * dx + dy * dy < reach * reach) expected.emplace_back(i, j);
+      }
+    std::sort(listed.begin(), listed.end());
+    ASSERT_FALSE(expected.empty());
+    EXPECT_EQ(listed, expected) << "skin " << skin;
   }
 }
 

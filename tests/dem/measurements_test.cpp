@@ -66,7 +66,16 @@ TEST(Stress, ShearedLayerContactStressEqualsWallForcePerLength) {
   layer /= static_cast<double>(samples * run.grid.count);
   // 3%: the statistical error of both means over 3 strains is about 1% (block errors).
   EXPECT_NEAR(layer / wall, 1.0, 0.03);
-  EXPECT_GT(wall / scene.loading.normal_stress, 0.25);  // a flowing layer, mu above mu_qs
+  const RunSummary summary = summarise(run);
+  const double bulk_I = summary.bulk_shear_rate / std::sqrt(scene.loading.normal_stress / units::grain_density);
+  std::printf("mu = %.4f (wall); Eq. 5 at the nominal I = 5e-2: %.4f, at the bulk I = %.4f: %.4f\n",
+              wall / scene.loading.normal_stress, 0.258 + 0.85 * std::pow(5e-2, 0.81), bulk_I,
+              0.258 + 0.85 * std::pow(bulk_I, 0.81));
+  // Against the paper's Eq. 5 at the layer's own bulk I: a 12 d layer between glued-grain walls
+  // sits a few hundredths below it (0.311 against 0.336 when written; the H = 48 calibration,
+  // data/walls, is within 0.01). 0.04 is that offset with room for the run's ~1% statistical
+  // error, and still catches a stress off by a factor, a sign or a missing kinetic part.
+  EXPECT_NEAR(wall / scene.loading.normal_stress, 0.258 + 0.85 * std::pow(bulk_I, 0.81), 0.04);
 }
 
 }  // namespace
