@@ -74,7 +74,7 @@ TEST(ContactLaw, TangentialSpringSticksBelowCapAndSlidesAtCap) {
   EXPECT_DOUBLE_EQ(back.force, -law.mu_g * fn);
 }
 
-TEST(ContactLaw, SlidingDiskOnDiskReachesCoulombRatio) {
+TEST(ContactLaw, TangentialForceOfADraggedContactSaturatesAtTheCap) {
   // Two overlapping disks pressed together, one dragged tangentially: the tangential force
   // saturates at mu_g F_n; a slow drag first sticks (F_t = kt lambda).
   LinearSpringDashpot law;
@@ -123,11 +123,85 @@ TEST(ContactLaw, ObliqueFrictionalImpactConservesMomentum) {
 
 TEST(ContactLaw, StableTimeStepBoundAndDefault) {
   LinearSpringDashpot law;
-  const double m_min = units::disk_mass(0.8);
+  const double m_min = units::disk_mass(0.8);  // 0.64: rho = 4/pi, d = 0.8
   EXPECT_NEAR(default_time_step(law, m_min), 0.08, 1e-12);
-  const double bound = stable_time_step(law, m_min);
-  EXPECT_GT(bound, 0.5);
-  EXPECT_LT(bound, 1.0);
+  // Closed form for the paper's law (kn 1, kt 0.5, gamma_n 0.5): the pair's reduced mass 0.32,
+  // the tangential mode omega = sqrt(3 kt / m_eff) = 2.1651 the stiffest, z = gamma / (2 omega):
+  // 2 / omega (sqrt(1 + z^2) - z) = 0.82323177 (evaluated by hand, not by the code).
+  EXPECT_NEAR(stable_time_step(law, m_min), 0.8232317746, 1e-9);
+}
+
+/// Largest excursion of four disks in a periodic ring (each overlapping both neighbours) over
+/// `steps` velocity-Verlet steps of dt, started in the ring's stiffest (alternating) mode.
+double ring_excursion(double dt, int steps) {
+  LinearSpringDashpot law;
+  law.kt = 0.0, law.gamma_n = 0.0, law.gamma_t = 0.0;
+  const double v = 1e-4;
+  std::vector<Disk> disks;
+  for (int k = 0; k < 4; ++k) disks.push_back({0.375 + 0.75 * k, 5.0, 0.8, k % 2 ? -v : v});
+  System s = free_disks(disks, 3.0, law, dt);
+  std::vector<double> x0(s.grains.x.begin(), s.grains.x.begin() + 4);
+  double largest = 0;
+  for (int n = 0; n < steps; ++n) {
+    step(s);
+    for (int k = 0; k < 4; ++k) {
+      double dx = s.grains.x[k] - x0[k];
+      dx -= 3.0 * std::round(dx / 3.0);
+      largest = std::max(largest, std::abs(dx));
+    }
+    if (largest > 0.1) break;  // contact lost: unstable
+  }
+  return largest;
+}
+
+TEST(ContactLaw, VerletIsStableJustBelowTheBoundAndUnstableJustAbove) {
+  // Four equal disks in a ring, each pressed into both neighbours, have an alternating mode of
+  // omega^2 = 4 kn / m: that of one pair (omega^2 = kn / m_eff, m_eff = m / 2) with twice the
+  // stiffness, so stable_time_step of the doubled law is this ring's bound. Velocity Verlet is
+  // stable for omega dt < 2: at 0.98 of the bound the mode's amplitude (v / omega ~ 4e-5)
+  // stays bounded; at 1.02 it grows ~20% a step and the ring flies apart.
+  LinearSpringDashpot doubled;
+  doubled.kn = 2.0, doubled.kt = 0.0, doubled.gamma_n = 0.0, doubled.gamma_t = 0.0;
+  const double bound = stable_time_step(doubled, units::disk_mass(0.8));
+  EXPECT_NEAR(bound, std::sqrt(units::disk_mass(0.8) / 1.0), 1e-12);  // 2 / sqrt(4 kn / m)
+  const double amplitude = 1e-4 / std::sqrt(4.0 / units::disk_mass(0.8));
+  // Below the bound Verlet's position amplitude is v / omega / sqrt(1 - (omega dt / 2)^2):
+  // 5.03 x amplitude at omega dt = 1.96, constant in time (1% for the phase sampling).
+  EXPECT_NEAR(ring_excursion(0.98 * bound, 20000), amplitude / std::sqrt(1 - 0.98 * 0.98), 0.01 * 5.03 * amplitude);
+  EXPECT_GT(ring_excursion(1.02 * bound, 2000), 100.0 * amplitude);
+}
+
+TEST(ContactLaw, PressedDisksStickThenSlideAtTheCoulombRatio) {
+  // Through step(): a ring of four disks pressed into both neighbours (overlap 0.05), disks
+  // 0 and 2 sent up and 1 and 3 down at v: each contact shears at 2v across its normal. First
+  // it sticks: the spring is the contact points' relative travel, lambda = 2 v t at early
+  // times; then kt lambda reaches mu_g F_n and the contact slides at exactly that ratio.
+  LinearSpringDashpot law;
+  law.gamma_n = 0.0;
+  const double v = 0.08, dt = 0.02;
+  std::vector<Disk> disks;
+  for (int k = 0; k < 4; ++k) disks.push_back({0.375 + 0.75 * k, 5.0, 0.8, 0.0, k % 2 ? -v : v});
+  System s = free_disks(disks, 3.0, law, dt);
+  double largest_ratio = 0;
+  int first_slide = -1;
+  for (int n = 1; n <= 400; ++n) {
+    step(s);
+    const auto springs = testing::springs_of(s);
+    ASSERT_EQ(springs.size(), 4u) << "step " << n;
+    double dx = s.grains.x[1] - s.grains.x[0];
+    dx -= 3.0 * std::round(dx / 3.0);
+    const double dy = s.grains.y[1] - s.grains.y[0];
+    const double fn = law.kn * (0.8 - std::hypot(dx, dy));
+    const double lambda = std::abs(std::get<2>(springs.front()));
+    if (n == 3) {  // stick: the spring is the relative travel
+      EXPECT_NEAR(lambda, 2 * v * n * dt, 0.05 * 2 * v * n * dt);
+    }
+    const double ratio = law.kt * lambda / fn;
+    largest_ratio = std::max(largest_ratio, ratio);
+    if (first_slide < 0 && ratio > law.mu_g * (1 - 1e-9)) first_slide = n;
+  }
+  EXPECT_GT(first_slide, 3);                              // it stuck first
+  EXPECT_NEAR(largest_ratio, law.mu_g, 1e-9 * law.mu_g);  // then slid at the cap, never beyond
 }
 
 TEST(ContactLaw, CoulombResetWithTangentialDampingCapsSpringPlusDashpot) {
