@@ -36,7 +36,7 @@ def scene_number(path):
 
 def load_runs():
     runs = []
-    for group in ("runs_high", "runs_low", "runs_width"):
+    for group in ("runs_high", "runs_mid", "runs_low", "runs_width"):
         for path in sorted(glob.glob(f"{ROOT}/{group}/scene*.h5"), key=scene_number):
             r = gouge.read(path)
             scene = tomllib.loads(r.scene)
