@@ -82,6 +82,7 @@ Comparison compare(const CompareOptions& o) {
   c.model_friction = p.friction;
   c.reference_inertial = ref.get("inertial_number");
   c.model_inertial = p.inertial_number;
+  c.eq5_friction = continuum::friction(scene.laws.friction, c.reference_inertial);
   if (!c.rate_controlled)
     c.eq6_inertial = continuum::sbc_inertial_number(scene.laws, c.reference_friction, scene.dem.loading.normal_stress);
   // Regimes.
@@ -118,13 +119,14 @@ int run_compare(const CompareOptions& o) {
                 fit::to_string(c.reference_tail[w].status), c.model_tail[w].length, c.model_tail[w].length_err,
                 fit::to_string(c.model_tail[w].status));
   if (c.rate_controlled)
-    std::printf("  RBC: mu reference %.4f, model %.4f\n", c.reference_friction, c.model_friction);
+    std::printf("  RBC: mu reference %.4f, model %.4f, Eq. 5 at the reference's I %.4f\n", c.reference_friction,
+                c.model_friction, c.eq5_friction);
   else
     std::printf("  SBC: I reference %.4g, model %.4g, Eq. 6 (N shift) %.4g\n", c.reference_inertial, c.model_inertial,
                 c.eq6_inertial);
   std::printf("  regime: reference %s", c.reference_regime.c_str());
   if (c.reference_banded_fraction >= 0)
-    std::printf(" (%.0f%% of frames banded against the null)", 100 * c.reference_banded_fraction);
+    std::printf(" (%.0f%% of frames banded)", 100 * c.reference_banded_fraction);
   std::printf(", criterion I vs I_c %s, localizing model %s\n", c.criterion_regime.c_str(),
               c.localizing_regime.c_str());
   std::printf("  cost: reference %.3g CPU s, model %.3g CPU s (ratio %.3g)\n", c.reference_cpu, c.model_cpu,

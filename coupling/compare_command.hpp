@@ -24,6 +24,7 @@ struct Comparison {
   fit::TailFit reference_tail[2], model_tail[2];  ///< bottom, top
   bool rate_controlled = true;
   double reference_friction = 0, model_friction = 0;
+  double eq5_friction = 0;  ///< Eq. 5 (the scene's laws) at the reference's I
   double reference_inertial = 0, model_inertial = 0, eq6_inertial = 0;
   std::string reference_regime, criterion_regime, localizing_regime;
   double reference_banded_fraction = -1;  ///< DEM snapshots (-1: none)
