@@ -1,26 +1,28 @@
+# Rooms (ARCHITECTURE.md): io (file formats), analysis (computations on results), runs (engines
+# to results), cli (commands), bench; analysis and io include nothing above them.
 add_library(gouge_coupling
-  bench_dem.cpp
-  bench_continuum.cpp
-  band_porosity.cpp
-  checkpoint.cpp
-  commands.cpp
-  compare_command.cpp
-  continuum_run.cpp
-  continuum_sweep.cpp
-  dem_command.cpp
-  dem_result.cpp
-  fit_command.cpp
-  fitting.cpp
-  result_layout.cpp
-  result_reader.cpp
-  hdf5_io.cpp
-  localization.cpp
-  progress.cpp
-  scene_file.cpp
-  sweep_command.cpp
-  sweep_plan.cpp
-  trajectory_writer.cpp
-  version.cpp
+  io/checkpoint.cpp
+  io/hdf5_io.cpp
+  io/result_layout.cpp
+  io/result_reader.cpp
+  io/scene_file.cpp
+  io/trajectory_writer.cpp
+  io/version.cpp
+  analysis/band_porosity.cpp
+  analysis/fitting.cpp
+  analysis/localization.cpp
+  runs/continuum_run.cpp
+  runs/continuum_sweep.cpp
+  runs/dem_result.cpp
+  cli/commands.cpp
+  cli/compare_command.cpp
+  cli/dem_command.cpp
+  cli/fit_command.cpp
+  cli/progress.cpp
+  cli/sweep_command.cpp
+  cli/sweep_plan.cpp
+  bench/bench_continuum.cpp
+  bench/bench_dem.cpp
 )
 target_compile_definitions(gouge_coupling PRIVATE GOUGE_VERSION="${PROJECT_VERSION}" GOUGE_GIT_HASH="${GOUGE_GIT_HASH}"
   GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -30,15 +32,15 @@ target_link_libraries(gouge_coupling
   PRIVATE ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus CLI11::CLI11 GSL::gsl)
 
 if(MPI_C_FOUND)
-  target_sources(gouge_coupling PRIVATE sweep_mpi.cpp)
+  target_sources(gouge_coupling PRIVATE cli/sweep_mpi.cpp)
   # The C API from C++: keep mpi.h from pulling in the deprecated C++ bindings.
-  set_source_files_properties(sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS "OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
+  set_source_files_properties(cli/sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS "OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
   target_link_libraries(gouge_coupling PRIVATE MPI::MPI_C)
 else()
-  target_sources(gouge_coupling PRIVATE sweep_mpi_unavailable.cpp)
+  target_sources(gouge_coupling PRIVATE cli/sweep_mpi_unavailable.cpp)
 endif()
 
-add_executable(gouge main.cpp)
+add_executable(gouge cli/main.cpp)
 target_link_libraries(gouge PRIVATE gouge_coupling CLI11::CLI11)
 
 if(pybind11_FOUND)

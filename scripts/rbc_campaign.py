@@ -287,7 +287,7 @@ def section(runs, fit_all, fit_N3, ic_fit):
     lines += ["", "**Localized and distributed shear** (docs/figures/rbc_H96/regime.png, fig2_profiles_com.png). "
               "Two measures per run: the share of snapshot frames banded (the narrowest window holding 80% of "
               "the velocity jump is below 0.6 H and below the white-noise null's 5th percentile; "
-              "coupling/localization.hpp), and the spread of the centre-of-mass velocity over V in the second "
+              "coupling/analysis/localization.hpp), and the spread of the centre-of-mass velocity over V in the second "
               "half of the run (bands that migrate move the centre of mass).", "",
               "| I (set) | runs | banded share (min .. max) | COM spread / V (min .. max) |", "|---|---|---|---|"]
     for I in sorted({r["I_set"] for r in runs if r["L"] == 48}):

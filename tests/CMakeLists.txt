@@ -12,12 +12,12 @@ target_link_libraries(dem_tests PRIVATE gouge_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(coupling_tests
-  coupling/checkpoint_test.cpp
-  coupling/compare_test.cpp
-  coupling/band_porosity_test.cpp
-  coupling/fit_file_test.cpp
-  coupling/fitting_test.cpp
-  coupling/scene_file_test.cpp
+  coupling/io/checkpoint_test.cpp
+  coupling/cli/compare_test.cpp
+  coupling/analysis/band_porosity_test.cpp
+  coupling/io/fit_file_test.cpp
+  coupling/analysis/fitting_test.cpp
+  coupling/io/scene_file_test.cpp
 )
 target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(coupling_tests PRIVATE GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -73,3 +73,4 @@ elseif(GOUGE_PYTHON)
 endif()
 add_test(NAME cli_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_read_while_running COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_while_running.sh $<TARGET_FILE:gouge>)
+add_test(NAME source_rooms COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rooms.sh ${CMAKE_SOURCE_DIR})

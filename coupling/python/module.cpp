@@ -18,12 +18,12 @@
 
 #include "continuum/fluidity.hpp"
 #include "continuum/laws.hpp"
-#include "coupling/continuum_run.hpp"
-#include "coupling/continuum_sweep.hpp"
-#include "coupling/dem_command.hpp"
-#include "coupling/localization.hpp"
-#include "coupling/result_reader.hpp"
-#include "coupling/scene_file.hpp"
+#include "coupling/analysis/localization.hpp"
+#include "coupling/cli/dem_command.hpp"
+#include "coupling/io/result_reader.hpp"
+#include "coupling/io/scene_file.hpp"
+#include "coupling/runs/continuum_run.hpp"
+#include "coupling/runs/continuum_sweep.hpp"
 
 namespace py = pybind11;
 
@@ -323,7 +323,7 @@ std::vector<std::vector<double>> rows_of(const py::object& m, const char* what) 
   return out;
 }
 
-/// coupling/localization.hpp on a DEM result's snapshots.
+/// coupling/analysis/localization.hpp on a DEM result's snapshots.
 py::dict localization(const Result& r) {
   const auto velocity = rows_of(r.snapshot_velocity, "velocity_x");
   const auto porosity = rows_of(r.snapshot_porosity, "porosity");
@@ -446,7 +446,7 @@ PYBIND11_MODULE(gouge, m) {
   m.def("read", &gouge::python::read, py::arg("path"),
         "Any gouge result file (DEM, continuum, LAMMPS engine) as a Result");
   m.def("localization", &gouge::python::localization, py::arg("result"),
-        "Localization of a DEM result from its snapshots (coupling/localization.hpp): per-frame index "
+        "Localization of a DEM result from its snapshots (coupling/analysis/localization.hpp): per-frame index "
         "(narrowest window holding 80% of the velocity jump, share of H) and centre, banded_fraction, "
         "centre_spread, porosity inside / outside the fast zones");
   m.def("read_fit", &gouge::python::read_fit, py::arg("path"),

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "coupling/checkpoint.hpp"
+#include "coupling/io/checkpoint.hpp"
 #include "fuzz_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

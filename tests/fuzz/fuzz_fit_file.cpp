@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "coupling/scene_file.hpp"
+#include "coupling/io/scene_file.hpp"
 #include "fuzz_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "coupling/result_reader.hpp"
+#include "coupling/io/result_reader.hpp"
 #include "fuzz_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

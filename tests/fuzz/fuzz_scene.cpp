@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "coupling/scene_file.hpp"
+#include "coupling/io/scene_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);

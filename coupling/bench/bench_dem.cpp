@@ -1,0 +1,214 @@
+// DEM throughput: particle-steps per second of a steadily sheared layer (RBC, I = 1e-2,
+// N = 1e-4) over system size: ~1k (L = 48, H = 24), ~4.6k (L = 48, H = 96), the paper's scene
+// (~9k, L = H = 96) and ~37k (the paper's sample tiled 4 times along the periodic x), on 1
+// thread with and without the spatial sort of grains and on 2 threads; then LAMMPS
+// (gran/hooke/history, fix rigid top wall, the same grains) on the same state, and the ratio.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/units.hpp"
+#include "coupling/bench/bench.hpp"
+#include "coupling/io/checkpoint.hpp"
+#include "dem/integrator.hpp"
+#include "dem/preparation.hpp"
+#include "dem/shear_run.hpp"
+
+namespace gouge {
+
+namespace {
+
+struct BenchScene {
+  const char* name;
+  double length, thickness;
+  int tiles;  ///< copies of the prepared sample side by side along x
+  std::uint64_t steps;
+};
+
+/// The system repeated `tiles` times along the periodic x axis (a valid packing: the sample is
+/// periodic in x). Grain order: free, bottom, top, each tile after the other.
+dem::System tiled(const dem::System& s, int tiles) {
+  if (tiles <= 1) return s;
+  dem::System t = s;
+  const dem::Grains& g = s.grains;
+  dem::Grains& h = t.grains;
+  const std::size_t k = static_cast<std::size_t>(tiles);
+  h.free_count = g.free_count * k;
+  h.bottom_count = g.bottom_count * k;
+  h.top_count = g.top_count * k;
+  h.resize(g.size() * k);
+  const auto from_arrays = g.arrays();
+  const auto to_arrays = h.arrays();
+  auto copy = [&](std::size_t from, std::size_t count, std::size_t to) {
+    for (std::size_t c = 0; c < k; ++c)
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t src = from + i, dst = to + c * count + i;
+        for (std::size_t a = 0; a < from_arrays.size(); ++a) (*to_arrays[a])[dst] = (*from_arrays[a])[src];
+        h.x[dst] = g.x[src] + static_cast<double>(c) * s.box.length;
+      }
+  };
+  copy(0, g.free_count, 0);
+  copy(g.bottom_begin(), g.bottom_count, h.bottom_begin());
+  copy(g.top_begin(), g.top_count, h.top_begin());
+  t.box.length = s.box.length * static_cast<double>(k);
+  t.top.offset_x.clear();
+  for (std::size_t c = 0; c < k; ++c)
+    for (double x : s.top.offset_x) t.top.offset_x.push_back(x + static_cast<double>(c) * s.box.length);
+  t.top.mass = s.top.mass * static_cast<double>(k);
+  for (std::size_t i = h.top_begin(); i < h.size(); ++i) h.inv_contact_mass[i] = 1.0 / t.top.mass;
+  t.list = {};
+  t.list.skin = s.list.skin;
+  return t;
+}
+
+dem::DemScene bench_scene(const BenchScene& b) {
+  dem::DemScene scene;
+  scene.sample.layer.length = b.length;
+  scene.sample.layer.thickness = b.thickness;
+  scene.loading.mode = dem::LoadingMode::rate;
+  scene.loading.normal_stress = 1e-4;
+  scene.loading.inertial_number = 1e-2;
+  return scene;
+}
+
+dem::System prepared(const dem::DemScene& scene) {
+  const std::string path = io::sample_cache_path(scene.sample, io::default_cache_dir());
+  if (std::filesystem::exists(path)) return io::load_sample(path);
+  std::fprintf(stderr, "preparing %g x %g sample ...\n", scene.sample.layer.length, scene.sample.layer.thickness);
+  dem::System s = dem::prepare_sample(scene.sample);
+  io::save_sample(path, s);
+  return s;
+}
+
+/// Seconds per step after a warm-up, for a given thread count (sort_every 0: no spatial sort).
+double time_steps(dem::ShearRun run, int threads, std::uint64_t steps, std::uint64_t sort_every) {
+  dem::use_threads(run.system, threads);
+  run.system.sort_every = sort_every;
+  dem::initialise_forces(run.system);
+  dem::advance(run.system, steps / 5);
+  const auto t0 = std::chrono::steady_clock::now();
+  dem::advance(run.system, steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return seconds / static_cast<double>(steps);
+}
+
+/// Write the prepared, sheared state as a LAMMPS data file + input; return particle-steps/s.
+double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::string& dir) {
+  const dem::System& s = run.system;
+  const auto& g = s.grains;
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream data(dir + "/data.gouge");
+    data.precision(17);
+    const double ylo = s.bottom_y - 2.0, yhi = s.top.y + 4.0;
+    data << "gouge sample for LAMMPS\n\n" << g.size() << " atoms\n3 atom types\n\n";
+    data << "0 " << s.box.length << " xlo xhi\n"
+         << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const int type = i < g.bottom_begin() ? 3 : (i < g.top_begin() ? 1 : 2);  // free 3, bottom 1, top 2
+      // sphere style: id type diameter density x y z; 2D LAMMPS takes density per area.
+      data << i + 1 << " " << type << " " << 2 * g.radius[i] << " " << units::grain_density << " " << g.x[i] << " "
+           << g.y[i] << " 0\n";
+    }
+    data << "\nVelocities\n\n";
+    for (std::size_t i = 0; i < g.size(); ++i)
+      data << i + 1 << " " << g.vx[i] << " " << g.vy[i] << " 0 0 0 " << g.omega[i] << "\n";
+  }
+  {
+    std::ofstream in(dir + "/in.gouge");
+    in.precision(17);
+    const auto& law = s.law;
+    in << "units lj\ndimension 2\natom_style sphere\nboundary p f p\ncomm_modify vel yes\n"
+       << "read_data data.gouge\n"
+       << "group bottom type 1\ngroup top type 2\ngroup free type 3\n"
+       << "neighbor 0.3 bin\nneigh_modify delay 0 every 1 check yes exclude type 1 1 exclude type 2 2 exclude type 1 "
+          "2\n"
+       << "pair_style gran/hooke/history " << law.kn << " " << law.kt << " " << law.gamma_n << " " << law.gamma_t << " "
+       << law.mu_g << " 0\npair_coeff * *\n"
+       << "timestep " << s.dt << "\n"
+       << "fix integrate free nve/sphere disc\n"
+       << "velocity top set " << s.loading.wall_velocity << " 0 0\n"
+       << "fix load top aveforce NULL " << -s.loading.normal_stress * s.box.length / g.top_count << " NULL\n"
+       << "fix topwall top rigid single force * off on off torque * off off off\n"
+       << "fix wall2d all enforce2d\n"
+       << "thermo 0\nrun " << steps << "\n";
+  }
+  const std::string cmd = "cd '" + dir + "' && lmp -in in.gouge -log log.lammps -screen none > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return -1.0;
+  std::ifstream log(dir + "/log.lammps");
+  std::string line;
+  const std::regex loop(R"(Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms)");
+  std::smatch m;
+  while (std::getline(log, line))
+    if (std::regex_search(line, m, loop)) return static_cast<double>(g.free_count) * std::stod(m[3]) / std::stod(m[1]);
+  return -1.0;
+}
+
+}  // namespace
+
+int run_dem_bench(const BenchOptions& o) {
+  const BenchScene scenes[] = {{"L=48 H=24", 48, 24, 1, o.quick ? 1000u : 20000u},
+                               {"L=48 H=96", 48, 96, 1, o.quick ? 300u : 6000u},
+                               {"paper L=96 H=96", 96, 96, 1, o.quick ? 200u : 4000u},
+                               {"L=384 H=96 (4x)", 96, 96, 4, o.quick ? 100u : 1500u}};
+  const bool lammps = !o.skip_reference && std::system("command -v lmp > /dev/null 2>&1") == 0;
+  std::printf(
+      "gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s),\n"
+      "medians of %d alternating rounds\n",
+      o.quick ? 1 : 5);
+  std::printf("%-16s %6s %11s %11s %7s %11s %7s %11s %9s %9s\n", "scene", "grains", "1 thread", "unsorted", "sort",
+              "2 threads", "2/1", "LAMMPS 1c", "gouge/L", "ns/p-step");
+  for (const auto& b : scenes) {
+    const dem::DemScene scene = bench_scene(b);
+    dem::ShearRun run = dem::start_shear(scene, tiled(prepared(scene), b.tiles), 1);
+    // Shear into flow before timing (the neighbour list and contacts of a flowing layer, with
+    // the grain order mixed by the flow as in a long run).
+    for (std::uint64_t k = 0; k < 2 * b.steps; ++k) dem::step(run.system);
+    const double n = static_cast<double>(run.system.grains.free_count);
+    // The machine is shared: alternate the variants and LAMMPS five times and quote medians,
+    // so that a slow spell hits all of them alike.
+    const int rounds = o.quick ? 1 : 5;
+    std::vector<double> ones, unsorted, twos, refs;
+    const std::uint64_t sort_default = dem::System{}.sort_every;
+    for (int r = 0; r < rounds; ++r) {
+      ones.push_back(n / time_steps(run, 1, b.steps, sort_default));
+      unsorted.push_back(n / time_steps(run, 1, b.steps, 0));
+      twos.push_back(n / time_steps(run, 2, b.steps, sort_default));
+      if (lammps)
+        refs.push_back(
+            lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string()));
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const double one = median(ones), plain = median(unsorted), two = median(twos),
+                 ref = refs.empty() ? -1.0 : median(refs);
+    std::printf("%-16s %6.0f %11.3e %11.3e %7.2f %11.3e %7.2f ", b.name, n, one, plain, one / plain, two, two / one);
+    if (ref > 0)
+      std::printf("%11.3e %9.2f %9.1f\n", ref, one / ref, 1e9 / one);
+    else
+      std::printf("%11s %9s %9.1f\n", "n/a", "n/a", 1e9 / one);
+    std::fflush(stdout);
+  }
+  if (!lammps && !o.skip_reference) std::printf("(LAMMPS not found: `scripts/setup.sh --bench` installs it)\n");
+  return 0;
+}
+
+int run_bench(const BenchOptions& o) {
+  if (o.what == "continuum") return run_continuum_bench(o);
+  if (o.what == "precision") return run_precision_bench(o);
+  if (o.what == "stability") return run_stability_map(o);
+  if (o.what == "sweep") return run_sweep_bench(o);
+  return run_dem_bench(o);
+}
+
+}  // namespace gouge

@@ -1,0 +1,159 @@
+#include "coupling/cli/dem_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "coupling/cli/progress.hpp"
+#include "coupling/io/checkpoint.hpp"
+#include "coupling/io/scene_file.hpp"
+#include "coupling/io/trajectory_writer.hpp"
+#include "coupling/io/version.hpp"
+#include "coupling/runs/dem_result.hpp"
+#include "dem/integrator.hpp"
+#include "dem/preparation.hpp"
+
+namespace gouge {
+
+namespace {
+
+class OutputObserver : public dem::RunObserver {
+ public:
+  OutputObserver(const DemOptions& o, std::string toml, std::string checkpoint)
+      : options_(o), toml_(std::move(toml)), checkpoint_(std::move(checkpoint)), progress_("dem", o.quiet) {}
+  void sampled(const dem::ShearRun& run) override {
+    char detail[128];
+    std::snprintf(detail, sizeof detail, "strain %.3f/%.3g  t=%.4g  mu=%.3f", run.strain(), run.scene.run.strain,
+                  run.system.time, run.series.back().friction_boundary);
+    progress_.update(std::min(1.0, run.strain() / run.scene.run.strain), detail);
+    if (options_.on_sample) options_.on_sample(run.strain(), run.scene.run.strain, run.series.back().friction_boundary);
+  }
+  void trajectory_frame(const dem::ShearRun& run) override {
+    if (trajectory_) trajectory_->append(run);
+  }
+  void open_trajectory(const dem::ShearRun& run, std::uint64_t keep) {
+    const std::filesystem::path out(options_.output);
+    const std::string path = (out.parent_path() / (out.stem().string() + "-traj.h5")).string();
+    trajectory_ = std::make_unique<io::TrajectoryWriter>(path, run, keep);
+  }
+  void checkpoint(const dem::ShearRun& run) override {
+    io::save_checkpoint(checkpoint_, run, toml_);
+    io::write_dem_result(options_.output, toml_, run, dem::summarise(run));
+  }
+  Progress& progress() { return progress_; }
+
+ private:
+  const DemOptions& options_;
+  std::string toml_, checkpoint_;
+  Progress progress_;
+  std::unique_ptr<io::TrajectoryWriter> trajectory_;
+};
+
+}  // namespace
+
+int run_dem(const DemOptions& o) {
+  const Scene scene = o.scene_text.empty() ? load_scene(o.scene_path, o.overrides)
+                                           : parse_scene(o.scene_text, o.overrides, o.scene_path);
+  const std::string toml = to_toml(scene);
+  if (o.threads < 0 || o.threads > 256)
+    throw std::invalid_argument("--threads = " + std::to_string(o.threads) + ": allowed range [1, 256] or auto");
+  const std::string checkpoint = o.output + ".ckpt";
+  const int threads = std::max(1, o.threads);  // auto: decided below, on the run's own state
+  std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %s\n", version().c_str(), o.scene_path.c_str(),
+               o.output.c_str(), o.threads == 0 ? "auto" : std::to_string(o.threads).c_str());
+
+  dem::ShearRun run;
+  if (o.resume && std::filesystem::exists(checkpoint)) {
+    std::string stored;
+    run = io::load_checkpoint(checkpoint, stored);
+    // Run-control keys may change on resume (a longer run, another blow-up guard, checkpoint
+    // interval or time limit); every key that shaped the stored part must be the same.
+    Scene stored_scene = parse_scene(stored, {}, checkpoint);
+    const dem::RunSpec& now = scene.dem.run;
+    dem::RunSpec& then = stored_scene.dem.run;
+    then.strain = now.strain, then.max_overlap = now.max_overlap, then.checkpoint_every = now.checkpoint_every,
+    then.max_time = now.max_time;
+    if (to_toml(stored_scene) != toml)
+      throw std::invalid_argument("--resume: the scene differs from the one in " + checkpoint +
+                                  " (resume needs the same scene and --set values; only run.strain, "
+                                  "run.max_overlap, run.checkpoint_every and run.max_time may change)");
+    const bool finished = run.state == dem::RunState::steady || run.state == dem::RunState::transient;
+    const bool time_left = now.max_time == 0 || run.system.time < now.max_time;
+    if (finished && run.strain() < now.strain && time_left) {
+      run.state = dem::RunState::running;
+      std::fprintf(stderr, "extending the finished run from strain %.4f to %.4f\n", run.strain(), now.strain);
+    }
+    run.scene = scene.dem;
+    // Another thread count only re-splits the rows: the list, every spring and the reference
+    // positions stay as stored.
+    const int stored_threads = run.system.threads;
+    dem::use_threads(run.system, o.threads);
+    std::size_t springs = 0;
+    for (double lambda : run.system.list.spring) springs += lambda != 0.0;
+    std::fprintf(stderr,
+                 "resuming at strain %.4f (step %llu) on %d thread(s), stored with %d; %zu contact springs kept\n",
+                 run.strain(), static_cast<unsigned long long>(run.system.step), o.threads, stored_threads, springs);
+  } else {
+    const std::string cache_dir = o.cache_dir.empty() ? io::default_cache_dir() : o.cache_dir;
+    std::filesystem::create_directories(cache_dir);
+    const std::string sample_path = io::sample_cache_path(scene.dem.sample, cache_dir);
+    dem::System sample;
+    if (std::filesystem::exists(sample_path)) {
+      sample = io::load_sample(sample_path);
+    } else {
+      if (!o.quiet)
+        std::fprintf(stderr, "preparing sample (seed %llu) ...\n",
+                     static_cast<unsigned long long>(scene.dem.sample.seed));
+      // Always on one thread: the sample for a seed is one sample, whatever --threads says
+      // (the cache key holds no thread count).
+      dem::PreparationOptions prep;
+      prep.threads = 1;
+      sample = dem::prepare_sample(scene.dem.sample, prep);
+      if (!o.quiet)
+        std::fprintf(stderr, "prepared sample: H = %.3f, porosity %.4f (dense-state band %.3f +- %.3f)\n",
+                     sample.thickness(), dem::prepared_porosity(sample), prep.dense_porosity,
+                     prep.tolerance_for(scene.dem.sample.layer.thickness));
+      io::save_sample(sample_path, sample);
+    }
+    run = dem::start_shear(scene.dem, std::move(sample), threads);
+  }
+  if (o.threads == 0) {
+    const dem::ThreadChoice choice = dem::fastest_thread_count(run.system);
+    dem::use_threads(run.system, choice.threads);
+    std::fprintf(stderr, "threads auto: %d (trial of %llu steps on this run's state:", choice.threads,
+                 static_cast<unsigned long long>(choice.trial_steps));
+    for (std::size_t k = 0; k < choice.rates.size(); ++k)
+      std::fprintf(stderr, " %zu thread(s) %.3g particle-steps/s%s", k + 1, choice.rates[k],
+                   k + 1 < choice.rates.size() ? "," : ")\n");
+  }
+
+  OutputObserver observer(o, toml, checkpoint);
+  if (scene.dem.run.trajectory_every > 0) observer.open_trajectory(run, o.resume ? run.trajectory_frames : 0);
+  try {
+    dem::run_shear(run, observer);
+  } catch (const dem::BlowUp& e) {
+    observer.progress().finish();
+    const bool kept = std::filesystem::exists(checkpoint);
+    std::fprintf(stderr, "gouge dem: numerical blow-up at step %llu: %s; %s%s\n",
+                 static_cast<unsigned long long>(e.step), e.what(),
+                 kept ? "last checkpoint kept in " : "no checkpoint was written before it",
+                 kept ? checkpoint.c_str() : "");
+    return 1;
+  }
+  observer.progress().finish();
+  const dem::RunSummary s = dem::summarise(run);
+  io::save_checkpoint(checkpoint, run, toml);
+  io::write_dem_result(o.output, toml, run, s);
+  std::printf(
+      "dem %s: state=%s I=%.4g mu=%.4f+-%.4f (stress %.4f) phi=%.5f+-%.5f slip_bottom=%.3f slip_top=%.3f "
+      "bulk_rate/(V/H)=%.3f grains=%zu steps=%llu cpu=%.1fs\n",
+      o.output.c_str(), dem::to_string(s.state), s.inertial_number, s.friction, s.friction_err, s.friction_stress,
+      s.porosity, s.porosity_err, s.slip_bottom, s.slip_top,
+      s.nominal_shear_rate != 0 ? s.bulk_shear_rate / s.nominal_shear_rate : 0.0, run.system.grains.free_count,
+      static_cast<unsigned long long>(run.system.step), run.cpu_seconds);
+  return 0;
+}
+
+}  // namespace gouge

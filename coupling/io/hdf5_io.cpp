@@ -1,0 +1,223 @@
+#include "coupling/io/hdf5_io.hpp"
+
+#include <stdexcept>
+
+namespace gouge::io {
+
+namespace {
+void close_id(hid_t id) {
+  if (id < 0) return;
+  switch (H5Iget_type(id)) {
+    case H5I_FILE:
+      H5Fclose(id);
+      break;
+    case H5I_GROUP:
+      H5Gclose(id);
+      break;
+    case H5I_DATASET:
+      H5Dclose(id);
+      break;
+    case H5I_DATASPACE:
+      H5Sclose(id);
+      break;
+    case H5I_DATATYPE:
+      H5Tclose(id);
+      break;
+    case H5I_ATTR:
+      H5Aclose(id);
+      break;
+    case H5I_GENPROP_LST:
+      H5Pclose(id);
+      break;
+    default:
+      break;
+  }
+}
+
+// HDF5 prints its error stack to stderr by default: a page for one missing attribute. gouge
+// turns each failure into one message naming the call and object instead.
+void quiet_hdf5_errors() {
+  static const bool done = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)done;
+}
+
+H5Handle file_access_without_locking() {
+  quiet_hdf5_errors();
+  H5Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
+  check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
+  return fapl;
+}
+}  // namespace
+
+H5Handle& H5Handle::operator=(H5Handle&& o) noexcept {
+  if (this != &o) {
+    close_id(id_);
+    id_ = o.id_;
+    o.id_ = H5I_INVALID_HID;
+  }
+  return *this;
+}
+H5Handle::~H5Handle() { close_id(id_); }
+
+hid_t check(hid_t value, const std::string& call) {
+  if (value < 0) throw std::runtime_error("HDF5 call " + call + " failed");
+  return value;
+}
+
+H5Handle create_file(const std::string& path) {
+  const H5Handle fapl = file_access_without_locking();
+  return H5Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "H5Fcreate(" + path + ")"));
+}
+
+H5Handle open_file(const std::string& path) {
+  H5E_BEGIN_TRY {
+    if (H5Fis_hdf5(path.c_str()) <= 0) throw std::invalid_argument(path + ": not an HDF5 file, or missing");
+  }
+  H5E_END_TRY;
+  const H5Handle fapl = file_access_without_locking();
+  hid_t id;
+  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl); }
+  H5E_END_TRY;
+  if (id < 0) throw std::invalid_argument(path + ": cannot be opened as HDF5");
+  return H5Handle(id);
+}
+
+H5Handle create_group(hid_t parent, const std::string& name) {
+  return H5Handle(
+      check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate(" + name + ")"));
+}
+
+H5Handle open_group(hid_t parent, const std::string& name) {
+  return H5Handle(check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "H5Gopen(" + name + ")"));
+}
+
+bool has_object(hid_t parent, const std::string& path) {
+  // Walk each component: H5Lexists needs existing intermediate groups.
+  std::string partial;
+  std::size_t pos = 0;
+  while (pos != std::string::npos) {
+    const std::size_t next = path.find('/', pos + 1);
+    partial = path.substr(0, next);
+    if (!partial.empty() && partial != "/") {
+      htri_t exists;
+      H5E_BEGIN_TRY { exists = H5Lexists(parent, partial.c_str(), H5P_DEFAULT); }
+      H5E_END_TRY;
+      if (exists <= 0) return false;
+    }
+    pos = next;
+  }
+  return true;
+}
+
+void write_attribute(hid_t object, const std::string& name, double value) {
+  H5Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
+  H5Handle attr(check(H5Acreate2(object, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+                      "H5Acreate(" + name + ")"));
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "H5Awrite(" + name + ")");
+}
+
+void write_attribute(hid_t object, const std::string& name, const std::string& value) {
+  H5Handle type(check(H5Tcopy(H5T_C_S1), "H5Tcopy"));
+  check(H5Tset_size(type, value.empty() ? 1 : value.size()), "H5Tset_size");
+  check(H5Tset_cset(type, H5T_CSET_UTF8), "H5Tset_cset");
+  H5Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
+  H5Handle attr(
+      check(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "H5Acreate(" + name + ")"));
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  check(H5Awrite(attr, type, padded.data()), "H5Awrite(" + name + ")");
+}
+
+void write_dataset(hid_t parent, const std::string& name, const std::vector<double>& values) {
+  const hsize_t dims[1] = {values.size()};
+  H5Handle space(check(H5Screate_simple(1, dims, nullptr), "H5Screate_simple"));
+  H5Handle set(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     "H5Dcreate(" + name + ")"));
+  if (!values.empty())
+    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dwrite(" + name + ")");
+}
+
+void write_dataset(hid_t parent, const std::string& name, const std::vector<std::vector<double>>& rows) {
+  const std::size_t cols = rows.empty() ? 0 : rows.front().size();
+  std::vector<double> flat;
+  flat.reserve(rows.size() * cols);
+  for (const auto& r : rows) {
+    if (r.size() != cols) throw std::runtime_error("write_dataset(" + name + "): ragged rows");
+    flat.insert(flat.end(), r.begin(), r.end());
+  }
+  const hsize_t dims[2] = {rows.size(), cols};
+  H5Handle space(check(H5Screate_simple(2, dims, nullptr), "H5Screate_simple"));
+  H5Handle set(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     "H5Dcreate(" + name + ")"));
+  if (!flat.empty())
+    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "H5Dwrite(" + name + ")");
+}
+
+bool has_attribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
+
+double read_double_attribute(hid_t object, const std::string& name) {
+  if (!has_attribute(object, name)) throw std::invalid_argument("attribute " + name + " is missing");
+  H5Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "H5Aopen(" + name + ")"));
+  H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
+  const H5T_class_t kind = H5Tget_class(type);
+  if (kind != H5T_FLOAT && kind != H5T_INTEGER)
+    throw std::invalid_argument("attribute " + name + " is not a number (expected a float or integer scalar)");
+  double value = 0;
+  check(H5Aread(attr, H5T_NATIVE_DOUBLE, &value), "H5Aread(" + name + ")");
+  return value;
+}
+
+std::string read_string_attribute(hid_t object, const std::string& name) {
+  if (!has_attribute(object, name)) throw std::invalid_argument("attribute " + name + " is missing");
+  H5Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "H5Aopen(" + name + ")"));
+  H5Handle type(check(H5Aget_type(attr), "H5Aget_type"));
+  if (H5Tget_class(type) != H5T_STRING)
+    throw std::invalid_argument("attribute " + name + " is not a string (expected a fixed- or variable-length string)");
+  if (H5Tis_variable_str(type) > 0) {
+    // Variable length (h5py's default for str): the memory type must carry the file's
+    // character set (UTF-8 from h5py), or HDF5 refuses the conversion.
+    H5Handle mem(check(H5Tcopy(H5T_C_S1), "H5Tcopy"));
+    H5Tset_size(mem, H5T_VARIABLE);
+    H5Tset_cset(mem, H5Tget_cset(type));
+    char* raw = nullptr;
+    check(H5Aread(attr, mem, &raw), "H5Aread(" + name + ")");
+    std::string out = raw ? raw : "";
+    H5free_memory(raw);
+    return out;
+  }
+  const std::size_t size = H5Tget_size(type);
+  std::string out(size, '\0');
+  check(H5Aread(attr, type, out.data()), "H5Aread(" + name + ")");
+  while (!out.empty() && out.back() == '\0') out.pop_back();
+  return out;
+}
+
+std::vector<double> read_dataset(hid_t parent, const std::string& name) {
+  if (!has_object(parent, name)) throw std::invalid_argument("dataset " + name + " is missing");
+  H5Handle set(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "H5Dopen(" + name + ")"));
+  H5Handle space(check(H5Dget_space(set), "H5Dget_space"));
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<double> values(static_cast<std::size_t>(n));
+  if (n > 0)
+    check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dread(" + name + ")");
+  return values;
+}
+
+std::vector<std::vector<double>> read_dataset_2d(hid_t parent, const std::string& name) {
+  if (!has_object(parent, name)) throw std::invalid_argument("dataset " + name + " is missing");
+  H5Handle set(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "H5Dopen(" + name + ")"));
+  H5Handle space(check(H5Dget_space(set), "H5Dget_space"));
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space) != 2) throw std::invalid_argument("dataset " + name + " is not 2D");
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  std::vector<double> flat(dims[0] * dims[1]);
+  if (!flat.empty())
+    check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "H5Dread(" + name + ")");
+  std::vector<std::vector<double>> rows(dims[0]);
+  for (hsize_t r = 0; r < dims[0]; ++r) rows[r].assign(flat.begin() + r * dims[1], flat.begin() + (r + 1) * dims[1]);
+  return rows;
+}
+
+}  // namespace gouge::io

@@ -1,0 +1,174 @@
+#include "coupling/runs/continuum_run.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include "coupling/io/hdf5_io.hpp"
+#include "coupling/io/result_layout.hpp"
+#include "coupling/io/version.hpp"
+
+namespace gouge {
+
+/// A steady SBC state flows slower than this inertial number: "stopped" (as the DEM's
+/// run.stop_inertial_number default).
+constexpr double stopped_inertial_number = 1e-5;
+
+namespace {
+
+/// CPU time of the calling thread (a solve runs on one thread; sweeps run several at once).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
+
+double summary_porosity(const continuum::SteadyProfile& p, double exclusion) {
+  // Cell edges from the centres (edge_0 = 0, edge_{k+1} = 2 y_k - edge_k): a transient's cells
+  // have the heights their porosity gives them.
+  double sum = 0, height = 0, lower = 0;
+  for (std::size_t k = 0; k < p.y.size(); ++k) {
+    const double upper = 2.0 * p.y[k] - lower;
+    const double inside = std::min(upper, p.thickness - exclusion) - std::max(lower, exclusion);
+    if (inside > 0) sum += p.porosity[k] * inside, height += inside;
+    lower = upper;
+  }
+  return height > 0 ? sum / height : 0.0;
+}
+
+ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKind> model, bool transient) {
+  using namespace continuum;
+  ContinuumRun out;
+  const double cpu0 = thread_cpu_seconds();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double N = scene.dem.loading.normal_stress, H = scene.dem.sample.layer.thickness;
+  ModelSpec spec = scene.model;
+  if (model) spec.kind = *model;
+  const bool rate = scene.dem.loading.mode == dem::LoadingMode::rate;
+  const double V = rate ? dem::resolved_wall_velocity(scene.dem.loading, H) : 0.0;
+  const double mu_applied = rate ? 0.0 : scene.dem.loading.stress_ratio.value_or(0.0);
+  out.reason = "requested";
+  if (spec.kind == ModelKind::automatic) {
+    const Column probe = make_column(scene.laws, spec, N, H);
+    const double inertial = rate ? inertial_number_of(V / H, N) : inertial_number_for(scene.laws.friction, mu_applied);
+    const double mu = rate ? friction(scene.laws.friction, inertial) : mu_applied;
+    const ModelChoice choice = choose_model(probe, scene.laws, rate, mu, inertial, spec.auto_accuracy, spec, V);
+    spec.kind = choice.kind;
+    out.reason = choice.reason;
+  }
+  if (spec.kind == ModelKind::localizing) spec.form = FluidityForm::henann_kamrin;
+  out.model = spec.kind;
+  const Column column = make_column(scene.laws, spec, N, H);
+  if (transient) {
+    TransientOptions o;
+    o.drive = rate ? Drive::rate : Drive::stress;
+    o.wall_velocity = V;
+    o.shear_stress = mu_applied * N;
+    TransientResult r = solve_transient(column, spec, o);
+    out.profile = r.final_profile;
+    out.state = to_string(r.state);
+    out.steps = r.steps;
+    if (r.state == TransientState::failed) out.profile.message = r.message;
+    out.transient = std::move(r);
+  } else {
+    out.profile = rate ? solve_steady_rate(column, V, spec) : solve_steady_stress(column, mu_applied, spec);
+    out.state = out.profile.status == SolveStatus::converged ? "steady" : "failed";
+    // Stopped: I below stopped_inertial_number, the DEM's run.stop_inertial_number default
+    // (a Newton result is never exactly zero; a wall-fed creep below yield counts as stopped).
+    if (!rate && out.profile.status == SolveStatus::converged && out.profile.inertial_number < stopped_inertial_number)
+      out.state = "stopped";
+    out.steps = out.profile.iterations;
+  }
+  out.porosity = summary_porosity(out.profile, std::min(6.0, 0.25 * out.profile.thickness));  // as the DEM's default
+  out.critical_inertial_number = critical_inertial_number(scene.laws);
+  out.regime = out.profile.inertial_number < out.critical_inertial_number ? "localized" : "distributed";
+  out.band_fraction =
+      band_fraction(out.profile.shear_rate, out.profile.wall_velocity / std::max(out.profile.thickness, 1e-300));
+  out.cpu_seconds = thread_cpu_seconds() - cpu0;
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+ResultFile continuum_result(const std::string& toml, const ContinuumRun& run) {
+  ResultFile r;
+  r.engine = "continuum";
+  r.state = run.state;
+  r.scene_toml = toml;
+  const auto& p = run.profile;
+  r.text = {{"state", run.state},
+            {"message", p.message},
+            {"model", continuum::to_string(run.model)},
+            {"model_reason", run.reason},
+            {"regime", run.regime}};
+  r.summary = {{"inertial_number", p.inertial_number},
+               {"friction", p.friction},
+               {"porosity", run.porosity},
+               {"normal_stress", p.normal_stress},
+               {"wall_velocity", p.wall_velocity},
+               {"thickness", p.thickness},
+               {"critical_inertial_number", run.critical_inertial_number},
+               {"band_fraction", run.band_fraction},
+               {"roots", static_cast<double>(p.roots)},
+               {"steps", static_cast<double>(run.steps)},
+               {"cpu_seconds", run.cpu_seconds},
+               {"wall_seconds", run.wall_seconds},
+               {"threads", 1.0}};
+  r.y = p.y;
+  r.velocity_x = p.velocity;
+  r.shear_rate = p.shear_rate;
+  r.porosity = p.porosity;
+  r.profiles = {{"y", p.y},
+                {"velocity_x", p.velocity},
+                {"shear_rate", p.shear_rate},
+                {"porosity", p.porosity},
+                {"fluidity", p.fluidity},
+                {"stress_xy", std::vector<double>(p.y.size(), p.friction * p.normal_stress)},
+                {"stress_yy", std::vector<double>(p.y.size(), p.normal_stress)}};
+  if (run.transient) {
+    const auto& t = *run.transient;
+    r.series = {{"time", t.time},
+                {"strain", t.strain},
+                {"top_velocity_x", t.top_velocity_x},
+                {"thickness", t.thickness},
+                {"friction_boundary", t.friction_boundary},
+                {"porosity", t.porosity},
+                {"com_velocity_x", t.com_velocity_x}};
+  }
+  return r;
+}
+
+void write_continuum_result(const std::string& path, const std::string& toml, const ContinuumRun& run) {
+  using namespace io;
+  if (run.state == "failed") {
+    for (double v : run.profile.velocity)
+      if (!std::isfinite(v))
+        throw std::runtime_error("continuum solve failed with non-finite values: " + run.profile.message);
+  }
+  const ResultFile r = continuum_result(toml, run);
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    H5Handle file = create_file(tmp);
+    write_scene_group(file, toml, r.engine);
+    {
+      H5Handle g = create_group(file, "summary");
+      for (const auto& [name, value] : r.text) write_attribute(g, name, value);
+      for (const auto& [name, value] : r.summary) write_attribute(g, name, value);
+    }
+    {
+      H5Handle g = create_group(file, "profiles");
+      for (const auto& [name, values] : r.profiles) write_dataset(g, name, values);
+    }
+    if (!r.series.empty()) {
+      H5Handle g = create_group(file, "series");
+      for (const auto& [name, values] : r.series) write_dataset(g, name, values);
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace gouge
