@@ -44,7 +44,7 @@ def read(path):
     mode = scene.get("loading", {}).get("mode", "rate")
     engine = f["scene"].attrs.get("engine", b"dem")
     engine = engine.decode() if isinstance(engine, bytes) else engine
-    r = dict(path=path, name=os.path.splitext(os.path.basename(path))[0], mode=mode, engine=engine, summary=s,
+    r = dict(path=path, name=os.path.splitext(os.path.basename(path))[0], mode=mode, engine=engine, summary=s, scene=scene,
              y=f["profiles/y"][:], v=f["profiles/velocity_x"][:], phi=f["profiles/porosity"][:])
     if "profiles/velocity_x_err" in f:
         r["v_err"] = f["profiles/velocity_x_err"][:]
@@ -88,6 +88,103 @@ def laws_from(path):
     return data.get("laws", {})
 
 
+SWEPT = [("layer.thickness", "H", "%g"), ("layer.length", "L", "%g"), ("loading.inertial_number", "I", "%.0e"),
+         ("loading.normal_stress", "N", "%.0e"), ("loading.stress_ratio", "mu", "%g"), ("walls.spacing", "spacing", "%g"),
+         ("run.seed", "seed", "%d"), ("model.kind", "model", "%s")]
+
+
+def scene_value(r, key):
+    table = r["scene"]
+    for part in key.split("."):
+        table = table.get(part, {}) if isinstance(table, dict) else {}
+    return None if table == {} else table
+
+
+def label_runs(runs):
+    """Label each run by the scene keys that differ across the runs (the swept quantities), not
+    by its file name; the first such key orders the runs and picks one colour per value."""
+    varying = [(k, short, f) for k, short, f in SWEPT if len({str(scene_value(r, k)) for r in runs}) > 1]
+    for r in runs:
+        parts = []
+        for k, short, f in varying:
+            v = scene_value(r, k)
+            if v is not None:
+                parts.append("%s = %s" % (short, f % v if not isinstance(v, str) else v))
+        if r["engine"] != "dem":
+            parts.append(r["engine"])
+        r["label"] = ", ".join(parts) if parts else r["name"]
+        first = scene_value(r, varying[0][0]) if varying else None
+        r["order"] = first if isinstance(first, (int, float)) else 0
+    ordered = sorted(runs, key=lambda r: (r["order"], r["label"]))
+    values = sorted({r["order"] for r in runs})
+    cmap = plt.cm.viridis(np.linspace(0, 0.9, max(len(values), 1)))
+    for r in runs:
+        r["colour"] = cmap[values.index(r["order"])]
+    return ordered, varying
+
+
+REPORT = {}
+
+
+def record(name, axes):
+    """What a figure drew: per axes the limits, the data's range and the legend's labels, for
+    the plot test (a figure must frame its data and label its curves by the swept values)."""
+    entries = []
+    for ax in axes:
+        xs, ys = [], []
+        for line in ax.get_lines():
+            if getattr(line, "_gouge_data", False):
+                x, y = np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)
+                keep = np.isfinite(x) & np.isfinite(y)
+                xs.extend(x[keep]), ys.extend(y[keep])
+        legend = ax.get_legend()
+        entries.append(dict(xlim=[float(v) for v in ax.get_xlim()], ylim=[float(v) for v in ax.get_ylim()],
+                            xscale=ax.get_xscale(), yscale=ax.get_yscale(),
+                            data_x=[float(min(xs)), float(max(xs))] if xs else None,
+                            data_y=[float(min(ys)), float(max(ys))] if ys else None,
+                            labels=[t.get_text() for t in legend.get_texts()] if legend else []))
+    REPORT[name] = entries
+
+
+def frame(ax, xs, ys, yerr=None, log_x=True):
+    """Limits that enclose the data (with their error bars) and little more."""
+    xs, ys = np.asarray(xs, float), np.asarray(ys, float)
+    e = np.zeros_like(ys) if yerr is None else np.asarray(yerr, float)
+    if log_x:
+        ax.set_xscale("log")
+        ax.set_xlim(xs.min() / 1.6, xs.max() * 1.6)
+    else:
+        span = max(xs.max() - xs.min(), 1e-12)
+        ax.set_xlim(xs.min() - 0.08 * span, xs.max() + 0.08 * span)
+    lo, hi = (ys - e).min(), (ys + e).max()
+    pad = 0.08 * max(hi - lo, 1e-6)
+    ax.set_ylim(lo - pad, hi + pad)
+
+
+def data(line_or_container):
+    """Mark plotted artists as data (not laws or guides) for record()."""
+    lines = line_or_container if isinstance(line_or_container, list) else [line_or_container]
+    for item in lines:
+        if hasattr(item, "lines"):  # errorbar container
+            item.lines[0]._gouge_data = True
+        else:
+            item._gouge_data = True
+    return line_or_container
+
+
+def panels(items, per_panel=8, width=4.2, height=3.6):
+    """Axes for at most `per_panel` curves each (a figure with more curves is split)."""
+    count = max(1, int(np.ceil(len(items) / per_panel)))
+    cols = min(count, 3)
+    rows = int(np.ceil(count / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows), squeeze=False)
+    axes = axes.ravel()
+    for ax in axes[count:]:
+        ax.set_visible(False)
+    chunks = [items[k * per_panel:(k + 1) * per_panel] for k in range(count)]
+    return fig, list(axes[:count]), chunks
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("files", nargs="+")
@@ -103,76 +200,132 @@ def main():
     fitted = laws_from(a.laws)
     out = lambda n: os.path.join(a.output, n)
 
-    # Velocity profiles.
-    fig, ax = plt.subplots(figsize=(5, 4))
-    for r in runs:
-        V, H = r["summary"]["wall_velocity"], r["summary"]["thickness"]
-        if "snap_v" in r:
-            for k in np.linspace(0, len(r["snap_v"]) - 1, min(6, len(r["snap_v"]))).astype(int):
-                ax.plot(r["snap_v"][k] / V, r["y"] / H, lw=0.6, alpha=0.5)
-        ax.plot(r["v"] / V, r["y"] / H, "--" if r["engine"] == "dem" else "-", lw=1.5, label=r["name"])
-    ax.set_xlabel("$v_x / V$"); ax.set_ylabel("$y / H$"); ax.set_xlim(-0.05, 1.05); ax.legend(fontsize=6)
-    fig.tight_layout(); fig.savefig(out("velocity_profiles.png"), dpi=130); plt.close(fig)
+    runs, varying = label_runs(runs)
+    swept = ", ".join(short for _, short, _ in varying) or "none"
+
+    # Velocity profiles: slabs between the walls only, one colour per swept value, <= 8 a panel.
+    fig, axes, chunks = panels(runs)
+    for ax, chunk in zip(axes, chunks):
+        for r in chunk:
+            V, H = r["summary"]["wall_velocity"], r["summary"]["thickness"]
+            inside = (r["y"] >= 0) & (r["y"] <= H)
+            if "snap_v" in r:
+                for k in np.linspace(0, len(r["snap_v"]) - 1, min(4, len(r["snap_v"]))).astype(int):
+                    ax.plot(r["snap_v"][k][inside] / V, r["y"][inside] / H, lw=0.5, alpha=0.35, color=r["colour"])
+            data(ax.plot(r["v"][inside] / V, r["y"][inside] / H, "-" if r["engine"] == "dem" else "--", lw=1.5,
+                         color=r["colour"], label=r["label"]))
+        ax.set_xlabel("$v_x / V$"); ax.set_ylabel("$y / H$"); ax.set_ylim(0, 1); ax.legend(fontsize=6)
+    axes[0].set_title("mean (thick) and instantaneous (thin) profiles", fontsize=8)
+    fig.tight_layout(); fig.savefig(out("velocity_profiles.png"), dpi=130); record("velocity_profiles.png", axes)
+    plt.close(fig)
 
     # Centre-of-mass velocity.
-    fig, ax = plt.subplots(figsize=(5, 3.5))
-    for r in runs:
-        if "com" in r and r["engine"] == "dem":
-            ax.plot(r["strain"], r["com"] / r["summary"]["wall_velocity"], lw=0.8, label=r["name"])
-    ax.set_xlabel("strain"); ax.set_ylabel("$v_x^{COM} / V$"); ax.legend(fontsize=6)
-    fig.tight_layout(); fig.savefig(out("com_velocity.png"), dpi=130); plt.close(fig)
+    with_com = [r for r in runs if "com" in r and r["engine"] == "dem"]
+    fig, axes, chunks = panels(with_com, height=3.0)
+    for ax, chunk in zip(axes, chunks):
+        for r in chunk:
+            data(ax.plot(r["strain"], r["com"] / r["summary"]["wall_velocity"], lw=0.8, color=r["colour"],
+                         label=r["label"]))
+        ax.set_xlabel("strain"); ax.set_ylabel("$v_x^{COM} / V$"); ax.legend(fontsize=6)
+    fig.tight_layout(); fig.savefig(out("com_velocity.png"), dpi=130); record("com_velocity.png", axes); plt.close(fig)
 
     dem = [r for r in runs if r["engine"] == "dem" and r["state"] == "steady"]
-    grid = np.logspace(-3.5, 0, 200)
+    # Against I, or against L when the runs sweep the cell width at one I (system size).
+    Is = [r["summary"]["inertial_number"] for r in dem]
+    by_length = any(k == "layer.length" for k, _, _ in varying) and dem and max(Is) < 1.3 * min(Is)
+    x_of = (lambda r: float(scene_value(r, "layer.length"))) if by_length else (lambda r: r["summary"]["inertial_number"])
+    x_label = "cell width $L$ (at I = %.2g)" % np.median(Is) if by_length else "$I$"
+    # Series: RBC and SBC apart, then by the swept quantity other than I, L, mu and the seed.
+    group_keys = [k for k, _, _ in varying if k not in ("loading.inertial_number", "layer.length", "loading.stress_ratio",
+                                                            "run.seed")]
+    def group_of(r):
+        g = [r["mode"].replace("rate", "RBC").replace("stress", "SBC")]
+        for k in group_keys[:1]:
+            short, f = next((sh, fm) for kk, sh, fm in SWEPT if kk == k)
+            g.append("%s = %s" % (short, f % scene_value(r, k)))
+        return ", ".join(g)
+    groups = sorted({group_of(r) for r in dem})
+    colours = {g: c for g, c in zip(groups, plt.cm.tab10(np.arange(len(groups)) % 10))}
+    grid = np.logspace(-4, 0, 200)
     for key, ylabel, fname, qs, aa, bb, errkey in [("friction", r"$\mu$", "friction.png", "mu_qs", "mu_a", "mu_b", "friction_err"),
                                                    ("porosity", r"$\phi$", "porosity.png", "phi_qs", "phi_a", "phi_b", "porosity_err")]:
-        fig, ax = plt.subplots(figsize=(5, 4))
-        normal_stresses = sorted({r["summary"]["normal_stress"] for r in dem if r["mode"] == "stress"})
-        colour_of = {N: c for N, c in zip(normal_stresses, plt.cm.tab10(np.arange(1, 1 + len(normal_stresses))))}
-        sel = [r for r in dem if r["mode"] == "rate"]
-        if sel:
-            ax.errorbar([r["summary"]["inertial_number"] for r in sel], [r["summary"][key] for r in sel],
-                        yerr=[r["summary"].get(errkey, 0) for r in sel], fmt="o", label="DEM RBC")
-        for N in normal_stresses:  # SBC: the measured quantity is I, with its error
-            sel = [r for r in dem if r["mode"] == "stress" and r["summary"]["normal_stress"] == N]
-            ax.errorbar([r["summary"]["inertial_number"] for r in sel], [r["summary"][key] for r in sel],
-                        xerr=[r["summary"].get("inertial_number_err", 0) for r in sel],
-                        yerr=[r["summary"].get(errkey, 0) if key == "porosity" else 0 for r in sel], fmt="s", ms=4,
-                        mfc="none", color=colour_of[N], label="DEM SBC, N = %g" % N)
-        ax.plot(grid, PAPER[qs] + PAPER[aa] * grid ** PAPER[bb], "k--", lw=1, label="paper (Eq. %s)" % ("5" if key == "friction" else "8"))
-        if fitted and qs in fitted:
-            ax.plot(grid, fitted[qs] + fitted[aa] * grid ** fitted[bb], "r-", lw=1, label="fit")
-        if key == "friction":
-            # Eq. 6 for each normal stress of the SBC runs: I(mu; N) = mu^-1(mu) (1 + c_N N^0.3 / (mu - mu_qs)).
-            mus = np.linspace(PAPER["mu_qs"] + 1e-3, 0.6, 300)
-            for N in normal_stresses:
-                I6 = eq6_inertial(mus, N)
-                ax.plot(I6, mus, ":", lw=1.2, color=colour_of[N], label="Eq. 6, N = %g" % N)
+        fig, ax = plt.subplots(figsize=(5.5, 4.2))
+        inset = None if by_length or not dem else ax.inset_axes([0.1, 0.52, 0.36, 0.4])
+        for g in groups:
+            sel = [r for r in dem if group_of(r) == g]
+            for target, ms in ((ax, 5), (inset, 3)):
+                if target is None:
+                    continue
+                # SBC measures I (its error on x); RBC measures mu and phi.
+                xerr = None if "RBC" in g or by_length else [r["summary"].get("inertial_number_err", 0) for r in sel]
+                data(target.errorbar([x_of(r) for r in sel], [r["summary"][key] for r in sel], xerr=xerr,
+                                     yerr=[r["summary"].get(errkey, 0) for r in sel], fmt="o" if "RBC" in g else "s",
+                                     ms=ms, mfc="none", capsize=2, elinewidth=1, zorder=3, color=colours[g],
+                                     label="DEM %s (%d runs)" % (g, len(sel))))
+        if dem and not by_length:
+            xs = np.array([x_of(r) for r in dem])
+            shown = grid[(grid >= xs.min() / 1.6) & (grid <= xs.max() * 1.6)]
+            for target in (ax, inset):
+                target.plot(shown, PAPER[qs] + PAPER[aa] * shown ** PAPER[bb], "k--", lw=1,
+                            label="paper (Eq. %s)" % ("5" if key == "friction" else "8") if target is ax else None)
+                if fitted and qs in fitted:
+                    target.plot(shown, fitted[qs] + fitted[aa] * shown ** fitted[bb], "r-", lw=1,
+                                label="fit (--laws)" if target is ax else None)
+            if key == "friction":
+                mus = np.linspace(PAPER["mu_qs"] + 1e-3, 0.6, 300)
+                for N in sorted({r["summary"]["normal_stress"] for r in dem if r["mode"] == "stress"}):
+                    I6 = eq6_inertial(mus, N)
+                    keep = (I6 >= xs.min() / 1.6) & (I6 <= xs.max() * 1.6)
+                    ax.plot(I6[keep], mus[keep], ":", lw=1.2, color="gray", label="Eq. 6, N = %g" % N)
+            inset.set_xlim(0, xs.max() * 1.05)
+            inset.tick_params(labelsize=6)
+            inset.set_title("linear scale", fontsize=6)
         if dem:
-            # Frame the data (the laws run over I = 3e-4 .. 1 otherwise).
-            Is = [r["summary"]["inertial_number"] for r in dem]
-            ys = [r["summary"][key] for r in dem]
-            ax.set_xlim(min(Is) / 3, min(1.0, max(Is) * 3))
-            ax.set_ylim(min(ys) - 0.2 * (max(ys) - min(ys)) - 0.005, max(ys) + 0.2 * (max(ys) - min(ys)) + 0.005)
-        ax.set_xscale("log"); ax.set_xlabel("$I$"); ax.set_ylabel(ylabel); ax.legend(fontsize=7)
-        fig.tight_layout(); fig.savefig(out(fname), dpi=130); plt.close(fig)
+            frame(ax, [x_of(r) for r in dem], [r["summary"][key] for r in dem],
+                  [r["summary"].get(errkey, 0) for r in dem], log_x=not by_length)
+            if inset is not None:
+                ys = np.array([r["summary"][key] for r in dem])
+                inset.set_ylim(ys.min() - 0.05 * np.ptp(ys) - 1e-4, ys.max() + 0.05 * np.ptp(ys) + 1e-4)
+        ax.set_xlabel(x_label); ax.set_ylabel(ylabel); ax.legend(fontsize=6, loc="lower right")
+        fig.tight_layout(); fig.savefig(out(fname), dpi=130); record(fname, [ax]); plt.close(fig)
 
-    # Porosity profiles.
-    fig, ax = plt.subplots(figsize=(5, 4))
-    for r in runs:
-        ax.plot(r["phi"], r["y"] / r["summary"]["thickness"], lw=1, label=r["name"])
-    ax.set_xlabel(r"$\phi$"); ax.set_ylabel("$y/H$"); ax.set_xlim(0.1, 0.4); ax.legend(fontsize=6)
-    fig.tight_layout(); fig.savefig(out("porosity_profiles.png"), dpi=130); plt.close(fig)
+    # Porosity profiles: slabs between the walls, one colour per swept value, <= 8 a panel.
+    fig, axes, chunks = panels(runs, width=3.8, height=4.2)
+    for ax, chunk in zip(axes, chunks):
+        values = []
+        for r in chunk:
+            H = r["summary"]["thickness"]
+            inside = (r["y"] >= 0) & (r["y"] <= H)
+            data(ax.plot(r["phi"][inside], r["y"][inside] / H, lw=1, color=r["colour"], label=r["label"]))
+            values.extend(r["phi"][inside])
+        ax.set_xlabel(r"$\phi$ (slab)"); ax.set_ylabel("$y/H$"); ax.set_ylim(0, 1); ax.legend(fontsize=6)
+        if values:
+            ax.set_xlim(min(values) - 0.005, max(values) + 0.005)
+    fig.tight_layout(); fig.savefig(out("porosity_profiles.png"), dpi=130); record("porosity_profiles.png", axes)
+    plt.close(fig)
 
-    # Shear-stress fluctuations.
+    # Shear-stress fluctuations (Fig. 5): colour by N, open circles RBC, filled squares SBC.
     fig, ax = plt.subplots(figsize=(5, 4))
-    for mode, marker in [("rate", "o"), ("stress", "s")]:
-        sel = [r for r in dem if r["mode"] == mode and "shear_stress_fluctuation" in r["summary"]]
-        if sel:
-            ax.loglog([r["summary"]["inertial_number"] for r in sel], [r["summary"]["shear_stress_fluctuation"] for r in sel],
-                      marker, mfc="none" if mode == "rate" else None, label="RBC" if mode == "rate" else "SBC")
-    ax.set_xlabel("$I$"); ax.set_ylabel(r"std$(\sigma_{xy}(H))/N$"); ax.legend(fontsize=7)
-    fig.tight_layout(); fig.savefig(out("fluctuations.png"), dpi=130); plt.close(fig)
+    normal = sorted({r["summary"]["normal_stress"] for r in dem})
+    colour_N = {N: c for N, c in zip(normal, plt.cm.plasma(np.linspace(0, 0.8, max(len(normal), 1))))}
+    shown = []
+    for mode, marker, name in [("rate", "o", "RBC"), ("stress", "s", "SBC")]:
+        for N in normal:
+            sel = [r for r in dem if r["mode"] == mode and r["summary"]["normal_stress"] == N
+                   and "shear_stress_fluctuation" in r["summary"]]
+            if sel:
+                data(ax.plot([x_of(r) for r in sel], [r["summary"]["shear_stress_fluctuation"] for r in sel], marker,
+                             mfc="none" if mode == "rate" else colour_N[N], color=colour_N[N],
+                             label="%s, N = %g (%d runs)" % (name, N, len(sel))))
+                shown.extend(sel)
+    if shown:
+        frame(ax, [x_of(r) for r in shown], [r["summary"]["shear_stress_fluctuation"] for r in shown], log_x=not by_length)
+        if not by_length:
+            ax.set_yscale("log")
+            ys = [r["summary"]["shear_stress_fluctuation"] for r in shown]
+            ax.set_ylim(min(ys) / 1.5, max(ys) * 1.5)
+    ax.set_xlabel(x_label); ax.set_ylabel(r"std$(\sigma_{xy}(H))/N$"); ax.legend(fontsize=6)
+    fig.tight_layout(); fig.savefig(out("fluctuations.png"), dpi=130); record("fluctuations.png", [ax]); plt.close(fig)
     # Porosity inside and outside fast zones against I, with Eq. 8 and I_c (Fig. 9b).
     sel = [r for r in dem if r["mode"] == "rate" and "porosity_inside_band" in r["summary"] and r["summary"]["porosity_inside_band"] > 0]
     written = 6
@@ -203,10 +356,13 @@ def main():
             sel = [r for r in rows if r["residual_tolerance"] == tol]
             ax.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["relative_error"]), 1e-12) for r in sel], "o-",
                       ms=3, label="continuum NGF, Newton tol %s" % tol)
-        pts = [(r["summary"]["cpu_seconds"], r["summary"]["friction_err"] / r["summary"]["friction"]) for r in dem
-               if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0]
-        if pts:
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "s", color="k", label="DEM statistical error (1 SE)")
+        # DEM points, one series per I (runs at different I answer different questions).
+        for I_txt in sorted({"%.1e" % r["summary"]["inertial_number"] for r in dem if r["mode"] == "rate"}, key=float):
+            pts = [(r["summary"]["cpu_seconds"], r["summary"]["friction_err"] / r["summary"]["friction"]) for r in dem
+                   if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0
+                   and "%.1e" % r["summary"]["inertial_number"] == I_txt]
+            if pts:
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "s", mfc="none", label="DEM, I = %s (1 SE)" % I_txt)
         # DEM error against averaging strain: standard error of 16 batch means of the boundary
         # friction over the first part of the kept series, at the CPU time that part cost.
         for r in dem:
@@ -227,9 +383,11 @@ def main():
             if r["mode"] == "rate" and "v_err" in r:
                 H, V = r["summary"]["thickness"], r["summary"]["wall_velocity"]
                 inside = (r["y"] > 0) & (r["y"] < H)
-                pts.append((r["summary"]["cpu_seconds"], np.sqrt(np.mean((r["v_err"][inside] / V) ** 2))))
-        if pts:
-            ax2.loglog([p[0] for p in pts], [p[1] for p in pts], "s", color="k", label="DEM mean profile (RMS of 1 SE)")
+                pts.append((r["summary"]["cpu_seconds"], np.sqrt(np.mean((r["v_err"][inside] / V) ** 2)),
+                            "%.1e" % r["summary"]["inertial_number"]))
+        for I_txt in sorted({p[2] for p in pts}, key=float):
+            sel = [p for p in pts if p[2] == I_txt]
+            ax2.loglog([p[0] for p in sel], [p[1] for p in sel], "s", mfc="none", label="DEM, I = %s (RMS of 1 SE)" % I_txt)
         if a.compare:
             # The continuum's model error against the DEM: below it, refining the grid buys nothing.
             c = dict(h5py.File(a.compare, "r")["comparison"].attrs)
@@ -344,7 +502,10 @@ def main():
         axes[1].set_title("local inertial number (cf. Fig. 8b); open symbols: state transient", fontsize=8)
         fig.tight_layout(); fig.savefig(out("thickness_dem.png"), dpi=130); plt.close(fig)
         written += 1
-    print("plot: wrote %d figures to %s" % (written, a.output))
+    import json
+    with open(out("figures.json"), "w") as fh:
+        json.dump(dict(swept=swept, figures=REPORT), fh, indent=1)
+    print("plot: wrote %d figures to %s (swept: %s; what each drew: figures.json)" % (written, a.output, swept))
 
 
 if __name__ == "__main__":
