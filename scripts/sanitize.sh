@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build (clang) of the unit tests and the fuzz
 # targets in build-asan/, then the sanitized unit tests that need no long DEM run (label-free
-# filter below) and a fuzz smoke of each target from its seed corpus (tests/fuzz/corpus).
+# filter below), a fuzz smoke of each target from its seed corpus (tests/fuzz/corpus), and a
+# ThreadSanitizer build (build-tsan/) of the DEM tests that run the OpenMP team on two threads.
 # Usage: scripts/sanitize.sh [SECONDS_PER_TARGET]   (default 15; scripts/test.sh runs it)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,3 +29,13 @@ for target in scene fit_file checkpoint result; do
   echo "fuzz_$target: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work.log" | grep -o '[0-9]*$') inputs in ${seconds} s, no finding"
   rm -rf "$work" "$work.log"
 done
+# ThreadSanitizer on the DEM's OpenMP team (clang with LLVM's libomp, whose runtime TSan
+# understands; GCC's libgomp is not instrumented and reports its own barriers): the tests that
+# step or rebuild on two threads. Any report fails.
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DGOUGE_MPI=OFF -DGOUGE_PYTHON=OFF \
+  > build-tsan.log 2>&1 || { cat build-tsan.log; exit 1; }
+cmake --build build-tsan -j"$(nproc)" --target dem_tests >> build-tsan.log 2>&1 || { tail -40 build-tsan.log; exit 1; }
+TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/dem_tests --gtest_brief=1 \
+  --gtest_filter='ShearRun.TwoThreads*:ShearRun.AdoptedSample*:NeighbourList.SpringsSurvive*:SpatialSort.*'
+echo "tsan: the two-thread DEM tests ran with no report"

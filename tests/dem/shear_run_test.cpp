@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -102,7 +104,8 @@ TEST(ShearRun, StressRunStartsAtTheGivenInertialNumber) {
   scene.run.initial_inertial_number = 0.04;
   const ShearRun run = start_shear(scene, testing::small_layer(), 1);
   // Eq. 3 at the settled thickness: V = I sqrt(N / rho) H; the profile is linear in y.
-  const double expected = units::wall_velocity_for(0.04, run.thickness0, scene.loading.normal_stress);
+  // Written out, not through units::wall_velocity_for: rho = 4/pi for unit disks.
+  const double expected = 0.04 * std::sqrt(scene.loading.normal_stress / (4.0 / M_PI)) * run.thickness0;
   EXPECT_NEAR(run.system.top.vx, expected, 1e-12 * expected);
   const auto& g = run.system.grains;
   for (std::size_t i = 0; i < g.free_count; ++i) {
