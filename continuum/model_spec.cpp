@@ -6,6 +6,14 @@
 
 namespace gouge::continuum {
 
+ModelKind model_kind_named(const std::string& name, const std::string& what) {
+  if (name == "local") return ModelKind::local;
+  if (name == "ngf") return ModelKind::ngf;
+  if (name == "localizing") return ModelKind::localizing;
+  if (name == "auto") return ModelKind::automatic;
+  throw std::invalid_argument(what + " = \"" + name + "\": allowed local, ngf, localizing, auto");
+}
+
 const char* to_string(ModelKind kind) {
   switch (kind) {
     case ModelKind::local:

@@ -23,6 +23,8 @@ enum class FluidityForm { kamrin_koval, henann_kamrin };
 enum class LocalRheology { eq5, eq6 };
 
 const char* to_string(ModelKind kind);
+/// The kind named local, ngf, localizing or auto; throws std::invalid_argument naming `what`.
+ModelKind model_kind_named(const std::string& name, const std::string& what = "model");
 const char* to_string(WallKind kind);
 
 struct WallCondition {

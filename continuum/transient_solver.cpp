@@ -46,6 +46,11 @@ struct Problem {
   double gamma_phi;
   double velocity_scale;
   double rate_floor;
+  // The scales the solve derives from the options (tolerances, initial state, output times).
+  double t_inertial;  // d sqrt(rho / N)
+  double phi0;        // initial porosity
+  double mu_target;   // the friction the drive aims at
+  double g_scale;     // the fluidity scale at that friction
 };
 
 template <class T>
@@ -203,7 +208,11 @@ Problem make_problem(const Column& c, const ModelSpec& spec, const TransientOpti
                  o.ramp_time * t_inertial,
                  spec.dilatancy_strain,
                  std::sqrt(N / units::grain_density),
-                 1e-9 * std::sqrt(N / units::grain_density)};
+                 1e-9 * std::sqrt(N / units::grain_density),
+                 t_inertial,
+                 phi0,
+                 mu_target,
+                 g_scale};
 }
 
 }  // namespace
@@ -279,16 +288,10 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   const int n = c.cells;
   const long size = static_cast<long>(fields) * n + 1;
   const double N = c.normal_stress;
-  const double t_inertial = std::sqrt(units::grain_density / N);
-  const double phi0 = o.initial_porosity >= 0 ? o.initial_porosity : c.law.dilatancy.phi_qs;
-  const double mu_target = o.drive == Drive::stress
-                               ? o.shear_stress / N
-                               : friction(c.law.friction, inertial_number_of(o.wall_velocity / c.thickness, N));
-  const double g_scale = fluidity_scale(c, mu_target);
-
   if (!o.inertia && o.drive != Drive::stress)
     throw std::invalid_argument("transient: quasistatic momentum (no inertia) needs a stress drive");
   Problem p = make_problem(c, spec, o);
+  const double t_inertial = p.t_inertial, phi0 = p.phi0, mu_target = p.mu_target, g_scale = p.g_scale;
 
   Context ctx;
   Vector y = make_vector(size, ctx), yp = make_vector(size, ctx), id = make_vector(size, ctx),

@@ -180,14 +180,7 @@ int run_command_line(int argc, char** argv) {
     Scene scene = load_scene(solve_scene, solve_sets);
     if (!solve_laws.empty()) apply_fit_file(scene, solve_laws);
     std::optional<continuum::ModelKind> kind;
-    if (solve_model == "local")
-      kind = continuum::ModelKind::local;
-    else if (solve_model == "ngf")
-      kind = continuum::ModelKind::ngf;
-    else if (solve_model == "localizing")
-      kind = continuum::ModelKind::localizing;
-    else if (solve_model == "auto")
-      kind = continuum::ModelKind::automatic;
+    if (!solve_model.empty()) kind = continuum::model_kind_named(solve_model, "--model");
     if (!solve_quiet)
       std::fprintf(stderr, "gouge %s  solve %s -> %s\n", version().c_str(), solve_scene.c_str(), solve_output.c_str());
     const ContinuumRun run = run_continuum(scene, kind, solve_transient);

@@ -43,14 +43,7 @@ Comparison compare(const CompareOptions& o) {
     scene.dem.loading.wall_velocity = ref.get("wall_velocity");
   }
   std::optional<continuum::ModelKind> kind;
-  if (o.model == "local")
-    kind = continuum::ModelKind::local;
-  else if (o.model == "localizing")
-    kind = continuum::ModelKind::localizing;
-  else if (o.model == "auto")
-    kind = continuum::ModelKind::automatic;
-  else if (o.model == "ngf")
-    kind = continuum::ModelKind::ngf;
+  if (!o.model.empty()) kind = continuum::model_kind_named(o.model, "--model");
   const ContinuumRun model = run_continuum(scene, kind, false);
   if (model.state == "failed") throw std::runtime_error("continuum solve failed: " + model.profile.message);
   c.model = continuum::to_string(model.model);

@@ -23,11 +23,7 @@ namespace {
 
 std::optional<continuum::ModelKind> model_kind(const std::optional<std::string>& name) {
   if (!name) return std::nullopt;
-  if (*name == "local") return continuum::ModelKind::local;
-  if (*name == "ngf") return continuum::ModelKind::ngf;
-  if (*name == "localizing") return continuum::ModelKind::localizing;
-  if (*name == "auto") return continuum::ModelKind::automatic;
-  throw std::invalid_argument("model = \"" + *name + "\": allowed local, ngf, localizing, auto");
+  return continuum::model_kind_named(*name);
 }
 
 int run_continuum_sweep(const SweepPlan& plan) {

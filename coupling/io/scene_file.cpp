@@ -276,16 +276,7 @@ Scene scene_from_table(const toml::table& root) {
     check_keys(*model, "model.", allowed);
     std::string kind = "ngf";
     read_string(model, "model.", "kind", kind);
-    if (kind == "local")
-      m.kind = continuum::ModelKind::local;
-    else if (kind == "ngf")
-      m.kind = continuum::ModelKind::ngf;
-    else if (kind == "localizing")
-      m.kind = continuum::ModelKind::localizing;
-    else if (kind == "auto")
-      m.kind = continuum::ModelKind::automatic;
-    else
-      throw std::invalid_argument("model.kind = \"" + kind + "\": allowed local, ngf, localizing, auto");
+    m.kind = continuum::model_kind_named(kind, "model.kind");
     double cells = m.cells;
     read_count(model, "model.", "cells", cells);
     if (cells < 3 || cells > 1e6)
