@@ -328,11 +328,27 @@ def section(runs, fit_all, fit_N3, ic_fit):
     if width:
         lines += ["", "**Cell width.** L = 96 beside L = 48 (seed 1, N = 1e-3):", "",
                   "| I (set) | L | state | mu | phi | banded share |", "|---|---|---|---|---|---|"]
+        z = []
         for r in width:
             twin = [q for q in runs if q["L"] == 48 and q["N"] == r["N"] and q["I_set"] == r["I_set"] and q["seed"] == 1]
             for q in twin + [r]:
                 lines.append(f"| {q['I_set']:.0e} | {q['L']:.0f} | {q['state']} | {q['mu']:.4f} +- {q['mu_err']:.4f} | "
                              f"{q['phi']:.5f} +- {q['phi_err']:.5f} | {q['banded']:.2f} |")
+            if twin:
+                q = twin[0]
+                z.append(("mu", r["I_set"], (r["mu"] - q["mu"]) / np.hypot(r["mu_err"], q["mu_err"])))
+                z.append(("phi", r["I_set"], (r["phi"] - q["phi"]) / np.hypot(r["phi_err"], q["phi_err"])))
+        if z:
+            worst = max(abs(v) for _, _, v in z)
+            lines += ["", "L = 96 minus L = 48, in batch standard errors: " +
+                      ", ".join(f"{k} at I = {I:.0e}: {v:+.1f}" for k, I, v in z) + ". " +
+                      ("No L dependence is resolved (all within 2 standard errors, one sample each), so L = 48 "
+                       "stands for the paper's L = 96 in mu and phi." if worst < 2 else
+                       "An L dependence beyond 2 standard errors: the L = 48 data carry it.") +
+                      (" The banded share is lower at L = 96 (a slab averages over twice the width)."
+                       if any(r["banded"] < q["banded"] for r in width for q in runs
+                              if q["L"] == 48 and q["I_set"] == r["I_set"] and q["seed"] == 1 and r["I_set"] < 1e-2)
+                       else "")]
     else:
         lines += ["", "**Cell width.** The L = 96 runs (data/rbc_H96/sweep_width.toml): not run yet."]
     lines.append("<!-- rbc-campaign:end -->")
