@@ -310,6 +310,19 @@ def section(runs, fit_all, fit_N3, ic_fit):
               f"rises as I falls; at I = 5e-4 .. 1e-3 it is {min(mid):.2f} .. {max(mid):.2f} (the other frames "
               "hold 80% of the jump in more than 0.6 H: wide or several shear zones). The COM spread separates "
               f"the ends without overlap: >= {com_low:.3f} below 1e-3, <= {com_high:.3f} at or above 1e-2."]
+    # The same measure on the SBC runs there are (older campaigns: walls of spacing 1.0, H = 16-192).
+    sbc = []
+    for path in sorted(glob.glob("data/thickness/runs/scene*.h5") + glob.glob("data/normal_stress/runs/scene*.h5")):
+        r = gouge.read(path)
+        if r.snapshot_velocity is not None and r.state in ("steady", "transient"):
+            sbc.append((path, tomllib.loads(r.scene)["layer"]["thickness"], gouge.localization(r)["banded_fraction"]))
+    if sbc:
+        over = [(p, H, b) for p, H, b in sbc if b > 0.1]
+        lines += ["", f"SBC (data/thickness, data/normal_stress: {len(sbc)} runs, older walls, H = "
+                  f"{min(h for _, h, _ in sbc):g} .. {max(h for _, h, _ in sbc):g}): banded share <= 0.10 in "
+                  f"{len(sbc) - len(over)} of {len(sbc)} runs" +
+                  ("; above it: " + ", ".join(f"{os.path.relpath(p)} (H = {H:g}: {b:.2f})" for p, H, b in over)
+                   if over else "") + ". SBC at H = 96 with the calibrated walls: not run yet."]
     # Band porosity.
     b = f
     lines += ["", f"**Porosity inside and outside fast zones** (Fig. 9b: docs/figures/rbc_H96/fig9b_band_porosity.png). "
