@@ -194,10 +194,31 @@ std::string read_string_attribute(hid_t object, const std::string& name) {
   return out;
 }
 
+namespace {
+
+/// A dataset gouge reads must hold numbers (integer or floating point of at most 8 bytes) and at
+/// most 1e8 of them: a damaged or foreign file claiming a type of gigabytes per element or
+/// billions of elements is refused by name before any memory is set aside for it.
+void check_numeric(hid_t set, hid_t space, const std::string& name) {
+  H5Handle type(check(H5Dget_type(set), "H5Dget_type(" + name + ")"));
+  const H5T_class_t kind = H5Tget_class(type);
+  const std::size_t bytes = H5Tget_size(type);
+  if ((kind != H5T_FLOAT && kind != H5T_INTEGER) || bytes == 0 || bytes > 8)
+    throw std::invalid_argument("dataset " + name + ": not stored as numbers of at most 8 bytes (class " +
+                                std::to_string(static_cast<int>(kind)) + ", " + std::to_string(bytes) + " bytes)");
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  if (n < 0 || n > 100000000)
+    throw std::invalid_argument("dataset " + name + ": claims " + std::to_string(n) +
+                                " values (gouge reads at most 1e8 per dataset)");
+}
+
+}  // namespace
+
 std::vector<double> read_dataset(hid_t parent, const std::string& name) {
   if (!has_object(parent, name)) throw std::invalid_argument("dataset " + name + " is missing");
   H5Handle set(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "H5Dopen(" + name + ")"));
   H5Handle space(check(H5Dget_space(set), "H5Dget_space"));
+  check_numeric(set, space, name);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   std::vector<double> values(static_cast<std::size_t>(n));
   if (n > 0)
@@ -211,6 +232,7 @@ std::vector<std::vector<double>> read_dataset_2d(hid_t parent, const std::string
   H5Handle space(check(H5Dget_space(set), "H5Dget_space"));
   hsize_t dims[2] = {0, 0};
   if (H5Sget_simple_extent_ndims(space) != 2) throw std::invalid_argument("dataset " + name + " is not 2D");
+  check_numeric(set, space, name);
   H5Sget_simple_extent_dims(space, dims, nullptr);
   std::vector<double> flat(dims[0] * dims[1]);
   if (!flat.empty())

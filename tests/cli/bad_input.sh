@@ -50,4 +50,8 @@ expect 2 "walls.spacing = 1.7: allowed range [0.5, 1.52]" "$gouge" dem "$dir/sbc
 damaged=$(ls "$(dirname "$0")"/../fuzz/corpus/result/hdf5-crash-*.h5 | head -1)
 expect 2 "a damaged HDF5 file" "$gouge" fit "$damaged"
 expect 2 "a damaged HDF5 file" "$gouge" compare "$damaged"
+# A dataset whose damaged type claims 1.9 GB per element (found by fuzz_result: reading it took
+# 17 s and gigabytes) is refused by name before anything is allocated.
+giant="$(dirname "$0")/../fuzz/corpus/result/giant-element-type.h5"
+expect 2 "dataset /profiles/stress_xy: not stored as numbers of at most 8 bytes" "$gouge" compare "$giant"
 exit $fail
