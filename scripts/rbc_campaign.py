@@ -288,15 +288,29 @@ def section(runs, fit_all, fit_N3, ic_fit):
               "Two measures per run: the share of snapshot frames banded (the narrowest window holding 80% of "
               "the velocity jump is below 0.6 H and below the white-noise null's 5th percentile; "
               "coupling/analysis/localization.hpp), and the spread of the centre-of-mass velocity over V in the second "
-              "half of the run (bands that migrate move the centre of mass).", "",
-              "| I (set) | runs | banded share (min .. max) | COM spread / V (min .. max) |", "|---|---|---|---|"]
+              "half of the run (bands that migrate move the centre of mass). Band width: the 80% window of the "
+              "banded frames (the paper: bands about 20 d thick); centre spread: the std of their centres.", "",
+              "| I (set) | runs | banded share (min .. max) | COM spread / V (min .. max) | band width of banded frames, median (d) | band-centre spread (d) |",
+              "|---|---|---|---|---|---|"]
     for I in sorted({r["I_set"] for r in runs if r["L"] == 48}):
         sel = [r for r in runs if r["I_set"] == I and r["L"] == 48 and r["frames"]]
         if not sel:
             continue
         b = [r["banded"] for r in sel]
         c = [r["com_spread"] for r in sel]
-        lines.append(f"| {I:.0e} | {len(sel)} | {min(b):.2f} .. {max(b):.2f} | {min(c):.3f} .. {max(c):.3f} |")
+        widths, spreads = [], []
+        for r in sel:
+            if not r["loc"]:
+                continue
+            index, H = np.asarray(r["loc"]["index"]), r["result"].thickness
+            banded = index < min(r["loc"]["null_threshold"], r["loc"]["banded_index"])
+            widths.extend(index[banded] * H)
+            if banded.sum() > 1:
+                spreads.append(r["loc"]["centre_spread"])
+        width = f"{np.median(widths):.0f} ({len(widths)} frames)" if widths else "no banded frame"
+        spread = f"{min(spreads):.0f} .. {max(spreads):.0f}" if spreads else "-"
+        lines.append(f"| {I:.0e} | {len(sel)} | {min(b):.2f} .. {max(b):.2f} | {min(c):.3f} .. {max(c):.3f} | "
+                     f"{width} | {spread} |")
     below = [r for r in runs if r["I_set"] < 1e-3 and r["L"] == 48 and r["frames"]]
     above = [r for r in runs if r["I_set"] >= 1e-2 and r["L"] == 48 and r["frames"]]
     met_low = sum(r["banded"] >= 0.8 for r in below)
