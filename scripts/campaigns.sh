@@ -16,10 +16,11 @@ unfinished ones resume from their committed checkpoints):
   data/rbc_H96 low     12 RBC runs, H = 96, N = 1e-3, I = 1e-4..1e-3, 3 seeds ~2.1 h
   data/rbc_H96 width    2 RBC runs, H = 96, L = 96, N = 1e-3, I = 1e-3, 3e-2     ~0.5 h
   data/sbc_yield       15 SBC runs, H = 48, N = 1e-3, mu = 0.26-0.28, 5 seeds    <= 1 h
+  data/sbc_H96         20 SBC runs, H = 96, N = 1e-6..1e-3, mu = 0.27-0.40       ~2.0 h
   data/thickness, normal_stress, system_size, lowI_H96 (older, spacing 1.0)  ~1.5 h
 EST
 for s in data/walls/sweep.toml data/rbc_H96/sweep_high.toml data/rbc_H96/sweep_mid.toml data/rbc_H96/sweep_low.toml data/rbc_H96/sweep_width.toml \
-  data/sbc_yield/sweep.toml data/thickness/sweep.toml \
+  data/sbc_yield/sweep.toml data/sbc_H96/sweep.toml data/thickness/sweep.toml \
   data/normal_stress/sweep.toml data/system_size/sweep.toml data/lowI_H96/sweep.toml; do
   "$gouge" sweep "$s" --quiet
 done
