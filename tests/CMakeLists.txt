@@ -9,7 +9,7 @@ add_executable(dem_tests
   dem/steady_state_test.cpp
 )
 target_link_libraries(dem_tests PRIVATE gouge_dem GTest::gtest_main)
-gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 
 add_executable(coupling_tests
   coupling/io/checkpoint_test.cpp
@@ -22,7 +22,7 @@ add_executable(coupling_tests
 target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(coupling_tests PRIVATE GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(coupling_tests PRIVATE gouge_coupling ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus GTest::gtest_main)
-gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:gouge>)
 
@@ -33,7 +33,7 @@ add_executable(continuum_tests
   continuum/transient_solver_test.cpp
 )
 target_link_libraries(continuum_tests PRIVATE gouge_continuum GTest::gtest_main)
-gtest_discover_tests(continuum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(continuum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 add_test(NAME cli_resume_extends COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_resume_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_threads.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_stability_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stability_quick.sh $<TARGET_FILE:gouge>)
@@ -74,3 +74,14 @@ endif()
 add_test(NAME cli_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_read_while_running COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_while_running.sh $<TARGET_FILE:gouge>)
 add_test(NAME source_rooms COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rooms.sh ${CMAKE_SOURCE_DIR})
+
+# Labels: `ctest -L unit` runs the unit tests alone (a couple of minutes), `-L cli` the
+# command-line scripts, `-L python` the Python module's tests.
+get_property(gouge_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS gouge_all_tests)
+  if(t MATCHES "^cli_|^source_")
+    set_tests_properties(${t} PROPERTIES LABELS cli)
+  elseif(t MATCHES "^python_")
+    set_tests_properties(${t} PROPERTIES LABELS python)
+  endif()
+endforeach()
