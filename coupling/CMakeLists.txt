@@ -3,6 +3,8 @@
 add_library(gouge_coupling
   io/checkpoint.cpp
   io/hdf5_io.cpp
+  io/lammps_deck.cpp
+  io/lammps_output.cpp
   io/result_layout.cpp
   io/result_reader.cpp
   io/scene_file.cpp
@@ -14,6 +16,7 @@ add_library(gouge_coupling
   runs/continuum_run.cpp
   runs/continuum_sweep.cpp
   runs/dem_result.cpp
+  runs/lammps_run.cpp
   cli/commands.cpp
   cli/compare_command.cpp
   cli/dem_command.cpp

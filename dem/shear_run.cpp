@@ -146,6 +146,39 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
   return run;
 }
 
+bool take_sample(ShearRun& run, const ContactRecord& record, RunObserver& observer) {
+  const System& s = run.system;
+  const RunSpec& spec = run.scene.run;
+  const double strain = run.strain();
+  run.series.push_back(measure_series(s, strain, spec.wall_exclusion));
+  const SlabSample slabs = sample_profiles(run, record);
+  if (strain >= run.next_snapshot_strain) {
+    run.snapshots.time.push_back(s.time);
+    run.snapshots.velocity_x.push_back(slabs.velocity());
+    run.snapshots.porosity.push_back(slabs.porosity(s.box.length * s.thickness() / run.grid.count));
+    run.next_snapshot_strain += spec.snapshot_every;
+    observer.snapshot(run);
+  }
+  if (spec.trajectory_every > 0 && strain >= run.next_trajectory_strain) {
+    ++run.trajectory_frames;
+    observer.trajectory_frame(run);
+    run.next_trajectory_strain += spec.trajectory_every;
+  }
+  if (s.loading.mode == LoadingMode::stress && flow_has_stopped(run)) {
+    run.state = RunState::stopped;
+    run.stop_time = s.time;
+    run.stop_strain = strain;
+  } else if (strain >= spec.strain) {
+    run.state = RunState::steady;
+  } else if (spec.max_time > 0 && s.time >= spec.max_time) {
+    run.state = RunState::transient;
+  }
+  observer.sampled(run);
+  if (strain < run.next_checkpoint_strain && run.state == RunState::running) return false;
+  while (run.next_checkpoint_strain <= strain) run.next_checkpoint_strain += spec.checkpoint_every;
+  return true;
+}
+
 void run_shear(ShearRun& run, RunObserver& observer) {
   resolve_defaults(run.scene);
   System& s = run.system;
@@ -178,33 +211,7 @@ void run_shear(ShearRun& run, RunObserver& observer) {
     check_overlap();
     if (const std::string problem = layer_integrity_problem(s); !problem.empty()) throw BlowUp(problem, s.step);
     run.next_sample_step += run.sample_interval;
-    const double strain = run.strain();
-    run.series.push_back(measure_series(s, strain, spec.wall_exclusion));
-    const SlabSample slabs = sample_profiles(run, record);
-    if (strain >= run.next_snapshot_strain) {
-      run.snapshots.time.push_back(s.time);
-      run.snapshots.velocity_x.push_back(slabs.velocity());
-      run.snapshots.porosity.push_back(slabs.porosity(s.box.length * s.thickness() / run.grid.count));
-      run.next_snapshot_strain += spec.snapshot_every;
-      observer.snapshot(run);
-    }
-    if (spec.trajectory_every > 0 && strain >= run.next_trajectory_strain) {
-      ++run.trajectory_frames;
-      observer.trajectory_frame(run);
-      run.next_trajectory_strain += spec.trajectory_every;
-    }
-    if (s.loading.mode == LoadingMode::stress && flow_has_stopped(run)) {
-      run.state = RunState::stopped;
-      run.stop_time = s.time;
-      run.stop_strain = strain;
-    } else if (strain >= spec.strain) {
-      run.state = RunState::steady;
-    } else if (spec.max_time > 0 && s.time >= spec.max_time) {
-      run.state = RunState::transient;
-    }
-    observer.sampled(run);
-    if (strain >= run.next_checkpoint_strain || run.state != RunState::running) {
-      while (run.next_checkpoint_strain <= strain) run.next_checkpoint_strain += spec.checkpoint_every;
+    if (take_sample(run, record, observer)) {
       account_time();
       ++run.checkpoints;
       observer.checkpoint(run);

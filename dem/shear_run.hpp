@@ -86,6 +86,14 @@ SlabSample sample_profiles(ShearRun& run, const ContactRecord& record);
 /// empty when every free grain lies between the wall lines and every position is finite.
 std::string layer_integrity_problem(const System& s);
 
+/// One sample of the current state (its contact forces in `record`, entries as in
+/// s.list): the series, the slab profiles, a snapshot and trajectory frame when due, the
+/// run's state (strain reached, SBC flow stopped, time limit), then observer.sampled.
+/// Returns true when a checkpoint is due (the caller accounts time, counts it and calls
+/// observer.checkpoint). run_shear calls it at every sample step; states computed elsewhere
+/// (another engine's frames) go through the same function, so both are measured alike.
+bool take_sample(ShearRun& run, const ContactRecord& record, RunObserver& observer);
+
 /// Step until the run ends (or an observer asks to stop). Throws BlowUp.
 void run_shear(ShearRun& run, RunObserver& observer);
 

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Installs gouge's build and test dependencies from Debian's packages when they are missing.
-# Usage: scripts/setup.sh [--bench]   (--bench also installs LAMMPS and SciPy for the comparisons)
+# Usage: scripts/setup.sh [--bench]   (--bench also installs SciPy for the continuum comparison)
 set -euo pipefail
 packages=(build-essential cmake pkg-config libsundials-dev libeigen3-dev libgsl-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-h5py python3-numpy clang-format
-  clang libclang-rt-14-dev libomp-14-dev pybind11-dev python3-dev python3-pytest)
-if [[ "${1:-}" == "--bench" ]]; then packages+=(lammps python3-scipy); fi
+  clang libclang-rt-14-dev libomp-14-dev pybind11-dev python3-dev python3-pytest lammps)
+if [[ "${1:-}" == "--bench" ]]; then packages+=(python3-scipy); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

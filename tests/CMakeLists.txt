@@ -18,6 +18,8 @@ add_executable(coupling_tests
   coupling/io/fit_file_test.cpp
   coupling/analysis/fitting_test.cpp
   coupling/io/scene_file_test.cpp
+  coupling/io/lammps_output_test.cpp
+  coupling/runs/lammps_engine_test.cpp
 )
 target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(coupling_tests PRIVATE GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -73,6 +75,7 @@ elseif(GOUGE_PYTHON)
 endif()
 add_test(NAME cli_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_read_while_running COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_while_running.sh $<TARGET_FILE:gouge>)
+add_test(NAME cli_lammps_engine COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_engine.sh $<TARGET_FILE:gouge>)
 add_test(NAME source_rooms COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rooms.sh ${CMAKE_SOURCE_DIR})
 
 # Labels: `ctest -L unit` runs the unit tests alone (a couple of minutes), `-L cli` the

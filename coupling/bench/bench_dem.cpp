@@ -114,7 +114,9 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
          << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
     for (std::size_t i = 0; i < g.size(); ++i) {
       const int type = i < g.bottom_begin() ? 3 : (i < g.top_begin() ? 1 : 2);  // free 3, bottom 1, top 2
-      // sphere style: id type diameter density x y z; 2D LAMMPS takes density per area.
+      // sphere style: id type diameter density x y z. LAMMPS' read_data gives mass = density x
+      // 4/3 pi R^3 also in 2D, so these grains weigh 2/3 of gouge's: immaterial for the
+      // throughput measured here (the engine's deck, io/lammps_deck.cpp, writes gouge's masses).
       data << i + 1 << " " << type << " " << 2 * g.radius[i] << " " << units::grain_density << " " << g.x[i] << " "
            << g.y[i] << " 0\n";
     }

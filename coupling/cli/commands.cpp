@@ -52,6 +52,10 @@ int run_command_line(int argc, char** argv) {
   dem_cmd->add_flag("--resume", dem.resume, "continue from OUTPUT.ckpt if present");
   dem_cmd->add_flag("--quiet", dem.quiet, "no progress on stderr");
   dem_cmd->add_option("--cache", dem.cache_dir, "folder of prepared samples");
+  dem_cmd->add_option("--engine", dem.engine, "gouge (built in) or lammps (the same scene run by LAMMPS' lmp)")
+      ->capture_default_str();
+  dem_cmd->add_option("--ranks", dem.ranks, "--engine lammps: MPI ranks (mpirun -n K)")->capture_default_str();
+  dem_cmd->add_flag("--keep-dumps", dem.keep_dumps, "--engine lammps: keep every frame's dump files");
 
   std::string solve_scene, solve_output = "solve.h5", solve_model, solve_laws;
   std::vector<std::string> solve_sets;

@@ -12,6 +12,7 @@
 #include "coupling/io/trajectory_writer.hpp"
 #include "coupling/io/version.hpp"
 #include "coupling/runs/dem_result.hpp"
+#include "coupling/runs/lammps_run.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
 
@@ -51,6 +52,71 @@ class OutputObserver : public dem::RunObserver {
   std::unique_ptr<io::TrajectoryWriter> trajectory_;
 };
 
+/// Conversion of LAMMPS' frames: progress, and the result file rewritten at each checkpoint
+/// interval (no gouge checkpoint: the state has no contact springs to resume from).
+class LammpsObserver : public dem::RunObserver {
+ public:
+  LammpsObserver(const DemOptions& o, std::string toml) : options_(o), toml_(std::move(toml)) {}
+  void checkpoint(const dem::ShearRun& run) override {
+    io::write_dem_result(options_.output, toml_, run, dem::summarise(run), "lammps");
+  }
+
+ private:
+  const DemOptions& options_;
+  std::string toml_;
+};
+
+void print_summary(const std::string& output, const dem::ShearRun& run, const dem::RunSummary& s) {
+  std::printf(
+      "dem %s: state=%s I=%.4g mu=%.4f+-%.4f (stress %.4f) phi=%.5f+-%.5f slip_bottom=%.3f slip_top=%.3f "
+      "bulk_rate/(V/H)=%.3f grains=%zu steps=%llu cpu=%.1fs\n",
+      output.c_str(), dem::to_string(s.state), s.inertial_number, s.friction, s.friction_err, s.friction_stress,
+      s.porosity, s.porosity_err, s.slip_bottom, s.slip_top,
+      s.nominal_shear_rate != 0 ? s.bulk_shear_rate / s.nominal_shear_rate : 0.0, run.system.grains.free_count,
+      static_cast<unsigned long long>(run.system.step), run.cpu_seconds);
+}
+
+/// The run as LAMMPS computes it (runs/lammps_run.hpp); its deck goes next to the result.
+int run_with_lammps(const DemOptions& o, const std::string& toml, dem::ShearRun& run) {
+  const std::filesystem::path out(o.output);
+  const std::string folder = (out.parent_path() / (out.stem().string() + ".lammps")).string();
+  LammpsObserver observer(o, toml);
+  Progress progress("lammps", o.quiet);
+  LammpsOptions lo;
+  lo.folder = folder;
+  lo.ranks = o.ranks;
+  lo.keep_dumps = o.keep_dumps;
+  lo.on_progress = [&](double strain) {
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "strain %.3f/%.3g", strain, run.scene.run.strain);
+    progress.update(std::min(1.0, strain / run.scene.run.strain), detail);
+  };
+  LammpsOutcome outcome;
+  try {
+    outcome = run_lammps_shear(run, lo, observer);
+  } catch (const dem::BlowUp& e) {
+    progress.finish();
+    std::fprintf(stderr, "gouge dem --engine lammps: at step %llu: %s (LAMMPS' files in %s)\n",
+                 static_cast<unsigned long long>(e.step), e.what(), folder.c_str());
+    return 1;
+  }
+  progress.finish();
+  run.system.threads = o.ranks;
+  const dem::RunSummary s = dem::summarise(run);
+  io::write_dem_result(o.output, toml, run, s, "lammps");
+  std::fprintf(stderr, "lammps: %s (in %s): %zu frames, LAMMPS %.1f s CPU, %.1f s wall; conversion %.1f s\n",
+               outcome.command.c_str(), folder.c_str(), outcome.frames, outcome.cpu_seconds, outcome.wall_seconds,
+               outcome.convert_seconds);
+  print_summary(o.output, run, s);
+  if (outcome.exit_status != 0) {
+    std::fprintf(stderr,
+                 "gouge dem --engine lammps: LAMMPS exited with status %d; see %s/log.lammps and %s/lammps.out\n",
+                 outcome.exit_status, folder.c_str(), folder.c_str());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_dem(const DemOptions& o) {
@@ -59,10 +125,21 @@ int run_dem(const DemOptions& o) {
   const std::string toml = to_toml(scene);
   if (o.threads < 0 || o.threads > 256)
     throw std::invalid_argument("--threads = " + std::to_string(o.threads) + ": allowed range [1, 256] or auto");
+  if (o.engine != "gouge" && o.engine != "lammps")
+    throw std::invalid_argument("--engine = " + o.engine + ": allowed gouge or lammps");
+  if (o.engine == "gouge" && o.ranks != 1)
+    throw std::invalid_argument("--ranks = " + std::to_string(o.ranks) + ": only with --engine lammps (use --threads)");
+  if (o.engine == "gouge" && o.keep_dumps) throw std::invalid_argument("--keep-dumps: only with --engine lammps");
+  if (o.engine == "lammps" && o.resume)
+    throw std::invalid_argument("--resume: not available with --engine lammps (rerun LAMMPS' deck, or the command)");
   const std::string checkpoint = o.output + ".ckpt";
   const int threads = std::max(1, o.threads);  // auto: decided below, on the run's own state
-  std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %s\n", version().c_str(), o.scene_path.c_str(),
-               o.output.c_str(), o.threads == 0 ? "auto" : std::to_string(o.threads).c_str());
+  if (o.engine == "lammps")
+    std::fprintf(stderr, "gouge %s  dem %s -> %s  engine lammps, ranks %d\n", version().c_str(), o.scene_path.c_str(),
+                 o.output.c_str(), o.ranks);
+  else
+    std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %s\n", version().c_str(), o.scene_path.c_str(),
+                 o.output.c_str(), o.threads == 0 ? "auto" : std::to_string(o.threads).c_str());
 
   dem::ShearRun run;
   if (o.resume && std::filesystem::exists(checkpoint)) {
@@ -119,6 +196,7 @@ int run_dem(const DemOptions& o) {
     }
     run = dem::start_shear(scene.dem, std::move(sample), threads);
   }
+  if (o.engine == "lammps") return run_with_lammps(o, toml, run);
   if (o.threads == 0) {
     const dem::ThreadChoice choice = dem::fastest_thread_count(run.system);
     dem::use_threads(run.system, choice.threads);
@@ -146,13 +224,7 @@ int run_dem(const DemOptions& o) {
   const dem::RunSummary s = dem::summarise(run);
   io::save_checkpoint(checkpoint, run, toml);
   io::write_dem_result(o.output, toml, run, s);
-  std::printf(
-      "dem %s: state=%s I=%.4g mu=%.4f+-%.4f (stress %.4f) phi=%.5f+-%.5f slip_bottom=%.3f slip_top=%.3f "
-      "bulk_rate/(V/H)=%.3f grains=%zu steps=%llu cpu=%.1fs\n",
-      o.output.c_str(), dem::to_string(s.state), s.inertial_number, s.friction, s.friction_err, s.friction_stress,
-      s.porosity, s.porosity_err, s.slip_bottom, s.slip_top,
-      s.nominal_shear_rate != 0 ? s.bulk_shear_rate / s.nominal_shear_rate : 0.0, run.system.grains.free_count,
-      static_cast<unsigned long long>(run.system.step), run.cpu_seconds);
+  print_summary(o.output, run, s);
   return 0;
 }
 

@@ -12,6 +12,11 @@ struct DemOptions {
   std::vector<std::string> overrides;
   int threads = 1;  ///< 0: auto (a short trial on the run's own state picks the fastest count)
   bool resume = false;
+  /// "gouge" (the built-in engine) or "lammps" (the same scene run by LAMMPS: runs/lammps_run.hpp;
+  /// its deck and outputs go to OUTPUT's stem + ".lammps/").
+  std::string engine = "gouge";
+  int ranks = 1;            ///< LAMMPS under mpirun -n ranks
+  bool keep_dumps = false;  ///< LAMMPS: keep the per-frame dumps after conversion
   bool quiet = false;
   std::string cache_dir;  ///< empty: io::default_cache_dir()
   /// The scene as TOML text instead of scene_path (scene_path then only names it in messages).

@@ -55,8 +55,12 @@ int run_dem_sweep_local(const SweepPlan& plan, const SweepOptions& o) {
   while (next < pending.size() || !running.empty()) {
     while (next < pending.size() && static_cast<long>(running.size()) < plan.processes) {
       const std::size_t i = pending[next++];
-      std::vector<std::string> args{o.self,     "dem",    plan.scene_path, "-o", scene_result(plan, i).string(),
-                                    "--resume", "--quiet"};
+      std::vector<std::string> args{o.self, "dem", plan.scene_path, "-o", scene_result(plan, i).string(), "--quiet"};
+      // gouge's engine resumes from its checkpoint; a LAMMPS scene not marked done is rerun.
+      if (plan.engine == "lammps")
+        args.insert(args.end(), {"--engine", "lammps", "--ranks", std::to_string(plan.ranks)});
+      else
+        args.push_back("--resume");
       for (const auto& s : plan.sets[i]) args.insert(args.end(), {"--set", s});
       const pid_t pid = fork();
       if (pid == 0) {
@@ -95,7 +99,7 @@ int report_dem_sweep(const SweepPlan& plan, int failures) {
     std::printf("sweep %s: %zu scenes, %d failed\n", plan.path.c_str(), plan.rows.size(), failures);
     return 1;
   }
-  std::printf("sweep %s: %zu scenes (dem) -> %s\n", plan.path.c_str(), plan.rows.size(),
+  std::printf("sweep %s: %zu scenes (%s) -> %s\n", plan.path.c_str(), plan.rows.size(), plan.engine.c_str(),
               (plan.output / "table.csv").c_str());
   return 0;
 }

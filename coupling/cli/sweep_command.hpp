@@ -1,9 +1,10 @@
 #pragma once
 // `gouge sweep SWEEP.toml`: many scenes as a grid over scene keys.
 //   scene = "base.toml"        base scene (relative to the sweep file)
-//   engine = "continuum"       or "dem"
+//   engine = "continuum"       or "dem" (gouge's DEM engine) or "lammps" (the same DEM scenes by LAMMPS)
 //   output = "sweep"           folder for results and table.csv
-//   processes = 2              dem: local worker processes
+//   processes = 2              dem, lammps: local worker processes
+//   ranks = 4                  lammps: MPI ranks of each scene's LAMMPS run (mpirun -n 4)
 //   model = "ngf"              continuum: model kind (optional)
 //   [grid]                     dotted scene keys -> lists of values; the grid is their product
 //   "loading.stress_ratio" = [0.27, 0.30]
@@ -12,7 +13,8 @@
 //   "run.initial_inertial_number" = [0.02, 0.07]
 // Continuum sweeps run in-process. DEM sweeps are campaigns: one `gouge dem --resume` process
 // per scene, finished scenes (a `.done` marker) never rerun, interrupted ones resume from their
-// checkpoints; the table is collected from the result files at the end. With `--mpi` (under
+// checkpoints (a LAMMPS scene without its marker is rerun); the table is collected from the
+// result files at the end. With `--mpi` (under
 // mpirun) the scenes are spread over the MPI ranks instead (sweep_mpi.hpp).
 #include <string>
 

@@ -77,7 +77,8 @@ int run_dem_sweep_mpi(const SweepOptions& o) {
   const SweepPlan plan = read_sweep_plan(o.path);
   if (plan.engine != "dem")
     throw std::invalid_argument("--mpi: engine = \"" + plan.engine +
-                                "\": allowed dem (continuum sweeps run in-process, without MPI)");
+                                "\": allowed dem (continuum sweeps run in-process, without MPI; a lammps sweep runs "
+                                "without --mpi, each scene's LAMMPS on `ranks` MPI ranks)");
   MpiSession mpi;
   const std::string token = launch_token(mpi);
   int failures = 0, ran = 0;

@@ -93,10 +93,10 @@ SweepPlan read_sweep_plan(const std::string& path) {
   }
   for (auto&& [k, v] : sweep) {
     const std::string key(k.str());
-    if (key != "scene" && key != "engine" && key != "output" && key != "processes" && key != "model" && key != "grid" &&
-        key != "zip")
+    if (key != "scene" && key != "engine" && key != "output" && key != "processes" && key != "ranks" &&
+        key != "model" && key != "grid" && key != "zip")
       throw std::invalid_argument("unknown key " + key + " in " + path +
-                                  " (allowed: scene, engine, output, processes, model, grid, zip)");
+                                  " (allowed: scene, engine, output, processes, ranks, model, grid, zip)");
   }
   SweepPlan plan;
   plan.path = path;
@@ -105,8 +105,13 @@ SweepPlan read_sweep_plan(const std::string& path) {
   if (!scene_rel) throw std::invalid_argument(path + ": scene: missing (path of the base scene)");
   plan.scene_path = (base_dir / *scene_rel).string();
   plan.engine = sweep["engine"].value_or<std::string>("continuum");
-  if (plan.engine != "continuum" && plan.engine != "dem")
-    throw std::invalid_argument("engine = \"" + plan.engine + "\": allowed continuum or dem");
+  if (plan.engine != "continuum" && plan.engine != "dem" && plan.engine != "lammps")
+    throw std::invalid_argument("engine = \"" + plan.engine + "\": allowed continuum, dem or lammps");
+  plan.ranks = sweep["ranks"].value_or<long>(1);
+  if (plan.ranks < 1 || plan.ranks > 4096)
+    throw std::invalid_argument("ranks = " + std::to_string(plan.ranks) + ": allowed range [1, 4096]");
+  if (plan.ranks != 1 && plan.engine != "lammps")
+    throw std::invalid_argument("ranks = " + std::to_string(plan.ranks) + ": only with engine = \"lammps\"");
   plan.output = base_dir / sweep["output"].value_or<std::string>("sweep");
   plan.processes = sweep["processes"].value_or<long>(1);
   if (plan.processes < 1 || plan.processes > 256)

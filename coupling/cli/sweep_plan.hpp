@@ -10,7 +10,8 @@ namespace gouge {
 struct SweepPlan {
   std::string path;        ///< the sweep file
   std::string scene_path;  ///< base scene
-  std::string engine;      ///< "continuum" or "dem"
+  std::string engine;      ///< "continuum", "dem" (gouge's engine) or "lammps" (the same scenes by LAMMPS)
+  long ranks = 1;          ///< lammps: MPI ranks of each scene's LAMMPS run
   std::filesystem::path output;
   long processes = 1;
   std::optional<std::string> model;

@@ -13,7 +13,7 @@
 namespace gouge::io {
 
 void write_dem_result(const std::string& path, const std::string& scene_toml, const dem::ShearRun& run,
-                      const dem::RunSummary& s) {
+                      const dem::RunSummary& s, const std::string& dem_engine) {
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     H5Handle file = create_file(tmp);
@@ -21,6 +21,7 @@ void write_dem_result(const std::string& path, const std::string& scene_toml, co
     {
       H5Handle g = create_group(file, "summary");
       write_attribute(g, "state", std::string(dem::to_string(s.state)));
+      write_attribute(g, "dem_engine", dem_engine);
       write_attribute(g, "inertial_number", s.inertial_number);
       write_attribute(g, "inertial_number_err", s.inertial_number_err);
       write_attribute(g, "friction", s.friction);

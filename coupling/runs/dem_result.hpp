@@ -8,7 +8,8 @@
 
 namespace gouge::io {
 
+/// `dem_engine` names the engine that ran it ("gouge" or "lammps"; /summary/dem_engine).
 void write_dem_result(const std::string& path, const std::string& scene_toml, const dem::ShearRun& run,
-                      const dem::RunSummary& summary);
+                      const dem::RunSummary& summary, const std::string& dem_engine = "gouge");
 
 }  // namespace gouge::io
