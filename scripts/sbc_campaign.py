@@ -1,0 +1,470 @@
+#!/usr/bin/python3
+"""The SBC campaigns with the calibrated walls: near yield at H = 48 (data/sbc_yield, Fig. 4),
+SBC at H = 96 over N and mu (data/sbc_H96, Fig. 3 and c_N of Eq. 6 against gouge's own RBC
+law from data/rbc_H96), the boundary shear-stress fluctuations of both (Fig. 5), and the
+DEM-continuum loop (`gouge fit` -> `gouge compare --laws` on every campaign scene). All from the
+committed result files.
+
+Usage (from the repository root, after a build):
+  PYTHONPATH=build/python /usr/bin/python3 scripts/sbc_campaign.py [GOUGE]
+Writes data/sbc_H96/fit.toml, data/sbc_H96/table.md, data/sbc_H96/loop.md,
+docs/figures/sbc/*.png and the text between the sbc-campaign markers of docs/validation.md.
+A scene without a finished result is listed as "not run" (or with its state) and left out."""
+import glob
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import tomllib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import gouge  # noqa: E402
+import h5py  # noqa: E402
+
+GOUGE = sys.argv[1] if len(sys.argv) > 1 else "build/coupling/gouge"
+FIGURES = "docs/figures/sbc"
+RHO = 4 / math.pi
+PAPER_CN = (0.17, 0.03)
+PAPER_EQ5 = (0.258, 0.85, 0.81)
+
+
+def scene_number(path):
+    return int(re.search(r"scene(\d+)\.h5$", path).group(1))
+
+
+def load(pattern):
+    runs = []
+    for path in sorted(glob.glob(pattern), key=scene_number):
+        r = gouge.read(path)
+        scene = tomllib.loads(r.scene)
+        s = r.summary
+        runs.append(dict(path=path, result=r, scene=scene, state=r.state, N=scene["loading"]["normal_stress"],
+                         mode=scene["loading"].get("mode", "rate"), mu=r.friction,
+                         mu_err=s.get("friction_err", np.nan), I=r.inertial_number,
+                         I_err=s.get("inertial_number_err", np.nan), phi=s["porosity"],
+                         phi_err=s.get("porosity_err", np.nan), H=s["thickness"], L=scene["layer"]["length"],
+                         seed=scene["run"].get("seed", 1), fluct=s.get("shear_stress_fluctuation", np.nan),
+                         strain=s.get("strain", np.nan), cpu=s.get("cpu_seconds", np.nan)))
+    return runs
+
+
+def planned(sweep):
+    """Scenes a sweep file names: list of dicts of swept values."""
+    with open(sweep, "rb") as f:
+        plan = tomllib.load(f)
+    axes = plan.get("zip", {})
+    n = len(next(iter(axes.values()))) if axes else 0
+    return [{k: v[i] for k, v in axes.items()} for i in range(n)]
+
+
+def gouge_fit(paths, out):
+    text = subprocess.run([GOUGE, "fit", *paths, "-o", out], capture_output=True, text=True)
+    if text.returncode != 0:
+        raise SystemExit(f"gouge fit failed: {text.stderr}")
+    with open(out, "rb") as f:
+        return tomllib.load(f)
+
+
+def eq5(I, law):
+    return law[0] + law[1] * np.power(I, law[2])
+
+
+def eq6_inertial(mu, N, law, c_n, k=0.3):
+    """Eq. 6 as gouge fits it: I = I0(mu) (1 + c_N N^k / (mu - mu_qs)), I0 the inverse of Eq. 5."""
+    mu_qs, a, b = law
+    i0 = np.power(np.maximum(mu - mu_qs, 1e-12) / a, 1 / b)
+    return i0 * (1 + c_n * N ** k / (mu - mu_qs))
+
+
+# ---------------------------------------------------------------- Fig. 4: near yield
+def near_yield():
+    runs = load("data/sbc_yield/runs/scene*.h5")
+    rows = ["| mu | seed | state | strain reached | I (mean of the kept part) |", "|---|---|---|---|---|"]
+    by_mu = {}
+    for r in runs:
+        mu = r["scene"]["loading"]["stress_ratio"]
+        flowed = r["state"] in ("steady", "transient")
+        by_mu.setdefault(mu, []).append(r["state"])
+        rows.append(f"| {mu:.2f} | {r['seed']} | {r['state']} | {r['strain']:.2f} | {r['I']:.3g} |")
+    fig, axes = plt.subplots(1, len(by_mu), figsize=(4.2 * len(by_mu), 3.6), sharey=True, squeeze=False)
+    colours = plt.cm.viridis(np.linspace(0, 0.85, 5))
+    for ax, mu in zip(axes[0], sorted(by_mu)):
+        for r in [q for q in runs if q["scene"]["loading"]["stress_ratio"] == mu]:
+            s = r["result"].series
+            t_i = math.sqrt(RHO / r["N"])
+            inertial = np.abs(s["top_velocity_x"]) / (s["thickness"] * math.sqrt(r["N"] / RHO))
+            style = "--" if r["state"] == "stopped" else "-"
+            ax.semilogy(s["time"] / t_i, np.maximum(inertial, 1e-6), style, color=colours[(r["seed"] - 1) % 5],
+                        label=f"seed {r['seed']} ({r['state']})")
+        ax.set_title(f"SBC mu = tau/N = {mu:.2f}")
+        ax.set_xlabel("time / inertial time d sqrt(rho/N)")
+        ax.set_ylim(1e-6, 3e-2)
+        ax.legend(fontsize=7, loc="lower left")
+    axes[0][0].set_ylabel("I from the top wall's velocity")
+    fig.suptitle("Near yield, H = 48, N = 1e-3, calibrated walls: flow or stop by sample (Fig. 4)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/fig4_flow_or_stop.png", dpi=120)
+    plt.close(fig)
+    summary = []
+    for mu in sorted(by_mu):
+        states = by_mu[mu]
+        stopped = sum(s == "stopped" for s in states)
+        summary.append((mu, len(states), stopped, len(states) - stopped))
+    return "\n".join(rows), summary
+
+
+# ---------------------------------------------------------------- Fig. 3 and c_N
+def sbc_h96(fit_law):
+    runs = load("data/sbc_H96/runs/scene*.h5")
+    plan = planned("data/sbc_H96/sweep.toml")
+    by_index = {scene_number(r["path"]): r for r in runs}
+    rows = ["| scene | N | mu | state | strain | I (DEM) | Eq. 6, paper (c_N 0.17, Eq. 5 of the paper) "
+            "| Eq. 6, gouge's RBC law and fitted c_N | phi |", "|---|---|---|---|---|---|---|---|---|"]
+    law = (fit_law["mu_qs"], fit_law["mu_a"], fit_law["mu_b"])
+    c_n = fit_law.get("c_N")
+    for i, p in enumerate(plan):
+        N, mu = p["loading.normal_stress"], p["loading.stress_ratio"]
+        paper = eq6_inertial(mu, N, PAPER_EQ5, PAPER_CN[0])
+        ours = f"{eq6_inertial(mu, N, law, c_n):.4g}" if c_n is not None else "c_N not fitted"
+        r = by_index.get(i)
+        if r is None:
+            rows.append(f"| scene{i} | {N:g} | {mu:.2f} | not run | | | {paper:.4g} | {ours} | |")
+            continue
+        done = r["state"] in ("steady", "transient", "stopped")
+        I_text = f"{r['I']:.4g} ± {r['I_err']:.2g}" if done else "(running)"
+        rows.append(f"| scene{i} | {N:g} | {mu:.2f} | {r['state']} | {r['strain']:.2f} | {I_text} | {paper:.4g} | "
+                    f"{ours} | {r['phi']:.4f} |")
+    return "\n".join(rows), runs
+
+
+def figure_fig3(sbc_runs, rbc_runs, fit_law):
+    law = (fit_law["mu_qs"], fit_law["mu_a"], fit_law["mu_b"])
+    c_n = fit_law.get("c_N")
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    Ns = sorted({r["N"] for r in sbc_runs})
+    colours = dict(zip(Ns, plt.cm.plasma(np.linspace(0, 0.8, max(len(Ns), 1)))))
+    rbc = [r for r in rbc_runs if r["state"] == "steady" and r["L"] == 48]
+    ax.errorbar([r["I"] for r in rbc], [r["mu"] for r in rbc], yerr=[r["mu_err"] for r in rbc], fmt="o", ms=4,
+                color="0.4", mfc="none", label="RBC, H = 96 (data/rbc_H96)", zorder=2)
+    grid = np.logspace(-4, -0.7, 200)
+    ax.plot(grid, eq5(grid, law), "k-", lw=1, label="Eq. 5 fitted to the RBC runs")
+    mus = np.linspace(law[0] + 1e-3, 0.42, 200)
+    for N in Ns:
+        pts = [r for r in sbc_runs if r["N"] == N and r["state"] in ("steady", "transient")]
+        ax.errorbar([r["I"] for r in pts], [r["mu"] for r in pts], xerr=[r["I_err"] for r in pts], fmt="s", ms=5,
+                    color=colours[N], label=f"SBC, N = {N:g}", zorder=3)
+        if c_n is not None:
+            ax.plot(eq6_inertial(mus, N, law, c_n), mus, "--", color=colours[N], lw=1)
+    ax.set_xscale("log")
+    ax.set_xlim(5e-5, 0.2)
+    ax.set_ylim(0.24, 0.42)
+    ax.set_xlabel("I")
+    ax.set_ylabel("mu (SBC: tau/N applied; RBC: measured)")
+    title = "SBC at H = 96 against gouge's RBC law (Fig. 3)"
+    if c_n is not None:
+        title += f"; dashed: Eq. 6, c_N = {c_n:.3f}"
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/fig3_sbc_friction.png", dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- Fig. 5: fluctuations
+def fluctuations(rbc_runs, sbc_runs, yield_runs):
+    rbc = [r for r in rbc_runs if r["state"] == "steady" and np.isfinite(r["fluct"])]
+    sbc = [r for r in sbc_runs + yield_runs if r["state"] in ("steady", "transient") and np.isfinite(r["fluct"])]
+    fig, ax = plt.subplots(figsize=(9.0, 4.4))
+    Ns = sorted({r["N"] for r in rbc + sbc})
+    colours = dict(zip(Ns, plt.cm.plasma(np.linspace(0, 0.8, max(len(Ns), 1)))))
+    for N in Ns:
+        pts = [r for r in rbc if r["N"] == N and r["L"] == 48]
+        if pts:
+            ax.loglog([r["I"] for r in pts], [r["fluct"] for r in pts], "o", color=colours[N],
+                      label=f"RBC, L = 48, N = {N:g}")
+        pts = [r for r in rbc if r["N"] == N and r["L"] == 96]
+        if pts:
+            ax.loglog([r["I"] for r in pts], [r["fluct"] for r in pts], "o", mfc="none", color=colours[N],
+                      label=f"RBC, L = 96, N = {N:g}")
+        pts = [r for r in sbc if r["N"] == N]
+        if pts:
+            ax.loglog([r["I"] for r in pts], [r["fluct"] for r in pts], "s", color=colours[N],
+                      label=f"SBC, L = 48, N = {N:g}")
+    low = {}
+    for target in (1e-4, 1e-3):
+        v = [r["fluct"] for r in rbc if abs(r["I"] / target - 1) < 0.05 and r["L"] == 48]
+        low[target] = (float(np.mean(v)), float(np.std(v, ddof=1)) if len(v) > 1 else float("nan"), len(v))
+    plateau = low
+    slope = {}
+    for N in Ns:
+        high = [r for r in rbc if r["I"] >= 0.99e-2 and r["L"] == 48 and r["N"] == N]
+        if len(high) < 3:
+            continue
+        x, y = np.log([r["I"] for r in high]), np.log([r["fluct"] for r in high])
+        A = np.vstack([x, np.ones_like(x)]).T
+        coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+        resid = y - A @ coef
+        cov = np.linalg.inv(A.T @ A) * (resid @ resid) / max(len(x) - 2, 1)
+        slope[N] = (float(coef[0]), float(math.sqrt(cov[0, 0])), len(high))
+        grid = np.logspace(-2, -0.95, 20)
+        ax.loglog(grid, np.exp(coef[1]) * grid ** coef[0], "-", color=colours[N], lw=1,
+                  label=f"RBC N = {N:g}: I^{coef[0]:.2f} (I >= 1e-2)")
+    ax.set_xlabel("I")
+    ax.set_ylabel("std(sigma_xy(H)) / N")
+    ax.set_title("Boundary shear-stress fluctuations, H = 96 (SBC near yield: H = 48) (Fig. 5)", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/fig5_fluctuations.png", dpi=120)
+    plt.close(fig)
+    # L scaling: L = 96 against L = 48 at the same I and N.
+    pairs = []
+    for w in [r for r in rbc if r["L"] == 96]:
+        for n in [r for r in rbc if r["L"] == 48 and r["N"] == w["N"] and abs(r["I"] / w["I"] - 1) < 0.02]:
+            pairs.append((w["I"], w["N"], n["fluct"], w["fluct"]))
+    return plateau, slope, pairs, len(rbc), len(sbc)
+
+
+# ---------------------------------------------------------------- Fig. 8: thickness
+def central_rate(r):
+    """The shear rate at H/2 (the paper's I_loc): the mean of the profile's slabs nearest H/2."""
+    y, rate = r["result"].profiles["y"], r["result"].profiles["shear_rate"]
+    if len(y) < 4:
+        return float("nan")
+    k = np.argsort(np.abs(y - 0.5 * r["H"]))[:2]
+    return float(np.mean(rate[k]))
+
+
+def thickness(sbc_runs, fit_law):
+    runs = [r for r in sbc_runs if r["N"] == 1e-3]
+    runs += load("data/sbc_thickness/runs_thin/scene*.h5") + load("data/sbc_thickness/runs_h192/scene*.h5")
+    law = (fit_law["mu_qs"], fit_law["mu_a"], fit_law["mu_b"])
+    c_n = fit_law.get("c_N")
+    plan_H = {24: 48, 48: 48, 96: 48, 192: 96}
+    mus = [0.27, 0.29, 0.32, 0.36, 0.40]
+    cell = {}
+    for r in runs:
+        H0 = r["scene"]["layer"]["thickness"]
+        cell[(H0, round(r["mu"], 3))] = r
+    head = "| mu | " + " | ".join(f"H = {H} (L = {L})" for H, L in plan_H.items()) + " | Eq. 6 (gouge's law, c_N) |"
+    rows = [head, "|---" * (len(plan_H) + 2) + "|"]
+    loc_rows = ["| H | mu | state | I | I_loc = gammadot(H/2) d / sqrt(N/rho) | I from the middle-half slope |",
+                "|---|---|---|---|---|---|"]
+    for mu in mus:
+        line = f"| {mu:.2f} |"
+        for H in plan_H:
+            r = cell.get((H, mu))
+            if r is None:
+                line += " not run |"
+            elif r["state"] in ("running",):
+                line += f" (running, strain {r['strain']:.1f}) |"
+            elif r["state"] == "stopped":
+                line += " stopped |"
+            else:
+                mark = "*" if r["state"] == "transient" else ""
+                line += f" {r['I']:.4f}{mark} |"
+                scale = math.sqrt(r["N"] / RHO)
+                loc_rows.append(f"| {H} | {mu:.2f} | {r['state']} | {r['I']:.4f} | {central_rate(r) / scale:.4f} | "
+                                f"{r['result'].summary.get('bulk_shear_rate', float('nan')) / scale:.4f} |")
+        eq6 = f"{eq6_inertial(mu, 1e-3, law, c_n):.4f}" if c_n is not None else "c_N not fitted"
+        rows.append(line + f" {eq6} |")
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+    colours = dict(zip(plan_H, plt.cm.viridis(np.linspace(0, 0.85, len(plan_H)))))
+    for H in plan_H:
+        pts = [cell[(H, mu)] for mu in mus if (H, mu) in cell and cell[(H, mu)]["state"] in ("steady", "transient")]
+        if not pts:
+            continue
+        scale = math.sqrt(1e-3 / RHO)
+        axes[0].plot([r["I"] for r in pts], [r["mu"] for r in pts], "o-", color=colours[H], label=f"H = {H}")
+        axes[1].plot([central_rate(r) / scale for r in pts], [r["mu"] for r in pts], "o-", color=colours[H],
+                     label=f"H = {H}")
+    grid = np.linspace(law[0] + 2e-3, 0.41, 100)
+    for ax in axes:
+        if c_n is not None:
+            ax.plot(eq6_inertial(grid, 1e-3, law, c_n), grid, "k--", lw=1, label="Eq. 6 (gouge's law, fitted c_N)")
+        ax.set_xscale("log")
+        ax.set_xlim(5e-3, 0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    axes[0].set_xlabel("I = V d / (H sqrt(N/rho))")
+    axes[1].set_xlabel("I_loc from the shear rate at H/2")
+    axes[0].set_ylabel("mu = tau / N")
+    fig.suptitle("SBC over thickness, N = 1e-3, calibrated walls (Fig. 8); * transient runs included", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/fig8_thickness.png", dpi=120)
+    plt.close(fig)
+    return "\n".join(rows), "\n".join(loc_rows), runs
+
+
+# ---------------------------------------------------------------- the loop
+def loop(runs, fit_path):
+    rows = ["| scene | BC | N | I (DEM) | model | mu or I error | profile RMS(v/V) | tails DEM b/t (d) | "
+            "tails model b/t (d) | regime: DEM / I vs I_c / localizing | CPU s DEM / model |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    tally = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in runs:
+            if r["state"] not in ("steady",):
+                continue
+            name = os.path.relpath(r["path"], "data")
+            for model in ("local", "ngf", "auto"):
+                out = f"{tmp}/c.h5"
+                run = subprocess.run([GOUGE, "compare", r["path"], "--laws", fit_path, "--model", model, "-o", out,
+                                      "--quiet"], capture_output=True, text=True)
+                if run.returncode != 0:
+                    rows.append(f"| {name} | {r['mode']} | {r['N']:g} | {r['I']:.3g} | {model} | failed: "
+                                f"{run.stderr.strip()[:60]} | | | | | |")
+                    continue
+                with h5py.File(out, "r") as f:
+                    attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["comparison"].attrs.items()}
+                text = {k: v for k, v in attrs.items() if isinstance(v, str)}
+                get = lambda k: float(attrs.get(k, float("nan")))  # noqa: E731
+                if r["mode"] == "rate":
+                    err = get("friction_model") - get("friction_reference")
+                    err_text = f"mu {err:+.4f}"
+                else:
+                    err = get("inertial_model") / get("inertial_reference") - 1
+                    err_text = f"I {100 * err:+.0f}%"
+                used = text.get("model", model)
+                if model == "auto":
+                    used = f"auto: {used}"
+                regimes = (text.get("regime_reference"), text.get("regime_criterion"), text.get("regime_localizing"))
+                tally.setdefault((r["mode"], model), []).append((abs(err), get("profile_rms"), regimes))
+
+                def tails(prefix):
+                    # a tail not fitted (or longer than the layer) is shown as "-"
+                    def one(w):
+                        v = get(f"{prefix}_{w}")
+                        return f"{v:.2g}" if 0 < v <= r["H"] else "-"
+                    return "/".join(one(w) for w in ("bottom", "top"))
+                regime = f"{text.get('regime_reference', '?')} / {text.get('regime_criterion', '?')} / " \
+                         f"{text.get('regime_localizing', '?')}"
+                rows.append(f"| {name} | {r['mode']} | {r['N']:g} | {r['I']:.3g} | {used} | {err_text} | "
+                            f"{get('profile_rms'):.3f} | {tails('tail_reference')} | {tails('tail_model')} | {regime} | "
+                            f"{get('cpu_reference'):.0f} / {get('cpu_model'):.2g} |")
+    return "\n".join(rows), tally
+
+
+def main():
+    os.makedirs(FIGURES, exist_ok=True)
+    rbc_runs = []
+    for group in ("runs_high", "runs_mid", "runs_low", "runs_width"):
+        rbc_runs += load(f"data/rbc_H96/{group}/scene*.h5")
+    yield_table, yield_summary = near_yield()
+    sbc_runs = load("data/sbc_H96/runs/scene*.h5")
+    steady_sbc = [r["path"] for r in sbc_runs if r["state"] == "steady"]
+    rbc48 = [r["path"] for r in rbc_runs if r["L"] == 48]
+    thick_paths = [r["path"] for r in load("data/sbc_thickness/runs_*/scene*.h5") if r["state"] == "steady"]
+    fit = gouge_fit(rbc48 + steady_sbc + thick_paths, "data/sbc_H96/fit.toml")
+    law = dict(fit["laws"])
+    sbc_table, _ = sbc_h96(law)
+    figure_fig3(sbc_runs, rbc_runs, law)
+    yield_runs = load("data/sbc_yield/runs/scene*.h5")
+    plateau, slope, pairs, n_rbc, n_sbc = fluctuations(rbc_runs, sbc_runs, yield_runs)
+    thick_table, loc_table, thick_runs = thickness(sbc_runs, law)
+    loop_runs = [r for r in rbc_runs if r["L"] == 48] + sbc_runs + [r for r in thick_runs if r not in sbc_runs]
+    loop_table, tally = loop(loop_runs, "data/sbc_H96/fit.toml")
+    with open("data/sbc_H96/table.md", "w") as f:
+        f.write("# SBC, H = 96 (generated by scripts/sbc_campaign.py)\n\n" + sbc_table + "\n")
+    with open("data/sbc_H96/loop.md", "w") as f:
+        f.write("# DEM against the continuum on every campaign scene (generated by scripts/sbc_campaign.py)\n\n"
+                + loop_table + "\n")
+
+    out = ["<!-- sbc-campaign:begin (generated by scripts/sbc_campaign.py; do not edit) -->",
+           "## SBC with the calibrated walls (data/sbc_yield, data/sbc_H96)", ""]
+    out.append("### Near yield (Fig. 4; H = 48, L = 48, N = 1e-3, from rest)")
+    out.append("")
+    for mu, n, stopped, flowed in yield_summary:
+        out.append(f"- mu = {mu:.2f}: {stopped} of {n} samples stopped, {flowed} flowed.")
+    out += ["", "Figure: docs/figures/sbc/fig4_flow_or_stop.png. Every run:", "", yield_table, ""]
+    out.append("### SBC at H = 96 and c_N of Eq. 6 against gouge's own RBC law (Fig. 3)")
+    out.append("")
+    cn = law.get("c_N")
+    if cn is not None:
+        ci = law.get("c_N_ci95", [float("nan")] * 2)
+        overlap = ci[0] <= PAPER_CN[0] + PAPER_CN[1] and ci[1] >= PAPER_CN[0] - PAPER_CN[1]
+        out.append(f"`gouge fit` on the {len(rbc48)} RBC runs of data/rbc_H96 (L = 48; Eq. 5: mu_qs "
+                   f"{law['mu_qs']:.4f}, a {law['mu_a']:.3f}, b {law['mu_b']:.3f}) and the {len(steady_sbc)} steady "
+                   f"SBC runs: c_N = {cn:.3f} [{ci[0]:.3f}, {ci[1]:.3f}] (95%), paper {PAPER_CN[0]} ± {PAPER_CN[1]}: "
+                   f"{'overlaps' if overlap else 'does not overlap'} (data/sbc_H96/fit.toml).")
+    else:
+        out.append(f"c_N: not fitted ({len(steady_sbc)} steady SBC runs so far; "
+                   f"status {fit['fit'].get('c_N_status', '?')}).")
+    out += ["", "Figure: docs/figures/sbc/fig3_sbc_friction.png. Every scene of the sweep "
+            "(data/sbc_H96/table.md):", "", sbc_table, ""]
+    out.append("### Boundary shear-stress fluctuations (Fig. 5)")
+    out.append("")
+    out.append("std(sigma_xy(H))/N is the standard deviation of the instantaneous shear stress on the top wall "
+               "(its contact force / L) over the samples after the MSER cut: every 0.005 strain under RBC, every "
+               "0.5 inertial times under SBC.")
+    for target, (mean, sd, n) in sorted(plateau.items()):
+        out.append(f"- RBC at I = {target:g} (L = 48, N = 1e-3, {n} runs): {mean:.4f} ± {sd:.4f} (SD over runs).")
+    out.append("  The paper's RBC plateau at low I is ~2e-2.")
+    for N, (b, e, n) in sorted(slope.items()):
+        out.append(f"- RBC at I >= 1e-2, N = {N:g} ({n} runs): growth as I^{b:.2f} ± {e:.2f} (least squares in "
+                   "log-log, standard error); the paper ~I^0.7.")
+    for I, N, f48, f96 in pairs:
+        out.append(f"- L = 96 against L = 48 at I = {I:.3g}, N = {N:g}: {f96:.4f} against {f48:.4f}, ratio "
+                   f"{f96 / f48:.2f} (1/sqrt(2) = 0.71 if the wall averages independent stretches).")
+    sbc_f = [r for r in sbc_runs + yield_runs if r["state"] in ("steady", "transient") and np.isfinite(r["fluct"])]
+    if sbc_f:
+        out.append(f"- SBC ({len(sbc_f)} runs): " + ", ".join(f"{r['fluct']:.3f} at I = {r['I']:.2g}"
+                                                            for r in sorted(sbc_f, key=lambda q: q['I'])) + ".")
+    out += ["", "Figure: docs/figures/sbc/fig5_fluctuations.png.", ""]
+    out.append("### Thickness (Fig. 8) and the boundary tails")
+    out.append("")
+    out.append("I at given mu (N = 1e-3; H = 96 from data/sbc_H96, the others data/sbc_thickness; * transient):")
+    out += ["", thick_table, "", "I_loc as the paper defines it beside the middle-half slope:", "", loc_table, ""]
+    tails = fit["fit"]
+    if tails.get("tail_scaling_status") == "converged":
+        e = tails["tail_exponent_err"]
+        out.append(f"Tails (`gouge fit` over every run above, RBC and SBC): a tail is the shear rate's excess over "
+                   f"the middle-half rate, fitted as an exponential from its wall over at least 5 slabs (within "
+                   f"0.4 H), and counts when its decay length is at most H/8, so that a bulk remains between the "
+                   f"two tails; {tails['tails']} tails. xi = A (mu - mu_qs)^-alpha "
+                   f"fits alpha = {tails['tail_exponent']:.2f} [{tails['tail_exponent'] - 1.96 * e:.2f}, "
+                   f"{tails['tail_exponent'] + 1.96 * e:.2f}] (95%); the paper 0.4-0.5.")
+    else:
+        out.append(f"Tails: the scaling fit did not converge ({tails.get('tails', 0)} tails).")
+    out += ["", "Figure: docs/figures/sbc/fig8_thickness.png.", ""]
+    out.append("### The loop: `gouge fit` -> `gouge compare --laws` on every steady campaign scene")
+    out.append("")
+    out.append("Laws: data/sbc_H96/fit.toml (above). Models: the local law, NGF, and `--model auto` (the cheapest "
+               "that meets its accuracy target). Errors: RBC mu (model - DEM), SBC I (model / DEM - 1); RMS of the "
+               "velocity profile over V. Medians over the scenes:")
+    out.append("")
+    out.append("| BC | model | scenes | median abs. mu or I error | within 0.005 in mu / 10% in I | median "
+               "profile RMS | RMS <= 0.05 |")
+    out.append("|---|---|---|---|---|---|---|")
+    for (mode, model), vals in sorted(tally.items()):
+        e = np.median([v[0] for v in vals])
+        rms = np.median([v[1] for v in vals])
+        good = sum(v[0] <= (0.005 if mode == "rate" else 0.10) for v in vals)
+        flat = sum(v[1] <= 0.05 for v in vals)
+        out.append(f"| {mode} | {model} | {len(vals)} | {e:.3g} | {good} | {rms:.3f} | {flat} |")
+    regime = [v[2] for (mode, model), vals in tally.items() if model == "local" for v in vals if mode == "rate"]
+    if regime:
+        crit = sum(a == b for a, b, _ in regime)
+        locz = sum(a == c for a, _, c in regime)
+        out += ["", f"Regime, RBC ({len(regime)} scenes): the DEM's own (banded frames > 50%) and the criterion I < "
+                f"I_c agree on {crit}; the DEM's and the localizing model's on {locz}."]
+    out += ["", "Every scene: data/sbc_H96/loop.md.", "", "<!-- sbc-campaign:end -->", ""]
+    text = "\n".join(out)
+    doc = open("docs/validation.md").read()
+    begin, end = "<!-- sbc-campaign:begin", "<!-- sbc-campaign:end -->\n"
+    if begin in doc:
+        doc = doc[:doc.index(begin)] + text + doc[doc.index(end) + len(end):]
+    else:
+        anchor = "## How to rerun"
+        doc = doc.replace(anchor, text + "\n" + anchor, 1)
+    open("docs/validation.md", "w").write(doc)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
