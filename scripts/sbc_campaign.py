@@ -412,6 +412,25 @@ def main():
         out.append(f"- L = 96 against L = 48 at I = {I:.3g}, N = {N:g}: {f96:.4f} against {f48:.4f}, ratio "
                    f"{f96 / f48:.2f} (1/sqrt(2) = 0.71 if the wall averages independent stretches).")
     sbc_f = [r for r in sbc_runs + yield_runs if r["state"] in ("steady", "transient") and np.isfinite(r["fluct"])]
+    ref = sorted((r["I"], r["fluct"]) for r in rbc_runs if r["state"] == "steady" and r["L"] == 48 and r["N"] == 1e-3)
+    if sbc_f and len(ref) > 3:
+        xs, ys = np.log([q[0] for q in ref]), np.log([q[1] for q in ref])
+        ratios = [r["fluct"] / math.exp(np.interp(math.log(r["I"]), xs, ys)) for r in sbc_f if r["N"] == 1e-3
+                  and ref[0][0] <= r["I"] <= ref[-1][0]]
+        if ratios:
+            out.append(f"- SBC against RBC at the same I (N = 1e-3; RBC interpolated in log-log): SBC / RBC = "
+                       f"{np.median(ratios):.2f} (median of {len(ratios)} runs, range {min(ratios):.2f}-"
+                       f"{max(ratios):.2f}); the paper finds SBC below RBC and SBC flow ceasing once the "
+                       "fluctuations fall below ~1e-2, near I ~ 1e-3.")
+    both = {}
+    for r in rbc_runs:
+        if r["state"] == "steady" and r["L"] == 48 and r["I"] >= 0.99e-2:
+            both.setdefault(round(math.log10(r["I"]), 1), {})[r["N"]] = r["fluct"]
+    pairs_N = [(k, v[1e-4], v[1e-3]) for k, v in sorted(both.items()) if 1e-4 in v and 1e-3 in v]
+    if pairs_N:
+        out.append("- RBC, N = 1e-4 against 1e-3 at the same I: " + ", ".join(
+            f"{a:.3f} / {b:.3f} at I = {10 ** k:.2g}" for k, a, b in pairs_N) +
+            " (the paper: the fluctuations fall with N at fixed I).")
     if sbc_f:
         out.append(f"- SBC ({len(sbc_f)} runs): " + ", ".join(f"{r['fluct']:.3f} at I = {r['I']:.2g}"
                                                             for r in sorted(sbc_f, key=lambda q: q['I'])) + ".")
