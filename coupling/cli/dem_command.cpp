@@ -57,6 +57,9 @@ class OutputObserver : public dem::RunObserver {
 class LammpsObserver : public dem::RunObserver {
  public:
   LammpsObserver(const DemOptions& o, std::string toml) : options_(o), toml_(std::move(toml)) {}
+  void sampled(const dem::ShearRun& run) override {
+    if (options_.on_sample) options_.on_sample(run.strain(), run.scene.run.strain, run.series.back().friction_boundary);
+  }
   void checkpoint(const dem::ShearRun& run) override {
     io::write_dem_result(options_.output, toml_, run, dem::summarise(run), "lammps");
   }

@@ -270,7 +270,8 @@ Result read(const std::string& path) {
 }
 
 Result dem(const py::object& scene, const std::string& output, int threads, bool resume, bool quiet,
-           const py::object& progress, const std::vector<std::string>& sets, const std::string& cache_dir) {
+           const py::object& progress, const std::vector<std::string>& sets, const std::string& cache_dir,
+           const std::string& engine, int ranks) {
   const auto [text, source] = scene_source(scene);
   DemOptions o;
   o.scene_path = source;
@@ -281,6 +282,8 @@ Result dem(const py::object& scene, const std::string& output, int threads, bool
   o.resume = resume;
   o.quiet = quiet;
   o.cache_dir = cache_dir;
+  o.engine = engine;
+  o.ranks = ranks;
   // The callback runs with the GIL; a Python exception in it (or Ctrl-C) stops the run, whose
   // last checkpoint stays, and is raised again once the GIL is back.
   std::shared_ptr<py::error_already_set> raised;
@@ -449,9 +452,11 @@ PYBIND11_MODULE(gouge, m) {
         "The laws of a `gouge fit` file, with their 95% intervals");
   m.def("dem", &gouge::python::dem, py::arg("scene"), py::kw_only(), py::arg("output") = "dem.h5",
         py::arg("threads") = 1, py::arg("resume") = false, py::arg("quiet") = true, py::arg("progress") = py::none(),
-        py::arg("set") = std::vector<std::string>{}, py::arg("cache_dir") = "",
+        py::arg("set") = std::vector<std::string>{}, py::arg("cache_dir") = "", py::arg("engine") = "gouge",
+        py::arg("ranks") = 1,
         "A DEM run in-process (as `gouge dem`), for small layers; progress(strain, target, friction) is "
-        "called at every sample and may raise to stop. Returns the Result read from `output`.");
+        "called at every sample and may raise to stop. engine='lammps' runs it with LAMMPS (on `ranks` MPI "
+        "ranks; progress then follows the converted frames). Returns the Result read from `output`.");
 
   py::module_ laws = m.def_submodule("laws", "The paper's laws as vectorised functions of numpy arrays");
   const Laws defaults;

@@ -1,6 +1,7 @@
 #include "coupling/runs/lammps_run.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -226,7 +227,14 @@ LammpsOutcome launch_lammps(const std::string& folder, int ranks, const std::fun
     if (done == pid) break;
     if (done < 0) throw std::runtime_error("--engine lammps: lost the LAMMPS process");
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    if (poll) poll(folder);
+    try {
+      if (poll) poll(folder);
+    } catch (...) {
+      // The caller stops (a bad frame, a stop from a progress callback): so does LAMMPS.
+      kill(pid, SIGTERM);
+      waitpid(pid, &status, 0);
+      throw;
+    }
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.cpu_seconds = children_cpu_seconds() - cpu0;

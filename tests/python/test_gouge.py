@@ -185,6 +185,52 @@ def test_read_gives_what_h5py_reads():
         gouge.read("/nonexistent/result.h5")
 
 
+def test_dem_with_lammps_reports_progress_and_can_be_stopped(tmp_path):
+    scene = {"layer": {"length": 12, "thickness": 10, "preshear_strain": 0.5},
+             "loading": {"mode": "rate", "inertial_number": 0.1, "normal_stress": 1e-3},
+             "run": {"strain": 0.3, "sample_every": 0.01}}
+    seen = []
+    r = gouge.dem(scene, output=str(tmp_path / "lmp.h5"), cache_dir=str(tmp_path), engine="lammps",
+                  progress=lambda strain, target, mu: seen.append(strain))
+    assert r.engine == "dem" and r.state in ("steady", "transient") and r.summary["cpu_seconds"] > 0
+    assert len(seen) >= 10 and seen[-1] >= 0.3
+    assert (tmp_path / "lmp.lammps" / "in.lmp").exists()
+
+    class Stop(Exception):
+        pass
+
+    def stop(strain, target, mu):
+        if strain > 0.05:
+            raise Stop("enough")
+
+    with pytest.raises(Stop):
+        gouge.dem(scene, output=str(tmp_path / "stopped.h5"), cache_dir=str(tmp_path), engine="lammps",
+                  set=["run.strain=1000"], progress=stop)
+    # LAMMPS was stopped with the run: no process is left working in its folder (OpenMPI's
+    # singleton daemon follows its lmp within moments)
+    import glob
+    import os
+    import time
+    folder = str(tmp_path / "stopped.lammps")
+
+    def working():
+        found = []
+        for cwd in glob.glob("/proc/[0-9]*/cwd"):
+            try:
+                if os.readlink(cwd) == folder:
+                    found.append(open(cwd.replace("cwd", "cmdline")).read().replace("\0", " "))
+            except OSError:
+                pass
+        return found
+    for _ in range(50):
+        if not working():
+            break
+        time.sleep(0.1)
+    assert not working(), working()
+    with pytest.raises(ValueError, match="--engine = lamps"):
+        gouge.dem(scene, output=str(tmp_path / "x.h5"), cache_dir=str(tmp_path), engine="lamps")
+
+
 def test_dem_runs_in_process_with_progress_and_can_be_stopped(tmp_path):
     scene = {"layer": {"length": 12, "thickness": 10, "preshear_strain": 0.5},
              "loading": {"mode": "rate", "inertial_number": 5e-2, "normal_stress": 1e-3},
