@@ -64,6 +64,28 @@ def planned(sweep):
     return [{k: v[i] for k, v in axes.items()} for i in range(n)]
 
 
+def fit_c_n(points, law, k=0.3):
+    """gouge fit's weighted linear fit of c_N (coupling/analysis/fitting.cpp), redone here to
+    give chi2/dof and the fit's sensitivity to the RBC law. points: (mu, N, I, I_err)."""
+    mu_qs, a, b = law
+    szz = szr = 0.0
+    rows = []
+    for mu, N, I, e in points:
+        if mu <= mu_qs:
+            continue
+        e = max(e, 0.005 * I)
+        i0 = ((mu - mu_qs) / a) ** (1 / b)
+        z = i0 * N ** k / (mu - mu_qs)
+        szz += z * z / e ** 2
+        szr += z * (I - i0) / e ** 2
+        rows.append((z, I - i0, e))
+    if len(rows) < 2:
+        return None
+    c = szr / szz
+    chi2 = sum(((r - c * z) / e) ** 2 for z, r, e in rows) / (len(rows) - 1)
+    return c, chi2, len(rows)
+
+
 def gouge_fit(paths, out):
     text = subprocess.run([GOUGE, "fit", *paths, "-o", out], capture_output=True, text=True)
     if text.returncode != 0:
@@ -301,6 +323,42 @@ def thickness(sbc_runs, fit_law):
     return "\n".join(rows), "\n".join(loc_rows), runs
 
 
+def figure_tails(runs, mu_qs):
+    """The excess shear rate over the middle-half rate against the distance from each wall."""
+    pts = [r for r in runs if r["state"] == "steady" and r["mode"] == "stress" and r["H"] >= 90]
+    if not pts:
+        return 0
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.0), sharey=True)
+    cmap = plt.cm.viridis
+    excess = [r["mu"] - mu_qs for r in pts]
+    lo, hi = min(excess), max(excess)
+    for r in pts:
+        y, rate = r["result"].profiles["y"], r["result"].profiles["shear_rate"]
+        bulk = r["result"].summary.get("bulk_shear_rate", float("nan"))
+        if not (bulk > 0):
+            continue
+        colour = cmap(0.85 * (r["mu"] - mu_qs - lo) / max(hi - lo, 1e-9))
+        style = "-" if r["H"] > 150 else "--"
+        for ax, distance, sel in ((axes[0], y, y < 0.5 * r["H"]), (axes[1], r["H"] - y, y > 0.5 * r["H"])):
+            d = distance[sel]
+            e = (rate[sel] - bulk) / bulk
+            order = np.argsort(d)
+            ax.semilogy(d[order], np.maximum(e[order], 1e-3), style, color=colour, lw=1,
+                        label=f"H = {r['H']:.0f}, mu = {r['mu']:.2f}")
+    for ax, wall in zip(axes, ("bottom", "top")):
+        ax.set_xlabel(f"distance from the {wall} wall (d)")
+        ax.set_xlim(0, 60)
+        ax.set_ylim(1e-3, 10)
+    axes[0].set_ylabel("(shear rate - middle-half rate) / middle-half rate")
+    axes[1].legend(fontsize=6.5, loc="upper right", ncol=2)
+    fig.suptitle("SBC boundary tails, N = 1e-3 .. 1e-6, H >= 96 (solid H = 192, dashed H = 96); values below 1e-3 "
+                 "drawn at 1e-3", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/tails.png", dpi=120)
+    plt.close(fig)
+    return len(pts)
+
+
 # ---------------------------------------------------------------- the loop
 def loop(runs, fit_path):
     rows = ["| scene | BC | N | I (DEM) | model | mu or I error | profile RMS(v/V) | tails DEM b/t (d) | "
@@ -388,10 +446,29 @@ def main():
     if cn is not None:
         ci = law.get("c_N_ci95", [float("nan")] * 2)
         overlap = ci[0] <= PAPER_CN[0] + PAPER_CN[1] and ci[1] >= PAPER_CN[0] - PAPER_CN[1]
-        out.append(f"`gouge fit` on the {len(rbc48)} RBC runs of data/rbc_H96 (L = 48; Eq. 5: mu_qs "
+        out.append(f"`gouge fit` on the {sum(r['state'] == 'steady' for r in rbc_runs if r['L'] == 48)} steady RBC runs of data/rbc_H96 (L = 48; Eq. 5: mu_qs "
                    f"{law['mu_qs']:.4f}, a {law['mu_a']:.3f}, b {law['mu_b']:.3f}) and the {len(steady_sbc)} steady "
                    f"SBC runs: c_N = {cn:.3f} [{ci[0]:.3f}, {ci[1]:.3f}] (95%), paper {PAPER_CN[0]} ± {PAPER_CN[1]}: "
                    f"{'overlaps' if overlap else 'does not overlap'} (data/sbc_H96/fit.toml).")
+        pts = [(r["mu"], r["N"], r["I"], r["I_err"]) for r in sbc_runs if r["state"] == "steady"]
+        base = fit_c_n(pts, (law["mu_qs"], law["mu_a"], law["mu_b"]))
+        lo_hi = [fit_c_n(pts, (m, law["mu_a"], law["mu_b"])) for m in law.get("mu_qs_ci95", [])]
+        if base:
+            text = (f"The interval counts the SBC points' errors with the RBC law held fixed: the same fit gives "
+                    f"chi2/dof = {base[1]:.1f} over {base[2]} points")
+            if all(lo_hi):
+                text += (f", and c_N = {lo_hi[0][0]:.3f} .. {lo_hi[1][0]:.3f} with mu_qs at the ends of its own "
+                         f"interval ({law['mu_qs_ci95'][0]:.4f}, {law['mu_qs_ci95'][1]:.4f})")
+            out.append("")
+            out.append(text + ": the law's uncertainty dominates.")
+        per_N = []
+        for N in sorted({p[1] for p in pts}):
+            f = fit_c_n([p for p in pts if p[1] == N], (law["mu_qs"], law["mu_a"], law["mu_b"]))
+            if f:
+                per_N.append(f"{f[0]:.3f} at N = {N:g} ({f[2]} runs)")
+        if per_N:
+            out.append("")
+            out.append("c_N at each N alone (same law): " + ", ".join(per_N) + ".")
     else:
         out.append(f"c_N: not fitted ({len(steady_sbc)} steady SBC runs so far; "
                    f"status {fit['fit'].get('c_N_status', '?')}).")
@@ -450,7 +527,10 @@ def main():
                    f"{tails['tail_exponent'] + 1.96 * e:.2f}] (95%); the paper 0.4-0.5.")
     else:
         out.append(f"Tails: the scaling fit did not converge ({tails.get('tails', 0)} tails).")
-    out += ["", "Figure: docs/figures/sbc/fig8_thickness.png.", ""]
+    n_tails = figure_tails(thick_runs, law["mu_qs"])
+    out += ["", f"Figures: docs/figures/sbc/fig8_thickness.png; docs/figures/sbc/tails.png (the excess shear rate "
+            f"of the {n_tails} steady SBC runs at H >= 96 against the distance from each wall)." if n_tails else
+            "Figure: docs/figures/sbc/fig8_thickness.png.", ""]
     out.append("### The loop: `gouge fit` -> `gouge compare --laws` on every steady campaign scene")
     out.append("")
     out.append("Laws: data/sbc_H96/fit.toml (above). Models: the local law, NGF, and `--model auto` (the cheapest "
@@ -466,6 +546,13 @@ def main():
         good = sum(v[0] <= (0.005 if mode == "rate" else 0.10) for v in vals)
         flat = sum(v[1] <= 0.05 for v in vals)
         out.append(f"| {mode} | {model} | {len(vals)} | {e:.3g} | {good} | {rms:.3f} | {flat} |")
+    for mode in sorted({m for m, _ in tally}):
+        models = {model: vals for (m, model), vals in tally.items() if m == mode}
+        best_rms = min(models, key=lambda k: np.median([v[1] for v in models[k]]))
+        best_err = min(models, key=lambda k: np.median([v[0] for v in models[k]]))
+        out.append("")
+        out.append(f"{'RBC' if mode == 'rate' else 'SBC'}: the smallest median profile RMS comes from {best_rms}, the "
+                   f"smallest median {'mu' if mode == 'rate' else 'I'} error from {best_err}.")
     regime = [v[2] for (mode, model), vals in tally.items() if model == "local" for v in vals if mode == "rate"]
     if regime:
         crit = sum(a == b for a, b, _ in regime)
