@@ -135,7 +135,8 @@ TEST(LammpsEngine, DeckReproducesGougeStepByStep) {
   EXPECT_LT(sbc.velocity, 3e-5);
   const std::pair<const char*, const char*> mutants[] = {
       {"linear_history 0.5 ", "linear_history 0.505 "}, {"hooke 1 0.5 ", "hooke 1 0.505 "}, {" limit_damping", ""}};
-  for (const auto& [from, to] : mutants) {
+  for (const auto& mutant : mutants) {
+    const std::string from = mutant.first, to = mutant.second;  // (clang: no capture of bindings)
     const Difference wrong = step_by_step(dem::LoadingMode::rate, 10, "mutant", [&](std::string text) {
       const std::string changed = std::regex_replace(text, std::regex(from), to);
       EXPECT_NE(changed, text) << from << " is not in the deck";
