@@ -32,11 +32,14 @@ for target in scene fit_file checkpoint result; do
 done
 # ThreadSanitizer on the DEM's OpenMP team (clang with LLVM's libomp, whose runtime TSan
 # understands; GCC's libgomp is not instrumented and reports its own barriers): the tests that
-# step or rebuild on two threads. Any report fails.
+# step or rebuild on two threads. Any report fails. Debian's libomp itself is not instrumented:
+# ignore_noninstrumented_modules keeps its internal locks out (they were reported under load),
+# while a race in gouge's own (instrumented) code is still reported: a deliberate shared += 1 in
+# an omp parallel region is.
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DGOUGE_MPI=OFF -DGOUGE_PYTHON=OFF \
   > build-tsan.log 2>&1 || { cat build-tsan.log; exit 1; }
 cmake --build build-tsan -j"$(nproc)" --target dem_tests >> build-tsan.log 2>&1 || { tail -40 build-tsan.log; exit 1; }
-TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/dem_tests --gtest_brief=1 \
+TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1" build-tsan/tests/dem_tests --gtest_brief=1 \
   --gtest_filter='ShearRun.TwoThreads*:ShearRun.AdoptedSample*:NeighbourList.SpringsSurvive*:SpatialSort.*'
 echo "tsan: the two-thread DEM tests ran with no report"
