@@ -138,7 +138,8 @@ def near_yield():
     for mu in sorted(by_mu):
         states = by_mu[mu]
         stopped = sum(s == "stopped" for s in states)
-        summary.append((mu, len(states), stopped, len(states) - stopped))
+        strains = [r["strain"] for r in runs if r["scene"]["loading"]["stress_ratio"] == mu and r["state"] != "stopped"]
+        summary.append((mu, len(states), stopped, len(states) - stopped, min(strains) if strains else None))
     return "\n".join(rows), summary
 
 
@@ -179,9 +180,13 @@ def figure_fig3(sbc_runs, rbc_runs, fit_law):
     ax.plot(grid, eq5(grid, law), "k-", lw=1, label="Eq. 5 fitted to the RBC runs")
     mus = np.linspace(law[0] + 1e-3, 0.42, 200)
     for N in Ns:
-        pts = [r for r in sbc_runs if r["N"] == N and r["state"] in ("steady", "transient")]
-        ax.errorbar([r["I"] for r in pts], [r["mu"] for r in pts], xerr=[r["I_err"] for r in pts], fmt="s", ms=5,
-                    color=colours[N], label=f"SBC, N = {N:g}", zorder=3)
+        for state, face in (("steady", None), ("transient", "none")):
+            pts = [r for r in sbc_runs if r["N"] == N and r["state"] == state]
+            if not pts:
+                continue
+            ax.errorbar([r["I"] for r in pts], [r["mu"] for r in pts], xerr=[r["I_err"] for r in pts], fmt="s", ms=5,
+                        color=colours[N], mfc=face, label=f"SBC, N = {N:g}" + (" (transient)" if face else ""),
+                        zorder=3)
         if c_n is not None:
             ax.plot(eq6_inertial(mus, N, law, c_n), mus, "--", color=colours[N], lw=1)
     ax.set_xscale("log")
@@ -323,9 +328,28 @@ def thickness(sbc_runs, fit_law):
     return "\n".join(rows), "\n".join(loc_rows), runs
 
 
+def thick_verdict(runs):
+    """Relative I of each H against H = 96 at the same mu (N = 1e-3), over runs that flowed."""
+    cell = {}
+    for r in runs:
+        if r["N"] == 1e-3 and r["state"] in ("steady", "transient"):
+            cell[(r["scene"]["layer"]["thickness"], round(r["mu"], 3))] = r["I"]
+    lines = []
+    for H in (24, 48, 192):
+        ratios = [(mu, cell[(H, mu)] / cell[(96, mu)]) for (h, mu) in sorted(cell) if h == H and (96, mu) in cell]
+        if ratios:
+            lines.append(f"- H = {H} against H = 96: I ratio " + ", ".join(f"{q:.2f} at mu = {mu:.2f}"
+                                                                            for mu, q in ratios) + ".")
+    if lines:
+        lines.append("  The paper (Fig. 8a): thin layers flow faster at a given mu, most near mu_qs, and the "
+                     "H dependence fades once the layer holds a bulk between its tails.")
+    return lines
+
+
 def figure_tails(runs, mu_qs):
     """The excess shear rate over the middle-half rate against the distance from each wall."""
-    pts = [r for r in runs if r["state"] == "steady" and r["mode"] == "stress" and r["H"] >= 90]
+    pts = [r for r in runs if r["state"] == "steady" and r["mode"] == "stress" and r["N"] == 1e-3
+           and r["scene"]["layer"]["thickness"] >= 96]
     if not pts:
         return 0
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.0), sharey=True)
@@ -338,20 +362,21 @@ def figure_tails(runs, mu_qs):
         if not (bulk > 0):
             continue
         colour = cmap(0.85 * (r["mu"] - mu_qs - lo) / max(hi - lo, 1e-9))
-        style = "-" if r["H"] > 150 else "--"
+        H0 = r["scene"]["layer"]["thickness"]
+        style = "-" if H0 > 150 else "--"
         for ax, distance, sel in ((axes[0], y, y < 0.5 * r["H"]), (axes[1], r["H"] - y, y > 0.5 * r["H"])):
             d = distance[sel]
             e = (rate[sel] - bulk) / bulk
             order = np.argsort(d)
             ax.semilogy(d[order], np.maximum(e[order], 1e-3), style, color=colour, lw=1,
-                        label=f"H = {r['H']:.0f}, mu = {r['mu']:.2f}")
+                        label=f"H = {H0:g}, mu = {r['mu']:.2f}")
     for ax, wall in zip(axes, ("bottom", "top")):
         ax.set_xlabel(f"distance from the {wall} wall (d)")
         ax.set_xlim(0, 60)
         ax.set_ylim(1e-3, 10)
     axes[0].set_ylabel("(shear rate - middle-half rate) / middle-half rate")
     axes[1].legend(fontsize=6.5, loc="upper right", ncol=2)
-    fig.suptitle("SBC boundary tails, N = 1e-3 .. 1e-6, H >= 96 (solid H = 192, dashed H = 96); values below 1e-3 "
+    fig.suptitle("SBC boundary tails, N = 1e-3, H = 96 (dashed) and 192 (solid), steady runs; values below 1e-3 "
                  "drawn at 1e-3", fontsize=9)
     fig.tight_layout()
     fig.savefig(f"{FIGURES}/tails.png", dpi=120)
@@ -437,8 +462,14 @@ def main():
            "## SBC with the calibrated walls (data/sbc_yield, data/sbc_H96)", ""]
     out.append("### Near yield (Fig. 4; H = 48, L = 48, N = 1e-3, from rest)")
     out.append("")
-    for mu, n, stopped, flowed in yield_summary:
+    for mu, n, stopped, flowed, _ in yield_summary:
         out.append(f"- mu = {mu:.2f}: {stopped} of {n} samples stopped, {flowed} flowed.")
+    stopping = [mu for mu, n, stopped, flowed, _ in yield_summary if stopped]
+    out.append("")
+    out.append("Verdict: the paper has samples stopping up to mu ~ 0.28; here samples stop "
+               + (f"at mu = {', '.join(f'{m:.2f}' for m in stopping)} only" if stopping else "at none of these mu")
+               + f", within the flowing runs' {min(f[4] for f in yield_summary if f[4] is not None):.1f} strains "
+               "or more (a longer run could still stop a flowing sample).")
     out += ["", "Figure: docs/figures/sbc/fig4_flow_or_stop.png. Every run:", "", yield_table, ""]
     out.append("### SBC at H = 96 and c_N of Eq. 6 against gouge's own RBC law (Fig. 3)")
     out.append("")
@@ -459,8 +490,17 @@ def main():
             if all(lo_hi):
                 text += (f", and c_N = {lo_hi[0][0]:.3f} .. {lo_hi[1][0]:.3f} with mu_qs at the ends of its own "
                          f"interval ({law['mu_qs_ci95'][0]:.4f}, {law['mu_qs_ci95'][1]:.4f})")
+            if all(lo_hi):
+                spread = abs(lo_hi[1][0] - lo_hi[0][0])
+                text += (": the RBC law's uncertainty moves c_N more than the SBC points' errors do"
+                         if spread > ci[1] - ci[0] else ": the SBC points' errors dominate")
             out.append("")
-            out.append(text + ": the law's uncertainty dominates.")
+            out.append(text + ".")
+            if base[1] > 3:
+                out.append("")
+                out.append(f"Verdict: Eq. 6 with one c_N and N^0.3 does not describe these runs (chi2/dof "
+                           f"{base[1]:.0f}); the per-N values below show how the shift over gouge's RBC law "
+                           "changes with N.")
         per_N = []
         for N in sorted({p[1] for p in pts}):
             f = fit_c_n([p for p in pts if p[1] == N], (law["mu_qs"], law["mu_a"], law["mu_b"]))
@@ -481,7 +521,12 @@ def main():
                "0.5 inertial times under SBC.")
     for target, (mean, sd, n) in sorted(plateau.items()):
         out.append(f"- RBC at I = {target:g} (L = 48, N = 1e-3, {n} runs): {mean:.4f} ± {sd:.4f} (SD over runs).")
-    out.append("  The paper's RBC plateau at low I is ~2e-2.")
+    lowest = plateau[min(plateau)]
+    highest = plateau[max(plateau)]
+    falls = lowest[0] + 2 * math.hypot(lowest[1], highest[1]) < highest[0]
+    out.append(f"  The paper's RBC plateau at low I is ~2e-2: at I = {min(plateau):g} gouge's is {lowest[0] / 0.02:.1f}x "
+               "that, and from I = " + f"{max(plateau):g} down it " + ("still falls (by more than twice the "
+               "combined spread) rather than levelling off." if falls else "levels off within the spread."))
     for N, (b, e, n) in sorted(slope.items()):
         out.append(f"- RBC at I >= 1e-2, N = {N:g} ({n} runs): growth as I^{b:.2f} ± {e:.2f} (least squares in "
                    "log-log, standard error); the paper ~I^0.7.")
@@ -515,7 +560,9 @@ def main():
     out.append("### Thickness (Fig. 8) and the boundary tails")
     out.append("")
     out.append("I at given mu (N = 1e-3; H = 96 from data/sbc_H96, the others data/sbc_thickness; * transient):")
-    out += ["", thick_table, "", "I_loc as the paper defines it beside the middle-half slope:", "", loc_table, ""]
+    out += ["", thick_table, ""]
+    out += thick_verdict(thick_runs)
+    out += ["", "I_loc as the paper defines it beside the middle-half slope:", "", loc_table, ""]
     tails = fit["fit"]
     if tails.get("tail_scaling_status") == "converged":
         e = tails["tail_exponent_err"]
@@ -529,7 +576,7 @@ def main():
         out.append(f"Tails: the scaling fit did not converge ({tails.get('tails', 0)} tails).")
     n_tails = figure_tails(thick_runs, law["mu_qs"])
     out += ["", f"Figures: docs/figures/sbc/fig8_thickness.png; docs/figures/sbc/tails.png (the excess shear rate "
-            f"of the {n_tails} steady SBC runs at H >= 96 against the distance from each wall)." if n_tails else
+            f"of the {n_tails} steady SBC runs at N = 1e-3, H = 96 and 192, against the distance from each wall)." if n_tails else
             "Figure: docs/figures/sbc/fig8_thickness.png.", ""]
     out.append("### The loop: `gouge fit` -> `gouge compare --laws` on every steady campaign scene")
     out.append("")
