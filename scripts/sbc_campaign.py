@@ -340,9 +340,31 @@ def thick_verdict(runs):
         if ratios:
             lines.append(f"- H = {H} against H = 96: I ratio " + ", ".join(f"{q:.2f} at mu = {mu:.2f}"
                                                                             for mu, q in ratios) + ".")
+    dev = [abs(cell[(h, mu)] / cell[(96, mu)] - 1) for (h, mu) in cell if h != 96 and (96, mu) in cell]
     if lines:
-        lines.append("  The paper (Fig. 8a): thin layers flow faster at a given mu, most near mu_qs, and the "
-                     "H dependence fades once the layer holds a bulk between its tails.")
+        lines.append(f"  Largest departure from H = 96: {100 * max(dev):.0f}% over {len(dev)} pairs. The paper (Fig. "
+                     "8a): thin layers flow faster at a given mu, most near mu_qs, and the H dependence fades once "
+                     "the layer holds a bulk between its tails.")
+    # The older campaign (walls of spacing 1.0, data/thickness) on the same measure.
+    old_cell = {}
+    for r in load("data/thickness/runs/scene*.h5"):
+        if r["state"] in ("steady", "transient"):
+            old_cell[(r["scene"]["layer"]["thickness"], round(r["mu"], 3))] = r["I"]
+    old_ratios = [(h, mu, old_cell[(h, mu)] / old_cell[(96, mu)]) for (h, mu) in sorted(old_cell)
+                  if h in (16, 24) and (96, mu) in old_cell]
+    if old_ratios:
+        lines.append("- The older campaign with walls of spacing 1.0 (data/thickness, same N) on the same measure: "
+                     + ", ".join(f"H = {h:g} / 96 = {q:.2f} at mu = {mu:.3f}" for h, mu, q in old_ratios) + ".")
+        if max(q for _, _, q in old_ratios) > 1 + 2 * max(dev):
+            def slip(rs):
+                return np.median([0.5 * (r["result"].summary["slip_bottom"] + r["result"].summary["slip_top"])
+                                  for r in rs if r["state"] in ("steady", "transient")])
+            new_slip = slip([r for r in runs if r["N"] == 1e-3])
+            old_slip = slip(load("data/thickness/runs/scene*.h5"))
+            lines.append(f"  With the calibrated walls the thin layers' excess rate is gone; the first grain layer "
+                         f"lags its wall by {100 * new_slip:.1f}% of V here (median) against {100 * old_slip:.1f}% "
+                         "with the spacing-1.0 walls: in gouge's DEM the thickness effect of Fig. 8 comes with "
+                         "the walls' slip.")
     return lines
 
 
@@ -443,7 +465,9 @@ def main():
     steady_sbc = [r["path"] for r in sbc_runs if r["state"] == "steady"]
     rbc48 = [r["path"] for r in rbc_runs if r["L"] == 48]
     thick_paths = [r["path"] for r in load("data/sbc_thickness/runs_*/scene*.h5") if r["state"] == "steady"]
-    fit = gouge_fit(rbc48 + steady_sbc + thick_paths, "data/sbc_H96/fit.toml")
+    # c_N at H = 96 (the RBC runs and the H = 96 SBC runs); the tails over every thickness too.
+    fit = gouge_fit(rbc48 + steady_sbc, "data/sbc_H96/fit.toml")
+    fit_tails = gouge_fit(rbc48 + steady_sbc + thick_paths, "data/sbc_thickness/fit.toml")
     law = dict(fit["laws"])
     sbc_table, _ = sbc_h96(law)
     figure_fig3(sbc_runs, rbc_runs, law)
@@ -563,10 +587,11 @@ def main():
     out += ["", thick_table, ""]
     out += thick_verdict(thick_runs)
     out += ["", "I_loc as the paper defines it beside the middle-half slope:", "", loc_table, ""]
-    tails = fit["fit"]
+    tails = fit_tails["fit"]
     if tails.get("tail_scaling_status") == "converged":
         e = tails["tail_exponent_err"]
-        out.append(f"Tails (`gouge fit` over every run above, RBC and SBC): a tail is the shear rate's excess over "
+        out.append(f"Tails (`gouge fit` over the RBC runs of data/rbc_H96 and every steady SBC run above, "
+                   f"data/sbc_thickness/fit.toml): a tail is the shear rate's excess over "
                    f"the middle-half rate, fitted as an exponential from its wall over at least 5 slabs (within "
                    f"0.4 H), and counts when its decay length is at most H/8, so that a bulk remains between the "
                    f"two tails; {tails['tails']} tails. xi = A (mu - mu_qs)^-alpha "
