@@ -21,6 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import gouge  # noqa: E402
+from doc_section import replace_section  # noqa: E402
 
 ROOT = "data/rbc_H96"
 FIGURES = "docs/figures/rbc_H96"
@@ -400,14 +401,7 @@ def main():
     ic = fit_all["fit"].get("critical_inertial_number", PAPER_IC[0])
     figure_regime(runs, ic)
     text = section(runs, fit_all, fit_N3, ic)
-    doc = open("docs/validation.md").read()
-    begin, end = "<!-- rbc-campaign:begin", "<!-- rbc-campaign:end -->\n"
-    if begin in doc:
-        doc = doc[:doc.index(begin)] + text + doc[doc.index(end) + len(end):]
-    else:
-        anchor = "## How to rerun"
-        doc = doc.replace(anchor, text + "\n" + anchor, 1)
-    open("docs/validation.md", "w").write(doc)
+    replace_section("docs/validation.md", "rbc-campaign", text)
     print(text)
 
 

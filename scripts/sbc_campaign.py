@@ -26,6 +26,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import gouge  # noqa: E402
+from doc_section import replace_section  # noqa: E402
 import h5py  # noqa: E402
 
 GOUGE = sys.argv[1] if len(sys.argv) > 1 else "build/coupling/gouge"
@@ -633,14 +634,7 @@ def main():
                 f"I_c agree on {crit}; the DEM's and the localizing model's on {locz}."]
     out += ["", "Every scene: data/sbc_H96/loop.md.", "", "<!-- sbc-campaign:end -->", ""]
     text = "\n".join(out)
-    doc = open("docs/validation.md").read()
-    begin, end = "<!-- sbc-campaign:begin", "<!-- sbc-campaign:end -->\n"
-    if begin in doc:
-        doc = doc[:doc.index(begin)] + text + doc[doc.index(end) + len(end):]
-    else:
-        anchor = "## How to rerun"
-        doc = doc.replace(anchor, text + "\n" + anchor, 1)
-    open("docs/validation.md", "w").write(doc)
+    replace_section("docs/validation.md", "sbc-campaign", text)
     print(text)
 
 

@@ -128,4 +128,23 @@ ColumnFile read_column_file(const std::string& path) {
   return out;
 }
 
+std::vector<std::vector<double>> ColumnTail::new_rows() {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) return rows;  // not written yet
+  in.seekg(offset_);
+  std::string text;
+  while (std::getline(in, text)) {
+    if (in.eof()) break;  // no newline yet: the line is still being written
+    offset_ = in.tellg();
+    ++line_;
+    if (text.empty() || text[0] == '#') continue;
+    std::vector<double> row;
+    if (parse_numbers(text, row) < 0)
+      throw std::runtime_error(path_ + ":" + std::to_string(line_) + ": not a row of numbers");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace gouge::io

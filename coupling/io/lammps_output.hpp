@@ -42,4 +42,17 @@ struct ColumnFile {
 };
 ColumnFile read_column_file(const std::string& path);
 
+/// The same file read as it grows: each call returns the rows completed (newline written) since
+/// the last one; comment lines are skipped, a row that is not numbers is refused by file:line.
+class ColumnTail {
+ public:
+  explicit ColumnTail(std::string path) : path_(std::move(path)) {}
+  std::vector<std::vector<double>> new_rows();
+
+ private:
+  std::string path_;
+  std::streamoff offset_ = 0;
+  std::size_t line_ = 0;
+};
+
 }  // namespace gouge::io

@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <tuple>
@@ -119,7 +118,11 @@ bool lammps_available() {
 }
 
 LammpsConverter::LammpsConverter(dem::ShearRun& run, std::string folder, dem::RunObserver& observer, bool keep_dumps)
-    : run_(run), folder_(std::move(folder)), observer_(observer), keep_dumps_(keep_dumps) {
+    : run_(run),
+      folder_(std::move(folder)),
+      observer_(observer),
+      keep_dumps_(keep_dumps),
+      walls_file_((std::filesystem::path(folder_) / io::LammpsFiles::walls).string()) {
   const dem::System& s = run.system;
   x0_ = io::top_wall_centre_x(s);
   external_fx_ = s.loading.mode == dem::LoadingMode::stress ? s.loading.shear_stress * s.box.length : 0.0;
@@ -128,22 +131,13 @@ LammpsConverter::LammpsConverter(dem::ShearRun& run, std::string folder, dem::Ru
 }
 
 void LammpsConverter::read_walls() {
-  // New complete lines of walls.txt since the last read (a line still being written waits).
-  std::ifstream in(std::filesystem::path(folder_) / io::LammpsFiles::walls, std::ios::binary);
-  if (!in) return;
-  in.seekg(walls_offset_);
-  std::string text;
-  while (std::getline(in, text)) {
-    if (in.eof()) break;  // no newline yet
-    walls_offset_ = in.tellg();
-    if (text.empty() || text[0] == '#') continue;
-    std::istringstream row(text);
-    std::vector<double> values;
-    for (double v; row >> v;) values.push_back(v);
+  for (auto& values : walls_file_.new_rows()) {
     if (values.size() != 7)
-      throw std::runtime_error(folder_ + "/" + io::LammpsFiles::walls + ": expected 7 numbers (step, top x, y, vx, " +
-                               "vy, fx, fy) in '" + text.substr(0, 80) + "'");
-    walls_[static_cast<std::uint64_t>(std::llround(values[0]))] = std::move(values);
+      throw std::runtime_error(folder_ + "/" + io::LammpsFiles::walls +
+                               ": expected rows of 7 numbers (step, top x, y, vx, vy, fx, fy), found " +
+                               std::to_string(values.size()));
+    const auto step = static_cast<std::uint64_t>(std::llround(values[0]));
+    walls_[step] = std::move(values);
   }
 }
 

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "coupling/io/lammps_output.hpp"
 #include "dem/shear_run.hpp"
 
 namespace gouge {
@@ -70,7 +71,7 @@ class LammpsConverter {
   double x0_, external_fx_, external_fy_;
   std::uint64_t next_step_;
   std::size_t frames_ = 0;
-  std::streamoff walls_offset_ = 0;
+  io::ColumnTail walls_file_;
   std::unordered_map<std::uint64_t, std::vector<double>> walls_;
   dem::ContactRecord record_;
 };

@@ -74,5 +74,27 @@ TEST(LammpsOutput, ColumnFileOfFixAveTime) {
   EXPECT_THROW(read_column_file(write("ave-none", "10 1\n")), std::runtime_error);
 }
 
+TEST(LammpsOutput, ColumnTailReturnsRowsAsTheyAreCompleted) {
+  const std::string path = write("tail", "# Time-averaged data\n# TimeStep v_a\n10 1.5\n20 2");
+  ColumnTail tail(path);
+  auto rows = tail.new_rows();
+  ASSERT_EQ(rows.size(), 1u);  // "20 2" has no newline yet
+  EXPECT_DOUBLE_EQ(rows[0][1], 1.5);
+  std::ofstream(path, std::ios::app) << ".5\n30 3\n";
+  rows = tail.new_rows();
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(rows[0][1], 2.5);
+  EXPECT_DOUBLE_EQ(rows[1][0], 30.0);
+  EXPECT_TRUE(tail.new_rows().empty());
+  std::ofstream(path, std::ios::app) << "40 z\n";
+  try {
+    tail.new_rows();
+    FAIL() << "a bad row was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("gouge-lammps-output-tail:6"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(ColumnTail("/nonexistent/walls.txt").new_rows().empty());
+}
+
 }  // namespace
 }  // namespace gouge::io
