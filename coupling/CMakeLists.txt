@@ -17,10 +17,12 @@ add_library(gouge_coupling
   runs/continuum_sweep.cpp
   runs/dem_result.cpp
   runs/lammps_run.cpp
+  runs/run_verdict.cpp
   cli/commands.cpp
   cli/compare_command.cpp
   cli/dem_command.cpp
   cli/fit_command.cpp
+  cli/judge_command.cpp
   cli/progress.cpp
   cli/sweep_command.cpp
   cli/sweep_plan.cpp

@@ -22,6 +22,18 @@ void require(bool ok, const std::string& key, double value, const std::string& r
 
 double default_wall_exclusion(double thickness) { return std::min(6.0, 0.25 * thickness); }
 
+void reset_run_control(RunSpec& run) {
+  const RunSpec defaults;
+  run.strain = defaults.strain;
+  run.max_strain = defaults.max_strain;
+  run.until_steady = defaults.until_steady;
+  run.checkpoint_every = defaults.checkpoint_every;
+  run.max_overlap = defaults.max_overlap;
+  run.max_time = defaults.max_time;
+  run.steady_drift_z = defaults.steady_drift_z;
+  run.steady_min_samples = defaults.steady_min_samples;
+}
+
 void resolve_defaults(DemScene& scene) {
   if (scene.run.wall_exclusion < 0) scene.run.wall_exclusion = default_wall_exclusion(scene.sample.layer.thickness);
 }
@@ -102,6 +114,11 @@ void validate(const DemScene& scene) {
           run.initial_inertial_number, "[0, 1] (0: use run.initial_velocity)");
   require(run.initial_inertial_number == 0.0 || run.initial_velocity < 0, "run.initial_inertial_number",
           run.initial_inertial_number, "0 when run.initial_velocity >= 0 is set (give one of the two)");
+  require(run.steady_drift_z > 0 && run.steady_drift_z <= 100, "run.steady_drift_z", run.steady_drift_z, "(0, 100]");
+  require(run.steady_min_samples >= 1 && run.steady_min_samples <= 1e6, "run.steady_min_samples",
+          run.steady_min_samples, "[1, 1e6]");
+  require(run.max_strain == 0.0 || (run.max_strain >= run.strain && std::isfinite(run.max_strain)), "run.max_strain",
+          run.max_strain, "0 (4 run.strain) or [run.strain, inf)");
   require(run.trajectory_every >= 0, "run.trajectory_every", run.trajectory_every, ">= 0 (0: none)");
   const double smallest_mass = units::disk_mass(sizes.smallest());
   const double bound = stable_time_step(law, smallest_mass);

@@ -65,7 +65,21 @@ struct RunSpec {
   /// V = I sqrt(N / rho) H / d (Eq. 3 at the settled thickness): a stress-controlled run can
   /// then start near its expected rate, at any thickness, without a momentum-diffusion transient.
   double initial_inertial_number = 0.0;
+  /// Steady-state verdict (steady_state.hpp): the largest |z| of the half-against-half drift
+  /// test, and the fewest independent samples of each headline quantity after the cut.
+  double steady_drift_z = 3.0;
+  double steady_min_samples = 20.0;
+  /// When true, a run that reaches run.strain without being steady goes on in chunks of
+  /// run.strain / 2 until it is steady or reaches run.max_strain (state transient there).
+  bool until_steady = false;
+  double max_strain = 0.0;  ///< 0: 4 run.strain (used only with until_steady)
+  /// The strain at which the run ends unless it is steady before: run.max_strain, or 4 run.strain.
+  double strain_cap() const { return max_strain > 0 ? max_strain : 4.0 * strain; }
 };
+
+/// The keys that only steer a run (its length, guards, output cadence, verdict): they may change
+/// on resume, and replicates of one physical scene may differ in them.
+void reset_run_control(RunSpec& run);
 
 struct DemScene {
   SampleSpec sample;

@@ -8,7 +8,7 @@
 #include "common/units.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
-#include "dem/steady_state.hpp"
+#include "dem/run_summary.hpp"
 
 namespace gouge::dem {
 
@@ -65,7 +65,34 @@ bool flow_has_stopped(const ShearRun& run) {
   return mean_inertial < run.scene.run.stop_inertial_number;
 }
 
+/// With run.until_steady: is the run steady by the verdict at this chunk boundary, or at its
+/// cap? Judged once per chunk of run.strain / 2 past run.strain (stateless: from the last two
+/// samples' strains, so a resumed run judges at the same samples).
+bool target_reached(const ShearRun& run) {
+  const RunSpec& spec = run.scene.run;
+  if (!spec.until_steady) return true;
+  const double strain = run.series.back().strain;
+  if (strain >= spec.strain_cap()) return true;
+  const double chunk = 0.5 * spec.strain;
+  auto chunk_index = [&](double e) { return e < spec.strain ? -1.0 : std::floor((e - spec.strain) / chunk); };
+  const double previous = run.series.size() >= 2 ? run.series[run.series.size() - 2].strain : 0.0;
+  if (chunk_index(strain) <= chunk_index(previous)) return false;
+  SeriesContext context = series_context(run);
+  context.state = RunState::steady;
+  return summarise_series(run.series, context).state == RunState::steady;
+}
+
 }  // namespace
+
+std::uint64_t snapshot_samples(const DemScene& scene) {
+  const RunSpec& r = scene.run;
+  double samples = r.snapshot_every / r.sample_every;
+  if (scene.loading.mode == LoadingMode::stress) {
+    const double start_rate = r.initial_inertial_number > 0 ? r.initial_inertial_number : 1e-2;
+    samples = r.snapshot_every / (0.5 * start_rate);  // strain per sample: I x 0.5 t_i / t_i
+  }
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(std::min(samples, 1e9))));
+}
 
 void use_threads(System& s, int threads) {
   s.threads = threads;
@@ -87,14 +114,26 @@ System adopt_sample(const DemScene& scene, System prepared, int threads) {
 
 std::string layer_integrity_problem(const System& s) {
   const Grains& g = s.grains;
+  // Non-finite positions first: a NaN moves a grain at the next drift but reaches its
+  // neighbours' positions a step later, so the first such grain is the likeliest origin.
+  std::size_t bad_position = g.free_count, bad_velocity = g.free_count, count = 0;
+  for (std::size_t i = 0; i < g.free_count; ++i) {
+    const bool position = std::isfinite(g.x[i]) && std::isfinite(g.y[i]);
+    const bool velocity = std::isfinite(g.vx[i]) && std::isfinite(g.vy[i]) && std::isfinite(g.omega[i]);
+    if (!position && bad_position == g.free_count) bad_position = i;
+    if (!velocity && bad_velocity == g.free_count) bad_velocity = i;
+    count += !(position && velocity);
+  }
+  if (count > 0) {
+    const std::size_t i = bad_position < g.free_count ? bad_position : bad_velocity;
+    return std::string("non-finite ") + (bad_position < g.free_count ? "position" : "velocity") + " of grain id " +
+           std::to_string(g.id[i]) + " (" + std::to_string(count) + " grain(s) non-finite)";
+  }
   if (!std::isfinite(s.top.y) || !std::isfinite(s.top.vx) || !std::isfinite(s.top.vy))
     return "non-finite top-wall state";
   for (std::size_t i = 0; i < g.free_count; ++i) {
-    if (!std::isfinite(g.x[i]) || !std::isfinite(g.y[i]) || !std::isfinite(g.vx[i]) || !std::isfinite(g.vy[i]) ||
-        !std::isfinite(g.omega[i]))
-      return "non-finite state of grain " + std::to_string(i);
     if (g.y[i] < s.bottom_y || g.y[i] > s.top.y)
-      return "grain " + std::to_string(i) + " at y = " + std::to_string(g.y[i] - s.bottom_y) +
+      return "grain id " + std::to_string(g.id[i]) + " at y = " + std::to_string(g.y[i] - s.bottom_y) +
              " has left the layer through the " + (g.y[i] < s.bottom_y ? "bottom" : "top") +
              " wall (walls.spacing too wide for the grain sizes?)";
   }
@@ -140,7 +179,6 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
                                  : 0.5 * inertial_time(scene.loading.normal_stress);
   run.sample_interval = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(sample_time / s.dt)));
   run.next_sample_step = run.sample_interval;
-  run.next_snapshot_strain = scene.run.snapshot_every;
   run.next_checkpoint_strain = scene.run.checkpoint_every;
   run.next_trajectory_strain = scene.run.trajectory_every;
   return run;
@@ -152,11 +190,10 @@ bool take_sample(ShearRun& run, const ContactRecord& record, RunObserver& observ
   const double strain = run.strain();
   run.series.push_back(measure_series(s, strain, spec.wall_exclusion));
   const SlabSample slabs = sample_profiles(run, record);
-  if (strain >= run.next_snapshot_strain) {
+  if (run.series.size() % snapshot_samples(run.scene) == 0) {
     run.snapshots.time.push_back(s.time);
     run.snapshots.velocity_x.push_back(slabs.velocity());
     run.snapshots.porosity.push_back(slabs.porosity(s.box.length * s.thickness() / run.grid.count));
-    run.next_snapshot_strain += spec.snapshot_every;
     observer.snapshot(run);
   }
   if (spec.trajectory_every > 0 && strain >= run.next_trajectory_strain) {
@@ -168,7 +205,7 @@ bool take_sample(ShearRun& run, const ContactRecord& record, RunObserver& observ
     run.state = RunState::stopped;
     run.stop_time = s.time;
     run.stop_strain = strain;
-  } else if (strain >= spec.strain) {
+  } else if (strain >= spec.strain && target_reached(run)) {
     run.state = RunState::steady;
   } else if (spec.max_time > 0 && s.time >= spec.max_time) {
     run.state = RunState::transient;
@@ -200,16 +237,23 @@ void run_shear(ShearRun& run, RunObserver& observer) {
                        " of the contact distance exceeds run.max_overlap = " + std::to_string(spec.max_overlap),
                    s.step);
   };
+  auto check_integrity = [&] {
+    if (const std::string problem = layer_integrity_problem(s); !problem.empty()) throw BlowUp(problem, s.step);
+  };
   while (run.state == RunState::running) {
     // The steps between samples in one go (one OpenMP team with several threads), then the
     // sample step with the contact forces recorded.
-    if (run.next_sample_step > s.step + 1) {
-      advance(s, run.next_sample_step - s.step - 1);
+    // Checked at every multiple of integrity_check_steps (a NaN or leak is named within that
+    // many steps).
+    while (run.next_sample_step > s.step + 1) {
+      const std::uint64_t to_check = integrity_check_steps - s.step % integrity_check_steps;
+      advance(s, std::min(run.next_sample_step - s.step - 1, to_check));
       check_overlap();
+      check_integrity();
     }
     step(s, &record);
     check_overlap();
-    if (const std::string problem = layer_integrity_problem(s); !problem.empty()) throw BlowUp(problem, s.step);
+    check_integrity();
     run.next_sample_step += run.sample_interval;
     if (take_sample(run, record, observer)) {
       account_time();
@@ -219,158 +263,6 @@ void run_shear(ShearRun& run, RunObserver& observer) {
     if (run.state == RunState::running && !observer.keep_going(run)) break;
   }
   account_time();
-}
-
-namespace {
-
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = static_cast<double>(x.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    sx += x[k];
-    sy += y[k];
-    sxx += x[k] * x[k];
-    sxy += x[k] * y[k];
-  }
-  const double denom = n * sxx - sx * sx;
-  return denom != 0.0 ? (n * sxy - sx * sy) / denom : 0.0;
-}
-
-}  // namespace
-
-RunSummary summarise(const ShearRun& run) {
-  RunSummary out;
-  out.state = run.state;
-  const std::size_t spb = run.scene.run.samples_per_block;
-  // Complete blocks only.
-  std::size_t blocks = run.blocks.size();
-  if (blocks && run.blocks.back().samples < spb) --blocks;
-  const auto& series = run.series;
-  std::vector<double> friction_blocks(blocks), porosity_blocks(blocks), com_blocks(blocks);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    double f = 0, p = 0, v = 0;
-    for (std::size_t k = b * spb; k < (b + 1) * spb; ++k) {
-      f += series[k].friction_boundary;
-      p += series[k].porosity;
-      v += series[k].com_velocity_x;
-    }
-    friction_blocks[b] = f / spb;
-    porosity_blocks[b] = p / spb;
-    com_blocks[b] = v / spb;
-  }
-  out.first_block =
-      std::max({mser_truncation(friction_blocks), mser_truncation(porosity_blocks), mser_truncation(com_blocks)});
-  if (run.state == RunState::steady && (blocks < 4 || out.first_block + 1 >= blocks / 2))
-    out.state = RunState::transient;
-  const std::size_t first = std::min(out.first_block * spb, series.empty() ? 0 : series.size() - 1);
-  out.transient_strain = series.empty() ? 0.0 : series[first].strain;
-
-  auto column = [&](auto member) {
-    std::vector<double> v(series.size());
-    for (std::size_t k = 0; k < series.size(); ++k) v[k] = member(series[k]);
-    return v;
-  };
-  const double normal_stress = run.system.loading.normal_stress;
-  out.normal_stress = normal_stress;
-  const auto velocity = batch_mean(column([](const SeriesSample& q) { return q.top_velocity_x; }), first);
-  const auto thickness = batch_mean(column([](const SeriesSample& q) { return q.thickness; }), first);
-  out.wall_velocity = velocity.mean;
-  out.thickness = thickness.mean;
-  out.inertial_number = units::inertial_number(velocity.mean, thickness.mean, normal_stress);
-  // SBC: the answer is I; its error comes from the wall velocity's batch means (RBC: ~0).
-  out.inertial_number_err = units::inertial_number(velocity.error, thickness.mean, normal_stress);
-  out.nominal_shear_rate = velocity.mean / thickness.mean;
-  const auto fb = batch_mean(column([](const SeriesSample& q) { return q.friction_boundary; }), first);
-  out.friction_boundary = fb.mean;
-  out.friction_boundary_err = fb.error;
-  if (run.system.loading.mode == LoadingMode::stress) {
-    out.friction = run.system.loading.shear_stress / normal_stress;
-    out.friction_err = 0.0;
-  } else {
-    out.friction = fb.mean;
-    out.friction_err = fb.error;
-  }
-  const auto por = batch_mean(column([](const SeriesSample& q) { return q.porosity; }), first);
-  out.porosity = por.mean;
-  out.porosity_err = por.error;
-  out.shear_stress_fluctuation =
-      standard_deviation(column([](const SeriesSample& q) { return q.shear_stress_boundary; }), first) / normal_stress;
-  const double v_ref = velocity.mean != 0.0 ? velocity.mean : 1.0;
-  const auto sb = batch_mean(column([](const SeriesSample& q) { return q.first_layer_bottom_vx; }), first);
-  const auto st =
-      batch_mean(column([&](const SeriesSample& q) { return q.top_velocity_x - q.first_layer_top_vx; }), first);
-  out.slip_bottom = sb.mean / v_ref;
-  out.slip_bottom_err = sb.error / std::abs(v_ref);
-  out.slip_top = st.mean / v_ref;
-  out.slip_top_err = st.error / std::abs(v_ref);
-  out.stop_time = run.stop_time;
-  out.stop_strain = run.stop_strain;
-
-  // Profiles from the kept blocks.
-  // Slabs sit at fixed fractions of H(t): their heights are those fractions of the mean H.
-  const std::size_t n = run.grid.count;
-  const double H = out.thickness > 0 ? out.thickness : run.thickness0;
-  out.y.resize(n);
-  for (std::size_t k = 0; k < n; ++k) out.y[k] = (static_cast<double>(k) + 0.5) * H / static_cast<double>(n);
-  const std::size_t b0 = std::min(out.first_block, blocks);
-  std::vector<std::vector<double>> vel_blocks(n), por_blocks(n);
-  std::vector<double> mu_blocks, bulk_blocks;
-  std::vector<double> central_y;
-  for (std::size_t k = 0; k < n; ++k)
-    if (std::abs(out.y[k] - 0.5 * H) <= 0.25 * H) central_y.push_back(out.y[k]);
-  std::vector<double> sum_solid(n, 0), sum_free(n, 0), sum_av(n, 0), sum_sxy(n, 0), sum_syy(n, 0);
-  std::size_t samples = 0;
-  for (std::size_t b = b0; b < blocks; ++b) {
-    const ProfileBlock& blk = run.blocks[b];
-    samples += blk.samples;
-    double sxy = 0, syy = 0;
-    std::vector<double> central_v;
-    for (std::size_t k = 0; k < n; ++k) {
-      sum_solid[k] += blk.solid_fraction[k];
-      sum_free[k] += blk.free_area[k];
-      sum_av[k] += blk.area_velocity[k];
-      sum_sxy[k] += blk.stress_xy[k];
-      sum_syy[k] += blk.stress_yy[k];
-      const double v = blk.free_area[k] > 0 ? blk.area_velocity[k] / blk.free_area[k] : 0.0;
-      vel_blocks[k].push_back(v);
-      por_blocks[k].push_back(1.0 - blk.solid_fraction[k] / static_cast<double>(blk.samples));
-      if (out.y[k] >= run.scene.run.wall_exclusion && out.y[k] <= H - run.scene.run.wall_exclusion) {
-        sxy += blk.stress_xy[k];
-        syy += blk.stress_yy[k];
-      }
-      if (std::abs(out.y[k] - 0.5 * H) <= 0.25 * H) central_v.push_back(v);
-    }
-    mu_blocks.push_back(syy != 0 ? sxy / syy : 0.0);
-    bulk_blocks.push_back(central_y.size() >= 2 ? slope(central_y, central_v) : 0.0);
-  }
-  out.velocity_x.assign(n, 0);
-  out.velocity_x_err.assign(n, 0);
-  out.porosity_profile.assign(n, 0);
-  out.porosity_profile_err.assign(n, 0);
-  out.stress_xy.assign(n, 0);
-  out.stress_yy.assign(n, 0);
-  out.shear_rate.assign(n, 0);
-  if (samples > 0) {
-    for (std::size_t k = 0; k < n; ++k) {
-      out.velocity_x[k] = sum_free[k] > 0 ? sum_av[k] / sum_free[k] : 0.0;
-      out.velocity_x_err[k] = batch_mean(vel_blocks[k], 0).error;
-      out.porosity_profile[k] = 1.0 - sum_solid[k] / static_cast<double>(samples);
-      out.porosity_profile_err[k] = batch_mean(por_blocks[k], 0).error;
-      out.stress_xy[k] = sum_sxy[k] / samples;
-      out.stress_yy[k] = sum_syy[k] / samples;
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == n ? k : k + 1;
-      if (hi > lo) out.shear_rate[k] = (out.velocity_x[hi] - out.velocity_x[lo]) / (out.y[hi] - out.y[lo]);
-    }
-    const auto mu = batch_mean(mu_blocks, 0);
-    out.friction_stress = mu.mean;
-    out.friction_stress_err = mu.error;
-    const auto bulk = batch_mean(bulk_blocks, 0);
-    out.bulk_shear_rate = bulk.mean;
-    out.bulk_shear_rate_err = bulk.error;
-  }
-  return out;
 }
 
 }  // namespace gouge::dem

@@ -36,7 +36,6 @@ struct ShearRun {
   double thickness0 = 0.0;            ///< H when shear started (strain = displacement / H0)
   std::uint64_t sample_interval = 1;  ///< steps between samples
   std::uint64_t next_sample_step = 0;
-  double next_snapshot_strain = 0.0;
   double next_checkpoint_strain = 0.0;
   double next_trajectory_strain = 0.0;
   std::vector<SeriesSample> series;
@@ -82,42 +81,32 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads);
 /// between the walls as they are now, and add it to the run's blocks; returns it.
 SlabSample sample_profiles(ShearRun& run, const ContactRecord& record);
 
-/// A grain has left the layer or a state is not finite: the first such grain, as a message;
-/// empty when every free grain lies between the wall lines and every position is finite.
+/// A grain has left the layer or a state is not finite: the first such grain, named by its
+/// id (Grains::id, stable across the spatial sort), as a message; empty when every free grain
+/// lies between the wall lines and every position is finite.
 std::string layer_integrity_problem(const System& s);
 
 /// One sample of the current state (its contact forces in `record`, entries as in
 /// s.list): the series, the slab profiles, a snapshot and trajectory frame when due, the
-/// run's state (strain reached, SBC flow stopped, time limit), then observer.sampled.
+/// run's state (strain reached, SBC flow stopped, time limit; with run.until_steady the strain
+/// target moves on in chunks of run.strain / 2 until the run is steady or at run.max_strain),
+/// then observer.sampled.
 /// Returns true when a checkpoint is due (the caller accounts time, counts it and calls
 /// observer.checkpoint). run_shear calls it at every sample step; states computed elsewhere
 /// (another engine's frames) go through the same function, so both are measured alike.
 bool take_sample(ShearRun& run, const ContactRecord& record, RunObserver& observer);
 
+/// Steps between checks of every grain for NaN and leaks (layer_integrity_problem), at every
+/// multiple of it and at each sample: a blow-up is reported within this many steps of its start.
+inline constexpr std::uint64_t integrity_check_steps = 100;
+
+/// Samples between snapshots: run.snapshot_every / run.sample_every under RBC; under SBC the
+/// same strain at the start rate (run.initial_inertial_number, else I = 1e-2) in 0.5 t_i
+/// samples. Snapshots are thus uniform in time, as the paper's random instants, and an
+/// intermittent SBC run is not over-sampled in its fast periods.
+std::uint64_t snapshot_samples(const DemScene& scene);
+
 /// Step until the run ends (or an observer asks to stop). Throws BlowUp.
 void run_shear(ShearRun& run, RunObserver& observer);
-
-/// Steady-state results of a finished run (paper's measurements).
-struct RunSummary {
-  RunState state = RunState::running;
-  std::size_t first_block = 0;  ///< blocks before it are transient
-  double transient_strain = 0.0;
-  double inertial_number = 0.0, wall_velocity = 0.0, thickness = 0.0, normal_stress = 0.0;
-  double inertial_number_err = 0.0;                         ///< standard error of I (the measured quantity under SBC)
-  double friction = 0.0, friction_err = 0.0;                ///< sigma_xy(H)/N (RBC) or tau/N (SBC)
-  double friction_stress = 0.0, friction_stress_err = 0.0;  ///< from the averaged stress tensor
-  double friction_boundary = 0.0, friction_boundary_err = 0.0;
-  double porosity = 0.0, porosity_err = 0.0;
-  double shear_stress_fluctuation = 0.0;                                                ///< std(sigma_xy(H)) / N
-  double slip_bottom = 0.0, slip_bottom_err = 0.0, slip_top = 0.0, slip_top_err = 0.0;  ///< / V
-  double bulk_shear_rate = 0.0, bulk_shear_rate_err = 0.0;                              ///< centre of the layer, 1/t0
-  double nominal_shear_rate = 0.0;                                                      ///< V / H
-  double stop_time = 0.0, stop_strain = 0.0;
-  // Profiles over slabs.
-  std::vector<double> y, velocity_x, velocity_x_err, shear_rate, porosity_profile, porosity_profile_err, stress_xy,
-      stress_yy;
-};
-
-RunSummary summarise(const ShearRun& run);
 
 }  // namespace gouge::dem

@@ -1,6 +1,7 @@
 #include "dem/steady_state.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace gouge::dem {
@@ -28,41 +29,50 @@ std::size_t mser_truncation(const std::vector<double>& z) {
   return best;
 }
 
-MeanAndError batch_mean(const std::vector<double>& v, std::size_t first, std::size_t batches) {
-  MeanAndError r;
-  if (first >= v.size()) return r;
-  const std::size_t n = v.size() - first;
-  double total = 0.0;
-  for (std::size_t k = first; k < v.size(); ++k) total += v[k];
-  r.mean = total / static_cast<double>(n);
-  const std::size_t b = std::max<std::size_t>(1, std::min(batches, n));
-  r.batches = b;
-  if (b < 2) return r;
-  const std::size_t per = n / b;
-  std::vector<double> means(b, 0.0);
-  for (std::size_t q = 0; q < b; ++q) {
-    const std::size_t lo = first + q * per, hi = (q + 1 == b) ? v.size() : lo + per;
-    for (std::size_t k = lo; k < hi; ++k) means[q] += v[k];
-    means[q] /= static_cast<double>(hi - lo);
-  }
-  double mean_of_means = 0.0;
-  for (double m : means) mean_of_means += m;
-  mean_of_means /= static_cast<double>(b);
-  double var = 0.0;
-  for (double m : means) var += (m - mean_of_means) * (m - mean_of_means);
-  var /= static_cast<double>(b - 1);
-  r.error = std::sqrt(var / static_cast<double>(b));
-  return r;
+namespace {
+
+std::string drift_reason(const QuantityJudgement& q) {
+  char text[256];
+  std::snprintf(text, sizeof text, "%s drifts: first half %.6g +- %.2g, second half %.6g +- %.2g (z = %.1f)",
+                q.name.c_str(), q.drift.first_half, q.drift.first_half_err, q.drift.second_half,
+                q.drift.second_half_err, q.drift.z);
+  return text;
 }
 
-double standard_deviation(const std::vector<double>& v, std::size_t first) {
-  if (v.size() < first + 2) return 0.0;
-  double mean = 0.0;
-  for (std::size_t k = first; k < v.size(); ++k) mean += v[k];
-  mean /= static_cast<double>(v.size() - first);
-  double var = 0.0;
-  for (std::size_t k = first; k < v.size(); ++k) var += (v[k] - mean) * (v[k] - mean);
-  return std::sqrt(var / static_cast<double>(v.size() - first - 1));
+std::string samples_reason(const QuantityJudgement& q, double needed) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%s has %.1f independent samples (%zu samples, autocorrelation time %.3g samples), fewer than %g",
+                q.name.c_str(), q.statistic.independent_samples, q.statistic.samples, q.statistic.autocorrelation_time,
+                needed);
+  return text;
+}
+
+}  // namespace
+
+SteadyJudgement judge_steady(const std::vector<NamedSeries>& quantities, std::size_t first, std::size_t last,
+                             const SteadyCriteria& criteria) {
+  SteadyJudgement out;
+  out.steady = true;
+  out.criteria = criteria;
+  for (const NamedSeries& q : quantities) {
+    QuantityJudgement j;
+    j.name = q.name;
+    j.statistic = series_statistic(q.values, first, last);
+    j.drift = drift_test(q.values, first, last);
+    j.drifts = !(std::abs(j.drift.z) <= criteria.max_drift_z);
+    j.too_few_samples = !(j.statistic.independent_samples >= criteria.min_independent_samples);
+    if (out.steady && (j.drifts || j.too_few_samples)) {
+      out.steady = false;
+      out.reason = j.drifts ? drift_reason(j) : samples_reason(j, criteria.min_independent_samples);
+    }
+    out.quantities.push_back(std::move(j));
+  }
+  if (quantities.empty()) {
+    out.steady = false;
+    out.reason = "no quantity to judge";
+  }
+  return out;
 }
 
 }  // namespace gouge::dem

@@ -14,16 +14,22 @@ double critical_inertial(const continuum::DilatancyLaw& law, double excess) {
 }  // namespace
 
 BandPorosity band_porosity(const std::vector<double>& inertial, const std::vector<double>& inside,
-                           const std::vector<double>& outside, double limit, const continuum::DilatancyLaw& law) {
-  std::vector<double> below, above;
-  for (std::size_t k = 0; k < inertial.size(); ++k)
+                           const std::vector<double>& outside, const std::vector<double>& banded_fraction, double limit,
+                           const continuum::DilatancyLaw& law) {
+  std::vector<double> below, above, unbanded;
+  for (std::size_t k = 0; k < inertial.size(); ++k) {
     (inertial[k] < limit ? below : above).push_back(inside[k] - outside[k]);
+    if (k < banded_fraction.size() && banded_fraction[k] == 0.0) unbanded.push_back(inside[k] - outside[k]);
+  }
   BandPorosity r;
   r.runs_below = below.size();
   r.runs_above = above.size();
   const MeanError b = mean_with_error(below), a = mean_with_error(above);
   r.excess = b.mean, r.excess_err = b.error;
   r.control = a.mean, r.control_err = a.error;
+  const MeanError u = mean_with_error(unbanded);
+  r.runs_without_bands = unbanded.size();
+  r.unbanded = u.mean, r.unbanded_err = u.error;
   if (!below.empty()) {
     r.critical_inertial_number = critical_inertial(law, r.excess);
     r.critical_inertial_ci = {critical_inertial(law, r.excess - 1.96 * r.excess_err),

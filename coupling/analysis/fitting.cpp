@@ -6,7 +6,10 @@
 #include <gsl/gsl_vector.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -27,28 +30,36 @@ const char* to_string(FitStatus status) {
 
 namespace {
 
+/// A model y(x; p) of three parameters with its gradient in p.
+using Model3 = std::function<double(double x, const std::array<double, 3>& p, std::array<double, 3>& gradient)>;
+
 struct Data {
   const std::vector<double>& x;
   const std::vector<double>& y;
   const std::vector<double>& sigma;
+  const Model3& model;
 };
+
+std::array<double, 3> parameters(const gsl_vector* p) {
+  return {gsl_vector_get(p, 0), gsl_vector_get(p, 1), gsl_vector_get(p, 2)};
+}
 
 int residuals(const gsl_vector* p, void* user, gsl_vector* f) {
   const auto* d = static_cast<const Data*>(user);
-  const double c = gsl_vector_get(p, 0), a = gsl_vector_get(p, 1), b = gsl_vector_get(p, 2);
+  const auto q = parameters(p);
+  std::array<double, 3> gradient{};
   for (std::size_t k = 0; k < d->x.size(); ++k)
-    gsl_vector_set(f, k, (c + a * std::pow(d->x[k], b) - d->y[k]) / d->sigma[k]);
+    gsl_vector_set(f, k, (d->model(d->x[k], q, gradient) - d->y[k]) / d->sigma[k]);
   return GSL_SUCCESS;
 }
 
 int jacobian(const gsl_vector* p, void* user, gsl_matrix* J) {
   const auto* d = static_cast<const Data*>(user);
-  const double a = gsl_vector_get(p, 1), b = gsl_vector_get(p, 2);
+  const auto q = parameters(p);
+  std::array<double, 3> gradient{};
   for (std::size_t k = 0; k < d->x.size(); ++k) {
-    const double xb = std::pow(d->x[k], b);
-    gsl_matrix_set(J, k, 0, 1.0 / d->sigma[k]);
-    gsl_matrix_set(J, k, 1, xb / d->sigma[k]);
-    gsl_matrix_set(J, k, 2, a * xb * std::log(d->x[k]) / d->sigma[k]);
+    d->model(d->x[k], q, gradient);
+    for (std::size_t c = 0; c < 3; ++c) gsl_matrix_set(J, k, c, gradient[c] / d->sigma[k]);
   }
   return GSL_SUCCESS;
 }
@@ -62,6 +73,55 @@ struct VectorDeleter {
 struct MatrixDeleter {
   void operator()(gsl_matrix* m) const { gsl_matrix_free(m); }
 };
+
+/// A weighted three-parameter least-squares fit (GSL trust region): parameters, their
+/// covariance from the stated errors, chi2/dof and the two-sided 95% t quantile.
+struct Fit3 {
+  bool converged = false;
+  std::string message;
+  std::array<double, 3> p{};
+  std::array<double, 9> covariance{};
+  double chi2_dof = 0, t95 = 0;
+  double stated_half(std::size_t k) const { return t95 * std::sqrt(covariance[4 * k]); }
+  double misfit_scale() const { return std::sqrt(std::max(1.0, chi2_dof)); }
+};
+
+Fit3 least_squares(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& sigma,
+                   const std::array<double, 3>& start, const Model3& model) {
+  Fit3 out;
+  Data data{x, y, sigma, model};
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = residuals;
+  fdf.df = jacobian;
+  fdf.fvv = nullptr;
+  fdf.n = x.size();
+  fdf.p = 3;
+  fdf.params = &data;
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  std::unique_ptr<gsl_multifit_nlinear_workspace, WorkspaceDeleter> w(
+      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, x.size(), 3));
+  std::unique_ptr<gsl_vector, VectorDeleter> p0(gsl_vector_alloc(3));
+  for (std::size_t k = 0; k < 3; ++k) gsl_vector_set(p0.get(), k, start[k]);
+  gsl_multifit_nlinear_init(p0.get(), &fdf, w.get());
+  int info = 0;
+  const int status = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w.get());
+  out.p = parameters(gsl_multifit_nlinear_position(w.get()));
+  double chi2 = 0;
+  gsl_blas_ddot(gsl_multifit_nlinear_residual(w.get()), gsl_multifit_nlinear_residual(w.get()), &chi2);
+  const double dof = static_cast<double>(x.size() - 3);
+  out.chi2_dof = chi2 / dof;
+  if (status != GSL_SUCCESS || !std::isfinite(out.p[0] + out.p[1] + out.p[2])) {
+    out.message = std::string("GSL nonlinear least squares did not converge: ") + gsl_strerror(status);
+    return out;
+  }
+  std::unique_ptr<gsl_matrix, MatrixDeleter> cov(gsl_matrix_alloc(3, 3));
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w.get()), 0.0, cov.get());
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) out.covariance[3 * r + c] = gsl_matrix_get(cov.get(), r, c);
+  out.t95 = gsl_cdf_tdist_Pinv(0.975, dof);
+  out.converged = true;
+  return out;
+}
 
 }  // namespace
 
@@ -78,88 +138,82 @@ PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double
       out.message = "point " + std::to_string(k) + ": need x > 0, sigma > 0 and finite y";
       return out;
     }
-  Data data{x, y, sigma};
-  gsl_multifit_nlinear_fdf fdf;
-  fdf.f = residuals;
-  fdf.df = jacobian;
-  fdf.fvv = nullptr;
-  fdf.n = x.size();
-  fdf.p = 3;
-  fdf.params = &data;
-  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
-  std::unique_ptr<gsl_multifit_nlinear_workspace, WorkspaceDeleter> w(
-      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, x.size(), 3));
-  std::unique_ptr<gsl_vector, VectorDeleter> p0(gsl_vector_alloc(3));
-  gsl_vector_set(p0.get(), 0, c0);
-  gsl_vector_set(p0.get(), 1, a0);
-  gsl_vector_set(p0.get(), 2, b0);
-  gsl_multifit_nlinear_init(p0.get(), &fdf, w.get());
-  int info = 0;
-  const int status = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w.get());
-  const gsl_vector* p = gsl_multifit_nlinear_position(w.get());
-  out.offset = gsl_vector_get(p, 0);
-  out.amplitude = gsl_vector_get(p, 1);
-  out.exponent = gsl_vector_get(p, 2);
-  double chi2 = 0;
-  gsl_blas_ddot(gsl_multifit_nlinear_residual(w.get()), gsl_multifit_nlinear_residual(w.get()), &chi2);
-  const double dof = static_cast<double>(x.size() - 3);
-  out.chi2_dof = chi2 / dof;
-  if (status != GSL_SUCCESS || !std::isfinite(out.offset + out.amplitude + out.exponent)) {
+  const Model3 power = [](double xv, const std::array<double, 3>& p, std::array<double, 3>& g) {
+    const double xb = std::pow(xv, p[2]);
+    g = {1.0, xb, p[1] * xb * std::log(xv)};
+    return p[0] + p[1] * xb;
+  };
+  const Fit3 f = least_squares(x, y, sigma, {c0, a0, b0}, power);
+  out.offset = f.p[0];
+  out.amplitude = f.p[1];
+  out.exponent = f.p[2];
+  out.chi2_dof = f.chi2_dof;
+  if (!f.converged) {
     out.status = FitStatus::not_converged;
-    out.message = std::string("GSL nonlinear least squares did not converge: ") + gsl_strerror(status);
+    out.message = f.message;
     return out;
   }
-  // Covariance from the weighted Jacobian (sigmas taken as absolute errors).
-  std::unique_ptr<gsl_matrix, MatrixDeleter> cov(gsl_matrix_alloc(3, 3));
-  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w.get()), 0.0, cov.get());
-  const double t = gsl_cdf_tdist_Pinv(0.975, dof);
-  auto ci = [&](int k, double value) {
-    const double half = t * std::sqrt(gsl_matrix_get(cov.get(), k, k));
-    return Interval{value - half, value + half};
+  // Intervals from the stated errors, and scaled by the misfit when the data scatter more than
+  // their errors say.
+  out.misfit_scale = f.misfit_scale();
+  auto ci = [&](std::size_t k, double scale) {
+    const double half = scale * f.stated_half(k);
+    return Interval{f.p[k] - half, f.p[k] + half};
   };
-  out.offset_ci = ci(0, out.offset);
-  out.amplitude_ci = ci(1, out.amplitude);
-  out.exponent_ci = ci(2, out.exponent);
+  out.offset_ci_stated = ci(0, 1.0);
+  out.amplitude_ci_stated = ci(1, 1.0);
+  out.exponent_ci_stated = ci(2, 1.0);
+  out.offset_ci = ci(0, out.misfit_scale);
+  out.amplitude_ci = ci(1, out.misfit_scale);
+  out.exponent_ci = ci(2, out.misfit_scale);
   out.status = FitStatus::converged;
   return out;
 }
 
-PowerLawFit fit_power_law_bootstrap(const std::vector<double>& x, const std::vector<double>& y,
-                                    const std::vector<double>& sigma, double c0, double a0, double b0, int resamples,
-                                    std::uint64_t seed) {
-  PowerLawFit out = fit_power_law(x, y, sigma, c0, a0, b0);
-  if (out.status != FitStatus::converged) return out;
+void bootstrap_over_groups(PowerLawFit& fit, const std::vector<double>& x, const std::vector<double>& y,
+                           const std::vector<double>& sigma, const std::vector<std::size_t>& group, int resamples,
+                           std::uint64_t seed) {
+  if (fit.status != FitStatus::converged || resamples <= 0) return;
+  std::map<std::size_t, std::vector<std::size_t>> members;
+  for (std::size_t k = 0; k < x.size(); ++k) members[group[k]].push_back(k);
+  std::vector<const std::vector<std::size_t>*> groups;
+  for (const auto& [g, ks] : members) groups.push_back(&ks);
   std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::size_t> pick(0, x.size() - 1);
+  std::uniform_int_distribution<std::size_t> pick(0, groups.size() - 1);
   std::vector<double> cs, as, bs;
   for (int r = 0; r < resamples; ++r) {
     std::vector<double> xs, ys, ss;
-    for (std::size_t k = 0; k < x.size(); ++k) {
-      const std::size_t i = pick(rng);
-      xs.push_back(x[i]);
-      ys.push_back(y[i]);
-      ss.push_back(sigma[i]);
-    }
-    const PowerLawFit f = fit_power_law(xs, ys, ss, out.offset, out.amplitude, out.exponent);
+    for (std::size_t q = 0; q < groups.size(); ++q)
+      for (std::size_t k : *groups[pick(rng)]) {
+        xs.push_back(x[k]);
+        ys.push_back(y[k]);
+        ss.push_back(sigma[k]);
+      }
+    const PowerLawFit f = fit_power_law(xs, ys, ss, fit.offset, fit.amplitude, fit.exponent);
     if (f.status != FitStatus::converged) continue;
     cs.push_back(f.offset);
     as.push_back(f.amplitude);
     bs.push_back(f.exponent);
   }
-  if (cs.size() < 20) {
-    out.status = FitStatus::not_converged;
-    out.message = "bootstrap: fewer than 20 resamples converged";
-    return out;
-  }
+  fit.bootstrap_resamples = static_cast<int>(cs.size());
+  if (cs.size() < 20) return;
   auto percentile = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    const auto at = [&](double q) { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
+    const auto at = [&](double q) { return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]; };
     return Interval{at(0.025), at(0.975)};
   };
-  out.offset_ci = percentile(cs);
-  out.amplitude_ci = percentile(as);
-  out.exponent_ci = percentile(bs);
-  return out;
+  fit.offset_ci_bootstrap = percentile(cs);
+  fit.amplitude_ci_bootstrap = percentile(as);
+  fit.exponent_ci_bootstrap = percentile(bs);
+}
+
+PaperComparison compare_with_paper(Interval gouge, double paper_value, double paper_half_width) {
+  PaperComparison c;
+  const double paper_low = paper_value - paper_half_width, paper_high = paper_value + paper_half_width;
+  c.width_ratio = paper_half_width > 0 ? (gouge.high - gouge.low) / (2.0 * paper_half_width) : 0.0;
+  const bool overlap = gouge.low <= paper_high && paper_low <= gouge.high;
+  c.verdict = !overlap ? "differs" : (c.width_ratio <= 3.0 ? "consistent" : "not decided");
+  return c;
 }
 
 LinearFit fit_sbc_shift(const std::vector<double>& mu, const std::vector<double>& N, const std::vector<double>& I,
@@ -185,8 +239,11 @@ LinearFit fit_sbc_shift(const std::vector<double>& mu, const std::vector<double>
   for (std::size_t k = 0; k < mu.size(); ++k)
     if (mu[k] > mu_qs && I_err[k] > 0) chi2 += std::pow((r[k] - out.value * z[k]) / I_err[k], 2);
   out.chi2_dof = chi2 / static_cast<double>(used - 1);
+  out.points = used;
   const double half = gsl_cdf_tdist_Pinv(0.975, static_cast<double>(used - 1)) / std::sqrt(szz);
-  out.ci = {out.value - half, out.value + half};
+  const double scaled = half * std::sqrt(std::max(1.0, out.chi2_dof));
+  out.ci_stated = {out.value - half, out.value + half};
+  out.ci = {out.value - scaled, out.value + scaled};
   out.status = FitStatus::converged;
   return out;
 }
@@ -230,6 +287,69 @@ TailFit fit_tail(const std::vector<double>& y, const std::vector<double>& rate, 
   out.length_err = slope_err / (slope * slope);
   out.amplitude = sign * std::exp(intercept);
   out.status = FitStatus::converged;
+  return out;
+}
+
+BulkTailFit fit_tail_with_bulk(const std::vector<double>& y, const std::vector<double>& rate,
+                               const std::vector<double>& rate_err, double H, int wall) {
+  BulkTailFit out;
+  std::vector<double> d, r, e;
+  for (std::size_t k = 0; k < y.size() && k < rate.size(); ++k) {
+    const double dist = wall == 0 ? y[k] : H - y[k];
+    if (dist > 0.5 * H || !std::isfinite(rate[k])) continue;
+    d.push_back(dist);
+    r.push_back(rate[k]);
+    e.push_back(k < rate_err.size() && rate_err[k] > 0 ? rate_err[k] : 1.0);
+  }
+  out.points = d.size();
+  if (d.size() < 5) return out;
+  // Unit weights when no errors were given: then chi2/dof scales the covariance to the scatter.
+  if (rate_err.empty()) {
+    double scale = 0;
+    for (double v : r) scale = std::max(scale, std::abs(v));
+    for (double& v : e) v = scale > 0 ? 0.01 * scale : 1.0;
+  }
+  const Model3 tail = [](double dist, const std::array<double, 3>& p, std::array<double, 3>& g) {
+    const double length = std::exp(p[2]), decay = std::exp(-dist / length);
+    g = {1.0, decay, p[1] * decay * dist / length};
+    return p[0] + p[1] * decay;
+  };
+  const std::size_t nearest = static_cast<std::size_t>(std::min_element(d.begin(), d.end()) - d.begin());
+  const double far = [&] {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < d.size(); ++k)
+      if (d[k] >= 0.25 * H) sum += r[k], ++n;
+    return n ? sum / n : r.back();
+  }();
+  Fit3 best;
+  for (double start_length : {1.5, 4.0, 10.0, 0.2 * H}) {
+    const Fit3 f = least_squares(d, r, e, {far, r[nearest] - far, std::log(start_length)}, tail);
+    if (f.converged && (!best.converged || f.chi2_dof < best.chi2_dof)) best = f;
+  }
+  if (!best.converged) {
+    out.status = FitStatus::not_converged;
+    return out;
+  }
+  const double scale = best.misfit_scale();
+  out.bulk = best.p[0];
+  out.bulk_err = scale * std::sqrt(best.covariance[0]);
+  out.amplitude = best.p[1];
+  out.length = std::exp(best.p[2]);
+  out.length_err = scale * out.length * std::sqrt(best.covariance[8]);
+  out.chi2_dof = best.chi2_dof;
+  out.resolved = out.length < 0.25 * H && out.length_err < out.length;
+  out.status = std::isfinite(out.length_err) ? FitStatus::converged : FitStatus::not_converged;
+  return out;
+}
+
+std::vector<double> shear_rate_errors(const std::vector<double>& y, const std::vector<double>& e) {
+  std::vector<double> out(std::min(y.size(), e.size()), 0.0);
+  const std::size_t n = out.size();
+  for (std::size_t k = 0; k < n && n > 1; ++k) {
+    const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == n ? k : k + 1;
+    out[k] = std::hypot(e[lo], e[hi]) / (y[hi] - y[lo]);
+  }
   return out;
 }
 
@@ -302,6 +422,14 @@ ScalingFit fit_tail_scaling(const std::vector<double>& mu, const std::vector<dou
   out.alpha = -slope;
   out.alpha_err = std::sqrt(inflation * sw / denom);
   out.prefactor = std::exp(intercept);
+  out.points = used;
+  out.excess_min = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < mu.size(); ++k)
+    if (mu[k] > mu_qs && length[k] > 0) {
+      out.excess_min = std::min(out.excess_min, mu[k] - mu_qs);
+      out.excess_max = std::max(out.excess_max, mu[k] - mu_qs);
+    }
+  out.resolved = out.excess_max >= 3.0 * out.excess_min && out.alpha_err <= 0.25;
   out.status = FitStatus::converged;
   return out;
 }

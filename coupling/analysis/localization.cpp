@@ -28,9 +28,20 @@ double localization_index(const std::vector<double>& v, const std::vector<double
   return best / H;
 }
 
+Frames frames_between(const std::vector<double>& time, const std::vector<std::vector<double>>& velocity,
+                      const std::vector<std::vector<double>>& porosity, double first_time, double last_time) {
+  Frames out;
+  for (std::size_t f = 0; f < time.size() && f < velocity.size() && f < porosity.size(); ++f)
+    if (time[f] >= first_time && time[f] <= last_time) {
+      out.velocity.push_back(velocity[f]);
+      out.porosity.push_back(porosity[f]);
+    }
+  return out;
+}
+
 LocalizationReport analyse_localization(const std::vector<std::vector<double>>& velocity,
                                         const std::vector<std::vector<double>>& porosity, const std::vector<double>& y,
-                                        double V, double H, std::uint64_t seed) {
+                                        double V, double H, double wall_exclusion, std::uint64_t seed) {
   LocalizationReport out;
   out.frames = velocity.size();
   if (velocity.empty() || y.size() < 3) return out;
@@ -71,13 +82,13 @@ LocalizationReport analyse_localization(const std::vector<std::vector<double>>& 
     for (double c : centres) s += (c - m) * (c - m) / (centres.size() - 1);
     out.centre_spread = std::sqrt(s);
   }
-  // Porosity inside / outside fast zones, slabs away from the walls only (6 d).
+  // Porosity inside / outside fast zones, slabs farther than wall_exclusion from the walls.
   double in = 0, out_sum = 0;
   std::size_t n_in = 0, n_out = 0;
   const double mean_rate = V / H;
   for (std::size_t f = 0; f < velocity.size() && f < porosity.size(); ++f)
     for (std::size_t k = 1; k + 1 < slabs; ++k) {
-      if (y[k] < 6.0 || y[k] > H - 6.0) continue;
+      if (y[k] < wall_exclusion || y[k] > H - wall_exclusion) continue;
       const double rate = (velocity[f][k + 1] - velocity[f][k - 1]) / (y[k + 1] - y[k - 1]);
       if (rate > mean_rate)
         in += porosity[f][k], ++n_in;

@@ -13,7 +13,8 @@
 // coefficients) is as band-like as the bands themselves below 1e-3 and flagged 5-30%. The
 // geometric bound 0.6 was set on the H = 96 RBC campaign (data/rbc_H96): no frame of the 8
 // runs at I >= 1e-2 (1120 frames, N = 1e-4 and 1e-3) lies below it. Porosity inside/outside
-// bands follows the paper (Sect. 6): slabs shearing faster / slower than the mean rate V/H.
+// bands follows the paper (Sect. 6): slabs shearing faster / slower than the mean rate V/H,
+// over the slabs farther than the scene's run.wall_exclusion from both walls.
 #include <cstdint>
 #include <vector>
 
@@ -31,10 +32,21 @@ struct LocalizationReport {
   std::size_t frames = 0;
 };
 
-/// velocity, porosity: frames x slabs; y: slab centres; wall velocity V and thickness H.
+/// velocity, porosity: frames x slabs; y: slab centres; wall velocity V and thickness H; slabs
+/// within wall_exclusion of a wall are left out of the porosity inside / outside.
 LocalizationReport analyse_localization(const std::vector<std::vector<double>>& velocity,
                                         const std::vector<std::vector<double>>& porosity, const std::vector<double>& y,
-                                        double wall_velocity, double thickness, std::uint64_t seed = 1);
+                                        double wall_velocity, double thickness, double wall_exclusion,
+                                        std::uint64_t seed = 1);
+
+/// The frames (velocity, porosity: frames x slabs) taken at times in [first_time, last_time]:
+/// the band analysis sees only the kept part of a run, never its start-up transient or the
+/// stopped tail of a stopped run.
+struct Frames {
+  std::vector<std::vector<double>> velocity, porosity;
+};
+Frames frames_between(const std::vector<double>& time, const std::vector<std::vector<double>>& velocity,
+                      const std::vector<std::vector<double>>& porosity, double first_time, double last_time);
 
 /// Index of one profile (share of H).
 double localization_index(const std::vector<double>& velocity, const std::vector<double>& y, double thickness,

@@ -12,6 +12,7 @@
 #include "coupling/cli/compare_command.hpp"
 #include "coupling/cli/dem_command.hpp"
 #include "coupling/cli/fit_command.hpp"
+#include "coupling/cli/judge_command.hpp"
 #include "coupling/cli/sweep_command.hpp"
 #include "coupling/io/version.hpp"
 #include "coupling/runs/continuum_run.hpp"
@@ -78,11 +79,19 @@ int run_command_line(int argc, char** argv) {
   auto* fit_cmd = app.add_subcommand("fit", "fit Eq. 5, Eq. 8 and c_N (Eq. 6) to DEM result files");
   fit_cmd->add_option("runs", fit.inputs, "DEM result files (HDF5)")->required();
   fit_cmd->add_option("-o,--output", fit.output, "fit file (TOML)")->capture_default_str();
-  fit_cmd->add_option("--bootstrap", fit.bootstrap, "confidence intervals from N bootstrap resamples (0: covariance)");
+  fit_cmd
+      ->add_option("--bootstrap", fit.bootstrap,
+                   "bootstrap resamples over replicate groups, beside the covariance intervals (0: none)")
+      ->capture_default_str();
   fit_cmd
       ->add_option("--band-below", fit.band_inertial_limit,
                    "runs below this I give phi_c - phi_qs (Sect. 6); the rest are the control")
       ->capture_default_str();
+
+  std::vector<std::string> judge_inputs;
+  auto* judge_cmd = app.add_subcommand(
+      "judge", "judge stored DEM results again by the current steady-state rule (rewrites each /summary)");
+  judge_cmd->add_option("runs", judge_inputs, "DEM result files (HDF5)")->required();
 
   CompareOptions cmp;
   auto* compare_cmd = app.add_subcommand("compare", "a DEM result against the continuum on the same scene");
@@ -128,7 +137,7 @@ int run_command_line(int argc, char** argv) {
   // The common flags on every subcommand: --quiet everywhere; --threads and -o where they apply,
   // elsewhere refused with a hint instead of CLI11's "unknown option".
   bool quiet_unused = false;
-  for (CLI::App* cmd : {fit_cmd, compare_cmd, plot_cmd, bench_cmd, units_cmd})
+  for (CLI::App* cmd : {fit_cmd, judge_cmd, compare_cmd, plot_cmd, bench_cmd, units_cmd})
     cmd->add_flag("--quiet", quiet_unused, "no progress on stderr (this command prints none; notes stay)");
   auto refuse = [](CLI::App* cmd, const std::string& flag, const std::string& hint) {
     cmd->add_option_function<std::string>(
@@ -136,13 +145,14 @@ int run_command_line(int argc, char** argv) {
            "(not used here: " + hint + ")")
         ->group("");
   };
-  for (CLI::App* cmd : {solve_cmd, fit_cmd, compare_cmd, plot_cmd, bench_cmd, units_cmd})
+  for (CLI::App* cmd : {solve_cmd, fit_cmd, judge_cmd, compare_cmd, plot_cmd, bench_cmd, units_cmd})
     refuse(cmd, "--threads",
            std::string("gouge ") + cmd->get_name() +
                " runs on one thread; --threads applies to gouge dem (gouge sweep: `processes` in the sweep file)");
   refuse(sweep_cmd, "--threads", "a DEM sweep runs `processes` (sweep file) single-thread gouge dem processes");
   refuse(sweep_cmd, "-o,--output", "the sweep file's `output` key names the results folder");
   refuse(units_cmd, "-o,--output", "gouge units prints to stdout only");
+  refuse(judge_cmd, "-o,--output", "gouge judge rewrites the /summary of each file it is given");
 
   try {
     app.parse(argc, argv);
@@ -159,6 +169,7 @@ int run_command_line(int argc, char** argv) {
   if (*dem_cmd) return run_dem(dem);
   if (*bench_cmd) return run_bench(bench);
   if (*fit_cmd) return run_fit(fit);
+  if (*judge_cmd) return run_judge(judge_inputs);
   if (*sweep_cmd) {
     sweep.self = std::filesystem::canonical("/proc/self/exe").string();
     return run_sweep(sweep);

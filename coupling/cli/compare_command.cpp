@@ -11,6 +11,7 @@
 #include "coupling/io/hdf5_io.hpp"
 #include "coupling/io/result_reader.hpp"
 #include "coupling/runs/continuum_run.hpp"
+#include "coupling/runs/dem_result.hpp"
 
 namespace gouge {
 
@@ -82,7 +83,7 @@ Comparison compare(const CompareOptions& o) {
   const double ic = continuum::critical_inertial_number(scene.laws);
   c.criterion_regime = c.reference_inertial < ic ? "localized" : "distributed";
   if (!ref.snapshot_velocity.empty()) {
-    const LocalizationReport loc = analyse_localization(ref.snapshot_velocity, ref.snapshot_porosity, ref.y, V_ref, H);
+    const LocalizationReport loc = io::result_localization(ref);
     c.reference_banded_fraction = loc.banded_fraction;
     c.reference_regime = loc.banded_fraction > 0.5 ? "localized" : "distributed";
   } else {

@@ -15,6 +15,7 @@
 #include "coupling/runs/lammps_run.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
+#include "dem/run_summary.hpp"
 
 namespace gouge {
 
@@ -73,10 +74,14 @@ void print_summary(const std::string& output, const dem::ShearRun& run, const de
   std::printf(
       "dem %s: state=%s I=%.4g mu=%.4f+-%.4f (stress %.4f) phi=%.5f+-%.5f slip_bottom=%.3f slip_top=%.3f "
       "bulk_rate/(V/H)=%.3f grains=%zu steps=%llu cpu=%.1fs\n",
-      output.c_str(), dem::to_string(s.state), s.inertial_number, s.friction, s.friction_err, s.friction_stress,
-      s.porosity, s.porosity_err, s.slip_bottom, s.slip_top,
-      s.nominal_shear_rate != 0 ? s.bulk_shear_rate / s.nominal_shear_rate : 0.0, run.system.grains.free_count,
+      output.c_str(), dem::to_string(s.state), s.inertial_number.value, s.friction.value, s.friction.error,
+      s.friction_stress.value, s.porosity.value, s.porosity.error, s.slip_bottom.value, s.slip_top.value,
+      s.nominal_shear_rate != 0 ? s.bulk_shear_rate.value / s.nominal_shear_rate : 0.0, run.system.grains.free_count,
       static_cast<unsigned long long>(run.system.step), run.cpu_seconds);
+  if (!s.reason.empty()) std::printf("  not steady: %s\n", s.reason.c_str());
+  if (s.momentum_balance == "violated")
+    std::printf("  momentum balance violated: stress-tensor friction %.4f+-%.4f, boundary %.4f+-%.4f\n",
+                s.friction_stress.value, s.friction_stress.error, s.friction_boundary.value, s.friction_boundary.error);
 }
 
 /// The run as LAMMPS computes it (runs/lammps_run.hpp); its deck goes next to the result.
@@ -152,18 +157,21 @@ int run_dem(const DemOptions& o) {
     // interval or time limit); every key that shaped the stored part must be the same.
     Scene stored_scene = parse_scene(stored, {}, checkpoint);
     const dem::RunSpec& now = scene.dem.run;
-    dem::RunSpec& then = stored_scene.dem.run;
-    then.strain = now.strain, then.max_overlap = now.max_overlap, then.checkpoint_every = now.checkpoint_every,
-    then.max_time = now.max_time;
-    if (to_toml(stored_scene) != toml)
+    Scene physical = scene;
+    dem::reset_run_control(physical.dem.run);
+    dem::reset_run_control(stored_scene.dem.run);
+    if (to_toml(stored_scene) != to_toml(physical))
       throw std::invalid_argument("--resume: the scene differs from the one in " + checkpoint +
-                                  " (resume needs the same scene and --set values; only run.strain, "
-                                  "run.max_overlap, run.checkpoint_every and run.max_time may change)");
+                                  " (resume needs the same scene and --set values; only the run-control keys "
+                                  "run.strain, run.max_strain, run.until_steady, run.max_overlap, "
+                                  "run.checkpoint_every, run.max_time, run.steady_drift_z "
+                                  "and run.steady_min_samples may change)");
     const bool finished = run.state == dem::RunState::steady || run.state == dem::RunState::transient;
     const bool time_left = now.max_time == 0 || run.system.time < now.max_time;
-    if (finished && run.strain() < now.strain && time_left) {
+    const double target = now.until_steady && run.state == dem::RunState::transient ? now.strain_cap() : now.strain;
+    if (finished && run.strain() < target && time_left) {
       run.state = dem::RunState::running;
-      std::fprintf(stderr, "extending the finished run from strain %.4f to %.4f\n", run.strain(), now.strain);
+      std::fprintf(stderr, "extending the finished run from strain %.4f to %.4f\n", run.strain(), target);
     }
     run.scene = scene.dem;
     // Another thread count only re-splits the rows: the list, every spring and the reference

@@ -1,7 +1,14 @@
 #pragma once
-// `gouge fit`: Eq. 5 and Eq. 8 from DEM result files (weighted, 95% CIs), c_N of Eq. 6 from
-// SBC runs, phi_c - phi_qs and I_c from porosity inside / outside fast zones (Eq. 11, with the
-// runs above the limit as control), written as a fit file whose [laws] `gouge solve --laws` reads.
+// `gouge fit`: Eq. 5 (RBC runs) and Eq. 8 (RBC and SBC runs, as the paper) from steady DEM
+// results, weighted by their errors plus the sample-to-sample scatter of replicates (runs of one
+// physical scene: the same scene but for the seed and the run-control keys); c_N of Eq. 6 from
+// SBC runs; phi_c - phi_qs and I_c from porosity inside / outside fast zones over the runs with
+// I < 1e-3 (the paper's procedure; Eq. 11), with two controls (the runs above the limit, and the
+// runs without banded frames); boundary tails fitted with their bulk level, no cut on their length.
+// Every interval is given twice, scaled by sqrt(chi2/dof) when > 1 (`_ci95`, the one to quote)
+// and from the stated errors alone (`_ci95_stated`), with a bootstrap over replicate groups
+// beside them (`_ci95_bootstrap`), and each law's parameters are compared with the paper's
+// (fitting.hpp, compare_with_paper). The fit file's [laws] is what `gouge solve --laws` reads.
 #include <string>
 #include <vector>
 
@@ -13,10 +20,9 @@ namespace gouge {
 struct FitOptions {
   std::vector<std::string> inputs;
   std::string output = "fit.toml";
-  int bootstrap = 0;  ///< resamples; 0: intervals from the covariance
-  /// Runs below this I give phi_c - phi_qs (the paper: the quasistatic, banded runs, I < 1e-3);
-  /// the default is the paper's own I_c (Eq. 11 with Eq. 12), 6.75e-3.
-  double band_inertial_limit = 6.75e-3;
+  int bootstrap = 400;  ///< resamples over replicate groups; 0: none
+  /// Runs below this I give phi_c - phi_qs: the paper's quasistatic, banded runs, I < 1e-3.
+  double band_inertial_limit = 1e-3;
 };
 
 struct FitReport {
@@ -27,10 +33,11 @@ struct FitReport {
   /// and the wall fluidity g_w / g_loc = gammadot(wall) / gammadot(bulk) (1 + amplitude / bulk).
   fit::ScalingFit tails;
   fit::AmplitudeFit tails_at_kk;  ///< A at Kamrin-Koval's alpha = 1/2
-  std::size_t tail_count = 0;
+  std::size_t tail_count = 0;     ///< tails fitted (converged), resolved or not
+  std::size_t tails_resolved = 0;
   double wall_fluidity_ratio = 0, wall_fluidity_ratio_err = 0;
   double band_inertial_limit = 0;
-  std::size_t runs = 0;
+  std::size_t runs = 0, runs_rbc = 0, runs_sbc = 0, skipped = 0;
   fit::SampleScatter friction_scatter, porosity_scatter;  ///< from replicate runs (seeds)
   double inertial_min = 0, inertial_max = 0;
 };

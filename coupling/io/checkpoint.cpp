@@ -142,7 +142,6 @@ void run_fields(IO& io, R& r) {
   io(r.thickness0);
   io(r.sample_interval);
   io(r.next_sample_step);
-  io(r.next_snapshot_strain);
   io(r.next_checkpoint_strain);
   io(r.next_trajectory_strain);
   io(r.series);
@@ -183,8 +182,10 @@ std::string unframe(const std::string& path, const std::string& data, const char
   std::memcpy(&checksum, data.data() + 12, 8);
   std::memcpy(&size, data.data() + 20, 8);
   if (version != checkpoint_version)
-    throw std::runtime_error(path + ": checkpoint version " + std::to_string(version) + ", this gouge reads " +
-                             std::to_string(checkpoint_version));
+    throw std::runtime_error(path + ": checkpoint version " + std::to_string(version) +
+                             " was written by a gouge that computes or measures differently; this gouge reads " +
+                             "version " + std::to_string(checkpoint_version) +
+                             " (finish the run with the gouge that started it, or start it again)");
   if (data.size() != header + size) throw std::runtime_error(path + ": checkpoint is truncated");
   if (fnv1a(data.data() + header, size) != checksum) throw std::runtime_error(path + ": checkpoint checksum mismatch");
   return data.substr(header);

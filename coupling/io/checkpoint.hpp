@@ -12,7 +12,10 @@
 
 namespace gouge::io {
 
-inline constexpr std::uint32_t checkpoint_version = 5;
+/// Moves whenever the engine or its measurements change what a resumed run would compute, so a
+/// checkpoint is never continued by a gouge that computes differently. 6: snapshots uniform in
+/// time, the verdict of dem/run_summary.hpp, run.until_steady.
+inline constexpr std::uint32_t checkpoint_version = 6;
 
 /// Write `data` to `path` atomically (temporary file in the same folder, fsync, rename).
 void write_file_atomically(const std::string& path, const std::string& data);

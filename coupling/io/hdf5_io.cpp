@@ -85,6 +85,19 @@ H5Handle open_file(const std::string& path) {
   return H5Handle(id);
 }
 
+H5Handle open_file_for_update(const std::string& path) {
+  H5E_BEGIN_TRY {
+    if (H5Fis_hdf5(path.c_str()) <= 0) throw std::invalid_argument(path + ": not an HDF5 file, or missing");
+  }
+  H5E_END_TRY;
+  const H5Handle fapl = file_access_without_locking();
+  hid_t id;
+  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl); }
+  H5E_END_TRY;
+  if (id < 0) throw std::invalid_argument(path + ": cannot be opened for writing as HDF5");
+  return H5Handle(id);
+}
+
 H5Handle create_group(hid_t parent, const std::string& name) {
   return H5Handle(
       check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate(" + name + ")"));
@@ -112,7 +125,15 @@ bool has_object(hid_t parent, const std::string& path) {
   return true;
 }
 
+namespace {
+/// An attribute of that name is replaced, not refused (a result judged again).
+void drop_attribute(hid_t object, const std::string& name) {
+  if (H5Aexists(object, name.c_str()) > 0) check(H5Adelete(object, name.c_str()), "H5Adelete(" + name + ")");
+}
+}  // namespace
+
 void write_attribute(hid_t object, const std::string& name, double value) {
+  drop_attribute(object, name);
   H5Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
   H5Handle attr(check(H5Acreate2(object, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
                       "H5Acreate(" + name + ")"));
@@ -120,6 +141,7 @@ void write_attribute(hid_t object, const std::string& name, double value) {
 }
 
 void write_attribute(hid_t object, const std::string& name, const std::string& value) {
+  drop_attribute(object, name);
   H5Handle type(check(H5Tcopy(H5T_C_S1), "H5Tcopy"));
   check(H5Tset_size(type, value.empty() ? 1 : value.size()), "H5Tset_size");
   check(H5Tset_cset(type, H5T_CSET_UTF8), "H5Tset_cset");

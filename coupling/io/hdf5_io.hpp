@@ -32,10 +32,13 @@ H5Handle create_file(const std::string& path);
 /// Opens read-only without file locking; throws std::invalid_argument for a missing or
 /// non-HDF5 file.
 H5Handle open_file(const std::string& path);
+/// Open an existing file read-write (to rewrite its /summary; callers work on a copy and rename).
+H5Handle open_file_for_update(const std::string& path);
 H5Handle create_group(hid_t parent, const std::string& name);
 H5Handle open_group(hid_t parent, const std::string& name);
 bool has_object(hid_t parent, const std::string& path);
 
+/// Writes or replaces the attribute.
 void write_attribute(hid_t object, const std::string& name, double value);
 void write_attribute(hid_t object, const std::string& name, const std::string& value);
 void write_dataset(hid_t parent, const std::string& name, const std::vector<double>& values);

@@ -150,6 +150,7 @@ ResultFile read_layout(const std::string& path) {
   if (has_object(file, "/snapshots/velocity_x")) {
     r.snapshot_velocity = read_dataset_2d(file, "/snapshots/velocity_x");
     r.snapshot_porosity = read_dataset_2d(file, "/snapshots/porosity");
+    if (has_object(file, "/snapshots/time")) r.snapshot_time = read_dataset(file, "/snapshots/time");
   }
   for (const char* required :
        {"inertial_number", "friction", "porosity", "normal_stress", "wall_velocity", "thickness"})

@@ -18,6 +18,7 @@ struct ResultFile {
   std::map<std::string, std::string> text;                      ///< string attributes of /summary (state, model, ...)
   std::map<std::string, std::vector<double>> profiles, series;  ///< every 1D dataset of /profiles, /series
   std::vector<double> y, velocity_x, velocity_x_err, shear_rate, porosity;
+  std::vector<double> snapshot_time;
   std::vector<std::vector<double>> snapshot_velocity, snapshot_porosity;
   double get(const std::string& key) const;  ///< throws std::invalid_argument if missing
   bool has(const std::string& key) const { return summary.count(key) > 0; }

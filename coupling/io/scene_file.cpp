@@ -210,9 +210,26 @@ Scene scene_from_table(const toml::table& root) {
   auto& r = scene.dem.run;
   if (run)
     check_keys(*run, "run.",
-               {"strain", "seed", "checkpoint_every", "time_step", "skin", "sample_every", "snapshot_every",
-                "samples_per_block", "wall_exclusion", "max_overlap", "stop_inertial_number", "stop_window", "max_time",
-                "trajectory_every", "initial_velocity", "initial_inertial_number"});
+               {"strain",
+                "seed",
+                "checkpoint_every",
+                "time_step",
+                "skin",
+                "sample_every",
+                "snapshot_every",
+                "samples_per_block",
+                "wall_exclusion",
+                "max_overlap",
+                "stop_inertial_number",
+                "stop_window",
+                "max_time",
+                "trajectory_every",
+                "initial_velocity",
+                "initial_inertial_number",
+                "steady_drift_z",
+                "steady_min_samples",
+                "until_steady",
+                "max_strain"});
   read_number(run, "run.", "strain", r.strain);
   double seed = static_cast<double>(sample.seed);
   read_count(run, "run.", "seed", seed);
@@ -235,6 +252,10 @@ Scene scene_from_table(const toml::table& root) {
   read_number(run, "run.", "trajectory_every", r.trajectory_every);
   read_number(run, "run.", "initial_velocity", r.initial_velocity);
   read_number(run, "run.", "initial_inertial_number", r.initial_inertial_number);
+  read_number(run, "run.", "steady_drift_z", r.steady_drift_z);
+  read_number(run, "run.", "steady_min_samples", r.steady_min_samples);
+  read_bool(run, "run.", "until_steady", r.until_steady);
+  read_number(run, "run.", "max_strain", r.max_strain);
 
   const toml::table* laws = subtable(root, "laws");
   if (laws)
@@ -429,7 +450,11 @@ std::string to_toml(const Scene& s) {
                   {"max_time", r.max_time},
                   {"trajectory_every", r.trajectory_every},
                   {"initial_velocity", r.initial_velocity},
-                  {"initial_inertial_number", r.initial_inertial_number}};
+                  {"initial_inertial_number", r.initial_inertial_number},
+                  {"steady_drift_z", r.steady_drift_z},
+                  {"steady_min_samples", r.steady_min_samples},
+                  {"until_steady", r.until_steady},
+                  {"max_strain", r.max_strain}};
   toml::table laws{{"mu_qs", s.laws.friction.mu_qs},
                    {"mu_a", s.laws.friction.a},
                    {"mu_b", s.laws.friction.b},

@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -24,6 +25,7 @@
 #include "coupling/io/scene_file.hpp"
 #include "coupling/runs/continuum_run.hpp"
 #include "coupling/runs/continuum_sweep.hpp"
+#include "coupling/runs/dem_result.hpp"
 
 namespace py = pybind11;
 
@@ -328,7 +330,11 @@ py::dict localization(const Result& r) {
   const auto porosity = rows_of(r.snapshot_porosity, "porosity");
   const auto y = r.profiles["y"].cast<std::vector<double>>();
   const double V = r.summary["wall_velocity"].cast<double>(), H = r.summary["thickness"].cast<double>();
-  const LocalizationReport loc = analyse_localization(velocity, porosity, y, V, H);
+  // From its file: the kept frames only, the scene's wall exclusion (as gouge dem and compare).
+  const LocalizationReport loc =
+      !r.path.empty() && std::filesystem::exists(r.path)
+          ? io::result_localization(read_result(r.path))
+          : analyse_localization(velocity, porosity, y, V, H, dem::default_wall_exclusion(H));
   py::dict out;
   out["index"] = array(loc.index);
   out["centre"] = array(loc.centre);

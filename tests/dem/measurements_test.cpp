@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dem/integrator.hpp"
+#include "dem/run_summary.hpp"
 #include "dem/shear_run.hpp"
 #include "dem/slab_geometry.hpp"
 #include "test_systems.hpp"
@@ -67,7 +68,7 @@ TEST(Stress, ShearedLayerContactStressEqualsWallForcePerLength) {
   // 3%: the statistical error of both means over 3 strains is about 1% (block errors).
   EXPECT_NEAR(layer / wall, 1.0, 0.03);
   const RunSummary summary = summarise(run);
-  const double bulk_I = summary.bulk_shear_rate / std::sqrt(scene.loading.normal_stress / units::grain_density);
+  const double bulk_I = summary.bulk_shear_rate.value / std::sqrt(scene.loading.normal_stress / units::grain_density);
   std::printf("mu = %.4f (wall); Eq. 5 at the nominal I = 5e-2: %.4f, at the bulk I = %.4f: %.4f\n",
               wall / scene.loading.normal_stress, 0.258 + 0.85 * std::pow(5e-2, 0.81), bulk_I,
               0.258 + 0.85 * std::pow(bulk_I, 0.81));

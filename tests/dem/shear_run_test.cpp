@@ -14,6 +14,7 @@
 #include "common/units.hpp"
 #include "dem/integrator.hpp"
 #include "dem/measurements.hpp"
+#include "dem/run_summary.hpp"
 #include "test_systems.hpp"
 
 namespace gouge::dem {
@@ -92,7 +93,65 @@ TEST(ShearRun, StressBelowYieldStopsCleanly) {
   EXPECT_EQ(run.state, RunState::stopped);
   EXPECT_LT(run.stop_strain, 0.1);
   EXPECT_GT(run.stop_time, 0.0);
-  EXPECT_EQ(summarise(run).state, RunState::stopped);
+  const RunSummary summary = summarise(run);
+  EXPECT_EQ(summary.state, RunState::stopped);
+  // Its statistics come from the flowing part only: every kept sample lies before the stop
+  // window began.
+  const double window = scene.run.stop_window * std::sqrt(units::grain_density / scene.loading.normal_stress);
+  EXPECT_LE(summary.flowing_end_time, run.stop_time - window + 1e-9);
+}
+
+TEST(ShearRun, SnapshotsAreUniformInTimeUnderStress) {
+  // An SBC run accelerating from rest: its snapshots are every snapshot_samples samples of
+  // 0.5 t_i each, equally spaced in time however fast the layer goes (strain-spaced snapshots
+  // would crowd where it flows fast).
+  DemScene scene = tiny_rbc();
+  scene.loading.inertial_number.reset();
+  scene.loading.mode = LoadingMode::stress;
+  scene.loading.stress_ratio = 0.45;
+  scene.run.initial_inertial_number = 0.05;
+  scene.run.snapshot_every = 0.05;
+  scene.run.strain = 1.0;
+  ShearRun run = start_shear(scene, testing::small_layer(), 1);
+  RunObserver none;
+  run_shear(run, none);
+  ASSERT_GE(run.snapshots.time.size(), 5u);
+  EXPECT_EQ(snapshot_samples(scene), 2u);  // 0.05 / (0.5 x 0.05)
+  const double spacing = static_cast<double>(snapshot_samples(scene) * run.sample_interval) * run.system.dt;
+  for (std::size_t k = 1; k < run.snapshots.time.size(); ++k)
+    EXPECT_NEAR(run.snapshots.time[k] - run.snapshots.time[k - 1], spacing, 1e-6 * spacing);
+  // RBC: the same strain spacing as before, which is uniform in time there.
+  EXPECT_EQ(snapshot_samples(tiny_rbc()), 50u);  // 0.25 / 0.005
+}
+
+TEST(ShearRun, UntilSteadyExtendsARunInChunksAndStopsWhenSteadyOrAtTheCap) {
+  // RBC at I = 5e-2 on the tiny layer: 0.5 strain is too short to be steady; with
+  // run.until_steady the run goes on in chunks of 0.25 strain until the verdict says steady
+  // or run.max_strain = 3 is reached. It ends at a chunk boundary (within one sample), and its
+  // final state is the verdict's.
+  DemScene scene = tiny_rbc();
+  RunObserver none;
+  ShearRun plain = start_shear(scene, testing::small_layer(), 1);
+  ShearRun extended = plain;
+  run_shear(plain, none);
+  EXPECT_EQ(summarise(plain).state, RunState::transient);
+  extended.scene.run.until_steady = true;
+  extended.scene.run.max_strain = 3.0;
+  run_shear(extended, none);
+  const double end = extended.strain();
+  EXPECT_GT(end, plain.strain() + 0.2);
+  const double chunks = (end - 0.5) / 0.25;
+  EXPECT_NEAR(chunks, std::round(chunks), 0.1) << end;  // one sample is 0.005 strain = 0.02 chunk
+  const RunSummary s = summarise(extended);
+  if (end < 3.0 - 0.01) {
+    EXPECT_EQ(s.state, RunState::steady) << s.reason;
+  } else {
+    EXPECT_EQ(s.state, RunState::transient);
+  }
+  // The part both runs share is the same run, bit for bit.
+  ASSERT_GT(extended.series.size(), plain.series.size());
+  for (std::size_t k = 0; k < plain.series.size(); ++k)
+    EXPECT_EQ(extended.series[k].porosity, plain.series[k].porosity);
 }
 
 TEST(ShearRun, StressRunStartsAtTheGivenInertialNumber) {
@@ -199,11 +258,42 @@ TEST(ShearRun, EveryGrainIsCheckedForLeaksAndNaN) {
   const std::size_t last = s.grains.free_count - 1;
   System nan_state = s;
   nan_state.grains.vy[last] = std::nan("");
-  EXPECT_NE(layer_integrity_problem(nan_state).find("grain " + std::to_string(last)), std::string::npos);
+  nan_state.grains.id[last] = 4242;  // as after a spatial sort: the message names the id, not the index
+  const std::string nan_why = layer_integrity_problem(nan_state);
+  EXPECT_NE(nan_why.find("grain id 4242"), std::string::npos) << nan_why;
   System leaked = s;
   leaked.grains.y[last] = s.bottom_y - 0.3;
   const std::string why = layer_integrity_problem(leaked);
   EXPECT_NE(why.find("left the layer through the bottom wall"), std::string::npos) << why;
+}
+
+TEST(ShearRun, ANaNIsReportedWithinTheCheckIntervalNamingTheGrain) {
+  // A NaN put into one grain's position mid-run: the run must stop within integrity_check_steps
+  // of it (between samples too: samples every 0.05 strain are ~1400 steps apart here), naming a
+  // grain by its stable id. Injected one step before a check, the grain named is the one hit.
+  DemScene scene = tiny_rbc();
+  scene.run.sample_every = 0.05;
+  ShearRun run = start_shear(scene, testing::small_layer(), 1);
+  RunObserver none;
+  ASSERT_GT(run.sample_interval, 2 * integrity_check_steps);
+  for (const std::uint64_t lead : {std::uint64_t{60}, integrity_check_steps - 1}) {
+    ShearRun copy = run;  // the checks fall at steps 100, 200, ... of run_shear
+    advance(copy.system, lead);
+    const std::uint64_t injected = copy.system.step;
+    copy.system.grains.x[3] = std::nan("");
+    const std::uint32_t id = copy.system.grains.id[3];
+    try {
+      run_shear(copy, none);
+      ADD_FAILURE() << "the NaN was not caught";
+    } catch (const BlowUp& e) {
+      EXPECT_LE(e.step - injected, integrity_check_steps);
+      const std::string why = e.what();
+      EXPECT_NE(why.find("non-finite position of grain id"), std::string::npos) << why;
+      if (lead == integrity_check_steps - 1) {
+        EXPECT_NE(why.find("grain id " + std::to_string(id) + " "), std::string::npos) << why;
+      }
+    }
+  }
 }
 
 TEST(Scene, WallSpacingRangeCannotLeakAndDefaultsSuitThinLayers) {

@@ -34,7 +34,7 @@ Runs synthetic(double below, double above, unsigned seed) {
 TEST(BandPorosity, RecoversThePapersCriticalInertialNumberFromABandSignature) {
   const continuum::DilatancyLaw paper;  // Eq. 8
   const Runs r = synthetic(3.2e-3, 0.0, 3);
-  const BandPorosity b = band_porosity(r.inertial, r.inside, r.outside, 1e-3, paper);
+  const BandPorosity b = band_porosity(r.inertial, r.inside, r.outside, {}, 1e-3, paper);
   EXPECT_EQ(b.runs_below, 6u);
   EXPECT_EQ(b.runs_above, 6u);
   // Standard error 3e-4 / sqrt(6) = 1.2e-4 on the excess: 3 SE = 3.7e-4.
@@ -49,11 +49,11 @@ TEST(BandPorosity, RecoversThePapersCriticalInertialNumberFromABandSignature) {
 
 TEST(BandPorosity, TheSameDifferenceInDistributedRunsIsNoBandSignature) {
   const Runs r = synthetic(3.5e-3, 3.5e-3, 5);
-  const BandPorosity b = band_porosity(r.inertial, r.inside, r.outside, 1e-3, continuum::DilatancyLaw{});
+  const BandPorosity b = band_porosity(r.inertial, r.inside, r.outside, {}, 1e-3, continuum::DilatancyLaw{});
   EXPECT_NEAR(b.control, 3.5e-3, 3.7e-4);
   EXPECT_FALSE(b.band_signature);
   // Without runs below the limit there is no estimate at all.
-  const BandPorosity none = band_porosity(r.inertial, r.inside, r.outside, 1e-5, continuum::DilatancyLaw{});
+  const BandPorosity none = band_porosity(r.inertial, r.inside, r.outside, {}, 1e-5, continuum::DilatancyLaw{});
   EXPECT_EQ(none.runs_below, 0u);
   EXPECT_EQ(none.critical_inertial_number, 0.0);
   EXPECT_FALSE(none.band_signature);

@@ -29,14 +29,85 @@ TEST(Fitting, PowerLawIntervalsCoverTheTrueParametersNinetyFivePercentOfTheTime)
     }
     const fit::PowerLawFit f = fit::fit_power_law(x, y, s, 0.25, 1.0, 0.8);
     ASSERT_EQ(f.status, fit::FitStatus::converged) << f.message;
-    covered[0] += f.offset_ci.low <= c && c <= f.offset_ci.high;
-    covered[1] += f.amplitude_ci.low <= a && a <= f.amplitude_ci.high;
-    covered[2] += f.exponent_ci.low <= b && b <= f.exponent_ci.high;
+    // The errors are right here, so the stated-error intervals are the exact 95% ones (the
+    // quoted ones, widened when chi2/dof happens to exceed 1, cover more: checked below).
+    covered[0] += f.offset_ci_stated.low <= c && c <= f.offset_ci_stated.high;
+    covered[1] += f.amplitude_ci_stated.low <= a && a <= f.amplitude_ci_stated.high;
+    covered[2] += f.exponent_ci_stated.low <= b && b <= f.exponent_ci_stated.high;
   }
   for (int k = 0; k < 3; ++k) {
     EXPECT_GT(covered[k], 0.91 * trials) << "parameter " << k;
     EXPECT_LT(covered[k], 0.99 * trials) << "parameter " << k;
   }
+}
+
+TEST(Fitting, DataScatteringThreeTimesTheirErrorsGetIntervalsScaledByTheMisfit) {
+  // Eq. 5 at 12 points whose scatter is 3x the stated sigma: chi2/dof is then distributed as
+  // chi2_9 itself (mean 9), so the quoted intervals are sqrt(chi2/dof) ~ 2.9x the stated-error
+  // ones on average; >= 2x fails when chi2_9 < 4, in 8.9% of trials (the test allows 15%). They
+  // cover the truth about 95% of the time, where the stated ones cover it ~55% (t quantile
+  // 2.26 / 3 sigma). 300 trials: binomial spread 1.3-2.9%, so accept > 90% and < 75%.
+  const double c = 0.258, a = 0.85, b = 0.81;
+  std::mt19937_64 rng(43);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int scaled_covers = 0, stated_covers = 0, narrow = 0;
+  double ratio_sum = 0;
+  const int trials = 300;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> x, y, s;
+    for (int k = 0; k < 12; ++k) {
+      const double I = 1e-3 * std::pow(200.0, k / 11.0), sigma = 0.003 + 0.02 * I;
+      x.push_back(I);
+      s.push_back(sigma);
+      y.push_back(c + a * std::pow(I, b) + 3.0 * sigma * noise(rng));
+    }
+    const fit::PowerLawFit f = fit::fit_power_law(x, y, s, 0.25, 1.0, 0.8);
+    ASSERT_EQ(f.status, fit::FitStatus::converged) << f.message;
+    const double scaled = f.offset_ci.high - f.offset_ci.low, stated = f.offset_ci_stated.high - f.offset_ci_stated.low;
+    narrow += scaled < 2.0 * stated;
+    ratio_sum += scaled / stated;
+    EXPECT_NEAR(scaled / stated, f.misfit_scale, 1e-9);
+    scaled_covers += f.offset_ci.low <= c && c <= f.offset_ci.high;
+    stated_covers += f.offset_ci_stated.low <= c && c <= f.offset_ci_stated.high;
+  }
+  EXPECT_GE(ratio_sum / trials, 2.5);
+  EXPECT_LE(narrow, 45);
+  EXPECT_GT(scaled_covers, 0.90 * trials);
+  EXPECT_LT(stated_covers, 0.75 * trials);
+}
+
+TEST(Fitting, BootstrapOverGroupsWidensWhenGroupsScatter) {
+  // 8 physical scenes along Eq. 5, 3 seeds each; each scene has its own offset (sample scatter
+  // 0.004, unknown to the stated errors 0.001). Resampling whole scenes sees that scatter: the
+  // bootstrap interval of mu_qs is wider than the stated one by > 1.5x (expected ~3x).
+  const double c = 0.258, a = 0.85, b = 0.81;
+  std::mt19937_64 rng(44);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double> x, y, s;
+  std::vector<std::size_t> group;
+  for (std::size_t g = 0; g < 8; ++g) {
+    const double I = 1e-3 * std::pow(200.0, g / 7.0), offset = 0.004 * noise(rng);
+    for (int seed = 0; seed < 3; ++seed) {
+      x.push_back(I);
+      y.push_back(c + a * std::pow(I, b) + offset + 0.001 * noise(rng));
+      s.push_back(0.001);
+      group.push_back(g);
+    }
+  }
+  fit::PowerLawFit f = fit::fit_power_law(x, y, s, 0.25, 1.0, 0.8);
+  ASSERT_EQ(f.status, fit::FitStatus::converged);
+  fit::bootstrap_over_groups(f, x, y, s, group, 400, 1);
+  EXPECT_GE(f.bootstrap_resamples, 300);
+  const double stated = f.offset_ci_stated.high - f.offset_ci_stated.low;
+  EXPECT_GT(f.offset_ci_bootstrap.high - f.offset_ci_bootstrap.low, 1.5 * stated);
+}
+
+TEST(Fitting, VerdictAgainstThePaperNeedsOverlapAndAComparableWidth) {
+  EXPECT_EQ(fit::compare_with_paper({0.255, 0.261}, 0.258, 0.002).verdict, "consistent");  // 1.5x
+  const fit::PaperComparison wide = fit::compare_with_paper({0.240, 0.270}, 0.258, 0.002);
+  EXPECT_EQ(wide.verdict, "not decided");
+  EXPECT_NEAR(wide.width_ratio, 7.5, 1e-9);
+  EXPECT_EQ(fit::compare_with_paper({0.262, 0.266}, 0.258, 0.002).verdict, "differs");
 }
 
 TEST(Fitting, TooFewPointsAndBadWeightsAreReported) {
@@ -123,8 +194,8 @@ TEST(Localization, SeparatesASyntheticBandFromALinearProfileAgainstTheNull) {
     linear_frames.push_back(l);
     porosity.push_back(p);
   }
-  const LocalizationReport banded = analyse_localization(band_frames, porosity, y, V, H);
-  const LocalizationReport linear = analyse_localization(linear_frames, porosity, y, V, H);
+  const LocalizationReport banded = analyse_localization(band_frames, porosity, y, V, H, 6.0);
+  const LocalizationReport linear = analyse_localization(linear_frames, porosity, y, V, H, 6.0);
   EXPECT_GT(banded.banded_fraction, 0.9);
   EXPECT_LT(linear.banded_fraction, 0.15);  // the null's 5% plus chance
   EXPECT_GT(banded.centre_spread, 4.0);     // the band migrates
@@ -153,7 +224,7 @@ TEST(Localization, SpatiallyCorrelatedFluctuationsOfUniformShearAreNotBands) {
     frames.push_back(v);
     porosity.push_back(p);
   }
-  const LocalizationReport r = analyse_localization(frames, porosity, y, V, H);
+  const LocalizationReport r = analyse_localization(frames, porosity, y, V, H, 6.0);
   EXPECT_LT(r.null_threshold, 0.8);  // the white-noise null sits close to the uniform index ...
   std::size_t below_null = 0;
   for (double index : r.index) below_null += index < r.null_threshold;

@@ -13,6 +13,7 @@
 #include "coupling/runs/dem_result.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
+#include "dem/run_summary.hpp"
 #include "dem/test_systems.hpp"
 #include "temp_dir.hpp"
 
@@ -68,7 +69,7 @@ TEST(Checkpoint, ResumedRunIsBitwiseIdenticalToUnbrokenRun) {
   ASSERT_EQ(resumed.series.size(), unbroken.series.size());
   for (std::size_t k = 0; k < unbroken.series.size(); ++k)
     EXPECT_EQ(resumed.series[k].friction_boundary, unbroken.series[k].friction_boundary);
-  EXPECT_EQ(dem::summarise(resumed).friction, dem::summarise(unbroken).friction);
+  EXPECT_EQ(dem::summarise(resumed).friction.value, dem::summarise(unbroken).friction.value);
   std::filesystem::remove(stopper.path);
 }
 
@@ -138,10 +139,11 @@ TEST(ResultFile, HoldsTheContractLayout) {
   // The values, not only the names: each read back equal to what the run holds (the writer
   // stores doubles; nothing may be reordered, truncated or recomputed on the way).
   const dem::RunSummary s = dem::summarise(run);
-  EXPECT_EQ(io::read_double_attribute(summary, "friction"), s.friction);
-  EXPECT_EQ(io::read_double_attribute(summary, "friction_err"), s.friction_err);
-  EXPECT_EQ(io::read_double_attribute(summary, "porosity"), s.porosity);
-  EXPECT_EQ(io::read_double_attribute(summary, "inertial_number"), s.inertial_number);
+  EXPECT_EQ(io::read_double_attribute(summary, "friction"), s.friction.value);
+  EXPECT_EQ(io::read_double_attribute(summary, "friction_err"), s.friction.error);
+  EXPECT_EQ(io::read_double_attribute(summary, "friction_samples"), s.friction.samples);
+  EXPECT_EQ(io::read_double_attribute(summary, "porosity"), s.porosity.value);
+  EXPECT_EQ(io::read_double_attribute(summary, "inertial_number"), s.inertial_number.value);
   EXPECT_EQ(io::read_double_attribute(summary, "wall_velocity"), s.wall_velocity);
   EXPECT_EQ(io::read_double_attribute(summary, "thickness"), s.thickness);
   EXPECT_EQ(io::read_double_attribute(summary, "normal_stress"), scene.loading.normal_stress);

@@ -26,6 +26,7 @@ FitReport report_with_tails(double alpha) {
   r.tails.alpha = alpha;
   r.tails.alpha_err = 0.03;
   r.tails.prefactor = 1.37;
+  r.tails.resolved = true;  // the exponent's range check is the fit file's own
   r.tail_count = 22;
   r.wall_fluidity_ratio = 1.99;
   r.band.runs_below = 2;

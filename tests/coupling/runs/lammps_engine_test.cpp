@@ -16,6 +16,7 @@
 #include "coupling/runs/lammps_run.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
+#include "dem/run_summary.hpp"
 
 namespace gouge {
 namespace {
@@ -153,6 +154,10 @@ std::pair<dem::RunSummary, dem::RunSummary> both_engines(dem::LoadingMode mode, 
                                                          std::string* folder = nullptr) {
   dem::DemScene scene = small_scene(mode);
   scene.run.strain = strain;
+  // The engines are compared by their means within their errors, which the autocorrelation
+  // time makes honest however short the run; 8 strains of this 16 d layer hold 11-18
+  // independent porosity samples, fewer than the default 20 a reference run must have.
+  scene.run.steady_min_samples = 10;
   const dem::ShearRun start = dem::start_shear(scene, prepared_sample(), 1);
   dem::RunObserver none;
   dem::ShearRun own = start;
@@ -184,11 +189,11 @@ double combined(double a, double b) { return std::sqrt(a * a + b * b); }
 TEST(LammpsEngine, RateControlledFrictionAndPorosityAgree) {
   std::string folder;
   const auto [own, other] = both_engines(dem::LoadingMode::rate, 8.0, "rbc-steady", &folder);
-  EXPECT_EQ(std::string(dem::to_string(own.state)), "steady");
-  EXPECT_EQ(std::string(dem::to_string(other.state)), "steady");
-  EXPECT_NEAR(other.inertial_number, own.inertial_number, 0.02 * own.inertial_number);
-  EXPECT_NEAR(other.friction, own.friction, 3 * combined(own.friction_err, other.friction_err) + 0.01);
-  EXPECT_NEAR(other.porosity, own.porosity, 3 * combined(own.porosity_err, other.porosity_err) + 0.002);
+  EXPECT_EQ(std::string(dem::to_string(own.state)), "steady") << own.reason;
+  EXPECT_EQ(std::string(dem::to_string(other.state)), "steady") << other.reason;
+  EXPECT_NEAR(other.inertial_number.value, own.inertial_number.value, 0.02 * own.inertial_number.value);
+  EXPECT_NEAR(other.friction.value, own.friction.value, 3 * combined(own.friction.error, other.friction.error) + 0.01);
+  EXPECT_NEAR(other.porosity.value, own.porosity.value, 3 * combined(own.porosity.error, other.porosity.error) + 0.002);
   EXPECT_EQ(other.velocity_x.size(), own.velocity_x.size());
 
   // The converter's contacts against LAMMPS' own sum of forces on the top wall: the contact
@@ -247,10 +252,10 @@ TEST(LammpsEngine, RateControlledFrictionAndPorosityAgree) {
 TEST(LammpsEngine, StressControlledInertialNumberAndPorosityAgree) {
   const auto [own, other] = both_engines(dem::LoadingMode::stress, 8.0, "sbc-steady");
   EXPECT_NE(std::string(dem::to_string(other.state)), "failed");
-  EXPECT_DOUBLE_EQ(other.friction, 0.36);
-  EXPECT_NEAR(other.inertial_number, own.inertial_number,
-              3 * combined(own.inertial_number_err, other.inertial_number_err) + 0.05 * own.inertial_number);
-  EXPECT_NEAR(other.porosity, own.porosity, 3 * combined(own.porosity_err, other.porosity_err) + 0.002);
+  EXPECT_DOUBLE_EQ(other.friction.value, 0.36);
+  EXPECT_NEAR(other.inertial_number.value, own.inertial_number.value,
+              3 * combined(own.inertial_number.error, other.inertial_number.error) + 0.05 * own.inertial_number.value);
+  EXPECT_NEAR(other.porosity.value, own.porosity.value, 3 * combined(own.porosity.error, other.porosity.error) + 0.002);
 }
 
 }  // namespace
