@@ -30,6 +30,23 @@ void zero_motion(System& s) {
   s.top.vx = s.top.vy = 0.0;
 }
 
+/// 6. The slow pre-shear: from the pre-shear's I down to preshear_slow_inertial_number,
+///    geometrically over the first 60% of preshear_slow_strain (the wall velocity set anew
+///    every 0.005 strain), then at that I for the rest. The porosity follows Eq. 8 down to its
+///    quasistatic value; a strain of ~0.1 per decade of I suffices for it to relax.
+void slow_preshear(System& s, const SampleSpec& spec, double thickness) {
+  if (spec.preshear_slow_inertial_number <= 0 || spec.preshear_slow_strain <= 0) return;
+  const double total = spec.preshear_slow_strain, falling = 0.6 * total, piece = 0.005;
+  const double ratio = spec.preshear_slow_inertial_number / spec.preshear_inertial_number;
+  for (double done = 0.0; done < total; done += piece) {
+    const double progress = std::min(1.0, (done + 0.5 * piece) / falling);
+    const double I = spec.preshear_inertial_number * std::pow(ratio, progress);
+    s.loading.wall_velocity = units::wall_velocity_for(I, thickness, spec.preparation_stress);
+    const auto steps = static_cast<std::uint64_t>(std::ceil(piece * thickness / (s.loading.wall_velocity * s.dt)));
+    for (std::uint64_t k = 0; k < steps; ++k) step(s);
+  }
+}
+
 }  // namespace
 
 std::uint64_t settle(System& s, double normal_stress, double damping, std::uint64_t max_steps) {
@@ -174,6 +191,7 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
     s.top.vx = s.loading.wall_velocity;
     const auto steps = static_cast<std::uint64_t>(spec.preshear_strain * thickness / (s.loading.wall_velocity * s.dt));
     for (std::uint64_t k = 0; k < steps; ++k) step(s);
+    slow_preshear(s, spec, thickness);
     s.loading.wall_velocity = 0.0;
     s.top.vx = 0.0;
     settle(s, spec.preparation_stress, 0.05, 200000);
@@ -185,14 +203,14 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   s.step = 0;
   initialise_forces(s);
   const double phi = prepared_porosity(s);
-  const double tolerance = options.tolerance_for(spec.layer.thickness);
-  if (!(std::abs(phi - options.dense_porosity) <= tolerance)) {
+  const double L = spec.layer.length, H = spec.layer.thickness;
+  if (!options.accepts(L, H, phi)) {
     char why[320];
     std::snprintf(why, sizeof why,
                   "sample preparation (L = %g, H = %g, seed %llu) ended at porosity %.4f, outside the dense-state "
-                  "band %.3f +- %.3f; the sample is not used",
-                  spec.layer.length, spec.layer.thickness, static_cast<unsigned long long>(spec.seed), phi,
-                  options.dense_porosity, tolerance);
+                  "band [%.4f, %.4f] (phi_qs = %.4f); the sample is not used",
+                  L, H, static_cast<unsigned long long>(spec.seed), phi, options.lowest(L, H), options.highest(L, H),
+                  options.dense_porosity);
     throw PreparationFailed(why);
   }
   return s;

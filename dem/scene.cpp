@@ -70,6 +70,12 @@ void validate(const DemScene& scene) {
           scene.sample.preshear_strain, "[0, 100]");
   require(scene.sample.preshear_inertial_number > 0 && scene.sample.preshear_inertial_number <= 0.3,
           "layer.preshear_inertial_number", scene.sample.preshear_inertial_number, "(0, 0.3]");
+  const double slow = scene.sample.preshear_slow_inertial_number;
+  require(slow == 0 || (slow >= 1e-5 && slow <= scene.sample.preshear_inertial_number),
+          "layer.preshear_slow_inertial_number", slow,
+          "0 (no slow pre-shear) or [1e-5, layer.preshear_inertial_number] (below 1e-5 it takes > 1e8 steps)");
+  require(scene.sample.preshear_slow_strain >= 0 && scene.sample.preshear_slow_strain <= 10,
+          "layer.preshear_slow_strain", scene.sample.preshear_slow_strain, "[0, 10]");
 
   const auto& load = scene.loading;
   require(load.normal_stress > 0 && load.normal_stress <= 1e-1, "loading.normal_stress", load.normal_stress,

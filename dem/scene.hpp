@@ -28,6 +28,11 @@ struct SampleSpec {
   double preparation_stress = 1e-4;  ///< N during compaction and pre-shear
   double preshear_strain = 2.0;      ///< strain of the pre-shear that ends preparation (0: none)
   double preshear_inertial_number = 1e-2;
+  /// Then the slow pre-shear that brings the sample to the dense, quasistatic state (the paper
+  /// pre-shears at V = 1e-6): the rate falls geometrically from preshear_inertial_number to
+  /// this I over the first 60% of preshear_slow_strain and stays there for the rest (0: none).
+  double preshear_slow_inertial_number = 1e-3;
+  double preshear_slow_strain = 0.5;
 };
 
 struct LoadingSpec {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The DEM campaigns behind docs/validation.md's sections (walls, RBC and SBC at the paper's
-# scale, thickness, normal stress, system size, thick quasistatic layers) and docs/lammps.md's
+# scale, system size) and docs/lammps.md's
 # two-engine table, then their tables and figures. Resumable: finished scenes are never
 # rerun (their results are committed under data/), so on a fresh clone this only redraws.
 # Usage: scripts/campaigns.sh [GOUGE]        (all three from scratch: ~1.5 h on one core)
@@ -21,12 +21,12 @@ unfinished ones resume from their committed checkpoints):
                        (measured: N = 1e-6, mu = 0.27 alone 1.0 h, I = 3e-3; the cost goes as 1 / (I sqrt(N)))
   data/sbc_thickness   10 SBC runs, H = 24, 48 (L = 48) and 5 at H = 192 (L = 96), N = 1e-3  ~1 h
   data/engines_rbc      3 RBC runs by gouge and by LAMMPS, H = 32, N = 1e-3               ~0.3 h
-  data/thickness, normal_stress, system_size, lowI_H96 (older, spacing 1.0)  ~1.5 h
+  data/system_size     4 RBC runs (spacing 1.5)                                   ~0.3 h
+  (data/superseded/: older campaigns, not rerun; data/superseded/README.md)
 EST
 for s in data/walls/sweep.toml data/rbc_H96/sweep_high.toml data/rbc_H96/sweep_mid.toml data/rbc_H96/sweep_low.toml data/rbc_H96/sweep_width.toml \
   data/sbc_yield/sweep.toml data/sbc_H96/sweep.toml data/sbc_thickness/h192.toml data/sbc_thickness/thin.toml \
-  data/engines_rbc/gouge.toml data/engines_rbc/lammps.toml data/thickness/sweep.toml \
-  data/normal_stress/sweep.toml data/system_size/sweep.toml data/lowI_H96/sweep.toml; do
+  data/engines_rbc/gouge.toml data/engines_rbc/lammps.toml data/system_size/sweep.toml; do
   "$gouge" sweep "$s" --quiet
 done
 /usr/bin/python3 scripts/walls_table.py data/walls/runs > data/walls/table.md
@@ -36,19 +36,6 @@ PYTHONPATH=build/python /usr/bin/python3 scripts/rbc_campaign.py "$gouge" > /dev
 PYTHONPATH=build/python /usr/bin/python3 scripts/sbc_campaign.py "$gouge" > /dev/null
 # Both DEM engines on three RBC points (docs/lammps.md).
 /usr/bin/python3 scripts/engines_table.py > /dev/null
-/usr/bin/python3 scripts/thickness_table.py data/thickness/runs "$gouge" > data/thickness/table.md
-"$gouge" plot data/thickness/runs/scene*.h5 --laws data/thickness/fit.toml --sweep data/example/sweep_thickness/table.csv \
-  -o docs/figures/thickness
-# c_N of Eq. 6 at each N alone and over all three (H = 48: data/thickness scenes 10-14 are N = 1e-3).
-{
-  for set in "data/normal_stress/runs/scene[012].h5" "data/normal_stress/runs/scene[345].h5" \
-    "data/thickness/runs/scene1[0-4].h5" "data/normal_stress/runs/scene*.h5 data/thickness/runs/scene1[0-4].h5"; do
-    # shellcheck disable=SC2086
-    echo "$set: $("$gouge" fit $set -o /tmp/gouge_cN.toml 2>/dev/null | grep -o 'c_N=[0-9.]*') \
-      $(grep -A0 '^c_N_ci95' /tmp/gouge_cN.toml)"
-  done
-} > data/normal_stress/c_N.txt
-"$gouge" plot data/normal_stress/runs/scene*.h5 data/thickness/runs/scene1[0-4].h5 -o docs/figures/normal_stress
 "$gouge" plot data/system_size/runs/scene*.h5 --precision data/example/precision.csv -o docs/figures/system_size
-"$gouge" fit data/lowI_H96/runs/scene*.h5 -o data/lowI_H96/fit.toml || true  # two RBC points: laws need four
-"$gouge" plot data/lowI_H96/runs/scene*.h5 -o docs/figures/lowI_H96
+# The reference statistics after judging every result again (docs/validation.md, stats section).
+/usr/bin/python3 scripts/stats_report.py "$gouge"

@@ -62,15 +62,10 @@ def load_runs():
 
 def fit(paths, out):
     text = subprocess.run([GOUGE, "fit", *paths, "-o", out], capture_output=True, text=True)
-    if text.returncode != 0:
+    if text.returncode not in (0, 1):  # 1: written, but no law could be fitted (too few steady runs)
         raise SystemExit(f"gouge fit failed: {text.stderr}")
     with open(out, "rb") as f:
         return tomllib.load(f)
-
-
-def overlaps(value, ci, paper):
-    p, e = paper
-    return ci[0] <= p + e and ci[1] >= p - e
 
 
 def fmt(x, digits=4):
@@ -232,7 +227,7 @@ def section(runs, fit_all, fit_N3, ic_fit):
              f"{len(runs)} RBC runs at H = 96 (walls.spacing 1.2): L = 48 unless stated, N = 1e-4 and 1e-3, "
              f"I = 1e-4 .. 0.1; below I = 1e-3 three seeds per point. {len(used)} steady runs at L = 48 enter the "
              f"fits; the others are listed with their state in data/rbc_H96/table.md. Errors: each run's "
-             f"time-batch error plus, in quadrature, the sample-to-sample scatter of the {replicates} replicate "
+             f"standard error (integrated autocorrelation time) plus, in quadrature, the sample-to-sample scatter of the {replicates} replicate "
              f"groups ({f.get('replicate_runs', 0)} runs; friction {f.get('sample_scatter_friction', 0):.4f}, "
              f"porosity {f.get('sample_scatter_porosity', 0):.5f}). Intervals are 95%.",
              "",
@@ -243,8 +238,11 @@ def section(runs, fit_all, fit_N3, ic_fit):
         ci = law.get(key + "_ci95")
         b = fit_N3["laws"].get(key)
         cib = fit_N3["laws"].get(key + "_ci95")
-        verdict = "consistent (intervals overlap)" if a is not None and overlaps(a, ci, p) else \
-            "differs (intervals do not overlap)" if a is not None else "not fitted"
+        # gouge fit's own verdict (fit file [paper]): consistent only when the misfit-scaled
+        # interval overlaps the paper's and is at most 3x as wide.
+        judged = fit_all.get("paper", {}).get(key, {})
+        verdict = f"{judged.get('verdict', 'not fitted')} ({judged.get('width_ratio', 0):.1f}x the paper's width)" \
+            if a is not None else "not fitted"
         both = f"{a:.4g} [{ci[0]:.4g}, {ci[1]:.4g}]" if a is not None else "not fitted"
         only = f"{b:.4g} [{cib[0]:.4g}, {cib[1]:.4g}]" if b is not None else "not fitted"
         lines.append(f"| {key} | {p[0]:g} +- {p[1]:g} | {both} | {only} | {verdict} |")
@@ -325,19 +323,6 @@ def section(runs, fit_all, fit_N3, ic_fit):
               f"rises as I falls; at I = 5e-4 .. 1e-3 it is {min(mid):.2f} .. {max(mid):.2f} (the other frames "
               "hold 80% of the jump in more than 0.6 H: wide or several shear zones). The COM spread separates "
               f"the ends without overlap: >= {com_low:.3f} below 1e-3, <= {com_high:.3f} at or above 1e-2."]
-    # The same measure on the SBC runs there are (older campaigns: walls of spacing 1.0, H = 16-192).
-    sbc = []
-    for path in sorted(glob.glob("data/thickness/runs/scene*.h5") + glob.glob("data/normal_stress/runs/scene*.h5")):
-        r = gouge.read(path)
-        if r.snapshot_velocity is not None and r.state in ("steady", "transient"):
-            sbc.append((path, tomllib.loads(r.scene)["layer"]["thickness"], gouge.localization(r)["banded_fraction"]))
-    if sbc:
-        over = [(p, H, b) for p, H, b in sbc if b > 0.1]
-        lines += ["", f"SBC (data/thickness, data/normal_stress: {len(sbc)} runs, older walls, H = "
-                  f"{min(h for _, h, _ in sbc):g} .. {max(h for _, h, _ in sbc):g}): banded share <= 0.10 in "
-                  f"{len(sbc) - len(over)} of {len(sbc)} runs" +
-                  ("; above it: " + ", ".join(f"{os.path.relpath(p)} (H = {H:g}: {b:.2f})" for p, H, b in over)
-                   if over else "") + ". SBC at H = 96 with the calibrated walls: not run yet."]
     # Band porosity.
     b = f
     lines += ["", f"**Porosity inside and outside fast zones** (Fig. 9b: docs/figures/rbc_H96/fig9b_band_porosity.png). "
@@ -368,7 +353,7 @@ def section(runs, fit_all, fit_N3, ic_fit):
                 z.append(("phi", r["I_set"], (r["phi"] - q["phi"]) / np.hypot(r["phi_err"], q["phi_err"])))
         if z:
             worst = max(abs(v) for _, _, v in z)
-            lines += ["", "L = 96 minus L = 48, in batch standard errors: " +
+            lines += ["", "L = 96 minus L = 48, in standard errors: " +
                       ", ".join(f"{k} at I = {I:.0e}: {v:+.1f}" for k, I, v in z) + ". " +
                       ("No L dependence is resolved (all within 2 standard errors, one sample each), so L = 48 "
                        "stands for the paper's L = 96 in mu and phi." if worst < 2 else

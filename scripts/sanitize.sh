@@ -16,10 +16,10 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp  # leaks inside libhd
 # The unit tests under the sanitizers: all continuum and coupling tests, and the DEM tests that
 # do not prepare large samples (the rest run unsanitized in the main suite).
 build-asan/tests/continuum_tests --gtest_brief=1
-# (less the two long runs of both DEM engines; the LAMMPS readers and the deck's step check stay)
-build-asan/tests/coupling_tests --gtest_brief=1 --gtest_filter='-LammpsEngine.*Agree'
+# (less the two long runs of both DEM engines and the verdict's DEM runs; the LAMMPS readers and the deck's step check stay)
+build-asan/tests/coupling_tests --gtest_brief=1 --gtest_filter='-LammpsEngine.*Agree:RunVerdict.*'
 build-asan/tests/dem_tests --gtest_brief=1 \
-  --gtest_filter='ContactLaw.*:SizeDistribution.*:SteadyState.*:SlabGeometry.*:NeighbourList.*:SpatialSort.*:ShearRun.EveryGrain*'
+  --gtest_filter='ContactLaw.*:SizeDistribution.*:SteadyState.*:TimeSeries.*:SteadyVerdict.*:SlabGeometry.*:NeighbourList.*:SpatialSort.*:ShearRun.EveryGrain*'
 # Fuzz smoke: each target from its committed seeds for a few seconds, on a scratch copy of the
 # corpus (new inputs it finds are not written into the repository).
 for target in scene fit_file checkpoint result; do

@@ -89,7 +89,7 @@ def fit_c_n(points, law, k=0.3):
 
 def gouge_fit(paths, out):
     text = subprocess.run([GOUGE, "fit", *paths, "-o", out], capture_output=True, text=True)
-    if text.returncode != 0:
+    if text.returncode not in (0, 1):  # 1: written, but no law could be fitted
         raise SystemExit(f"gouge fit failed: {text.stderr}")
     with open(out, "rb") as f:
         return tomllib.load(f)
@@ -346,26 +346,6 @@ def thick_verdict(runs):
         lines.append(f"  Largest departure from H = 96: {100 * max(dev):.0f}% over {len(dev)} pairs. The paper (Fig. "
                      "8a): thin layers flow faster at a given mu, most near mu_qs, and the H dependence fades once "
                      "the layer holds a bulk between its tails.")
-    # The older campaign (walls of spacing 1.0, data/thickness) on the same measure.
-    old_cell = {}
-    for r in load("data/thickness/runs/scene*.h5"):
-        if r["state"] in ("steady", "transient"):
-            old_cell[(r["scene"]["layer"]["thickness"], round(r["mu"], 3))] = r["I"]
-    old_ratios = [(h, mu, old_cell[(h, mu)] / old_cell[(96, mu)]) for (h, mu) in sorted(old_cell)
-                  if h in (16, 24) and (96, mu) in old_cell]
-    if old_ratios:
-        lines.append("- The older campaign with walls of spacing 1.0 (data/thickness, same N) on the same measure: "
-                     + ", ".join(f"H = {h:g} / 96 = {q:.2f} at mu = {mu:.3f}" for h, mu, q in old_ratios) + ".")
-        if max(q for _, _, q in old_ratios) > 1 + 2 * max(dev):
-            def slip(rs):
-                return np.median([0.5 * (r["result"].summary["slip_bottom"] + r["result"].summary["slip_top"])
-                                  for r in rs if r["state"] in ("steady", "transient")])
-            new_slip = slip([r for r in runs if r["N"] == 1e-3])
-            old_slip = slip(load("data/thickness/runs/scene*.h5"))
-            lines.append(f"  With the calibrated walls the thin layers' excess rate is gone; the first grain layer "
-                         f"lags its wall by {100 * new_slip:.1f}% of V here (median) against {100 * old_slip:.1f}% "
-                         "with the spacing-1.0 walls: in gouge's DEM the thickness effect of Fig. 8 comes with "
-                         "the walls' slip.")
     return lines
 
 
@@ -591,13 +571,15 @@ def main():
     tails = fit_tails["fit"]
     if tails.get("tail_scaling_status") == "converged":
         e = tails["tail_exponent_err"]
+        lo, hi = tails.get("tail_friction_excess_range", [float("nan")] * 2)
         out.append(f"Tails (`gouge fit` over the RBC runs of data/rbc_H96 and every steady SBC run above, "
-                   f"data/sbc_thickness/fit.toml): a tail is the shear rate's excess over "
-                   f"the middle-half rate, fitted as an exponential from its wall over at least 5 slabs (within "
-                   f"0.4 H), and counts when its decay length is at most H/8, so that a bulk remains between the "
-                   f"two tails; {tails['tails']} tails. xi = A (mu - mu_qs)^-alpha "
-                   f"fits alpha = {tails['tail_exponent']:.2f} [{tails['tail_exponent'] - 1.96 * e:.2f}, "
-                   f"{tails['tail_exponent'] + 1.96 * e:.2f}] (95%); the paper 0.4-0.5.")
+                   f"data/sbc_thickness/fit.toml): at each wall the shear rate is fitted as a bulk level plus an "
+                   f"exponential over the half of the layer nearer that wall, both together and with the "
+                   f"profile's errors, with no cut on the decay length; {tails['tails']} tails "
+                   f"({tails.get('tails_resolved', 0)} resolved), mu - mu_qs from {lo:.3g} to {hi:.3g}. "
+                   f"xi = A (mu - mu_qs)^-alpha fits alpha = {tails['tail_exponent']:.2f} "
+                   f"[{tails['tail_exponent'] - 1.96 * e:.2f}, {tails['tail_exponent'] + 1.96 * e:.2f}] (95%): "
+                   f"{tails.get('tail_exponent_verdict', '')}; the paper 0.4-0.5.")
     else:
         out.append(f"Tails: the scaling fit did not converge ({tails.get('tails', 0)} tails).")
     n_tails = figure_tails(thick_runs, law["mu_qs"])

@@ -7,7 +7,7 @@ import glob, os, subprocess, sys, tempfile
 import h5py
 import numpy as np
 
-runs_dir = sys.argv[1] if len(sys.argv) > 1 else "data/thickness/runs"
+runs_dir = sys.argv[1] if len(sys.argv) > 1 else "data/superseded/thickness/runs"
 gouge = sys.argv[2] if len(sys.argv) > 2 else "build/coupling/gouge"
 paths = sorted(glob.glob(os.path.join(runs_dir, "scene*.h5")), key=lambda p: int(os.path.basename(p)[5:-3]))
 tmp = tempfile.mkdtemp()

@@ -6,6 +6,7 @@ add_executable(dem_tests
   dem/measurements_test.cpp
   dem/shear_run_test.cpp
   dem/size_distribution_test.cpp
+  dem/preparation_version_test.cpp
   dem/steady_state_test.cpp
 )
 target_link_libraries(dem_tests PRIVATE gouge_dem GTest::gtest_main)

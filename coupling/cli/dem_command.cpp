@@ -200,9 +200,11 @@ int run_dem(const DemOptions& o) {
       prep.threads = 1;
       sample = dem::prepare_sample(scene.dem.sample, prep);
       if (!o.quiet)
-        std::fprintf(stderr, "prepared sample: H = %.3f, porosity %.4f (dense-state band %.3f +- %.3f)\n",
-                     sample.thickness(), dem::prepared_porosity(sample), prep.dense_porosity,
-                     prep.tolerance_for(scene.dem.sample.layer.thickness));
+        std::fprintf(stderr, "prepared sample: H = %.3f, porosity %.4f (dense-state band [%.4f, %.4f], phi_qs %.4f)\n",
+                     sample.thickness(), dem::prepared_porosity(sample),
+                     prep.lowest(scene.dem.sample.layer.length, scene.dem.sample.layer.thickness),
+                     prep.highest(scene.dem.sample.layer.length, scene.dem.sample.layer.thickness),
+                     prep.dense_porosity);
       io::save_sample(sample_path, sample);
     }
     run = dem::start_shear(scene.dem, std::move(sample), threads);

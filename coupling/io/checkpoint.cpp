@@ -287,6 +287,8 @@ std::string sample_cache_path(const dem::SampleSpec& spec, const std::string& ca
   key.put(spec.preparation_stress);
   key.put(spec.preshear_strain);
   key.put(spec.preshear_inertial_number);
+  key.put(spec.preshear_slow_inertial_number);
+  key.put(spec.preshear_slow_strain);
   key.put(checkpoint_version);
   key.put(dem::preparation_version);
   char name[64];

@@ -161,12 +161,15 @@ Scene scene_from_table(const toml::table& root) {
   const toml::table* layer = subtable(root, "layer");
   if (layer)
     check_keys(*layer, "layer.",
-               {"length", "thickness", "preparation_stress", "preshear_strain", "preshear_inertial_number"});
+               {"length", "thickness", "preparation_stress", "preshear_strain", "preshear_inertial_number",
+                "preshear_slow_inertial_number", "preshear_slow_strain"});
   read_number(layer, "layer.", "length", sample.layer.length);
   read_number(layer, "layer.", "thickness", sample.layer.thickness);
   read_number(layer, "layer.", "preparation_stress", sample.preparation_stress);
   read_number(layer, "layer.", "preshear_strain", sample.preshear_strain);
   read_number(layer, "layer.", "preshear_inertial_number", sample.preshear_inertial_number);
+  read_number(layer, "layer.", "preshear_slow_inertial_number", sample.preshear_slow_inertial_number);
+  read_number(layer, "layer.", "preshear_slow_strain", sample.preshear_slow_strain);
 
   const toml::table* walls = subtable(root, "walls");
   if (walls) {
@@ -423,7 +426,9 @@ std::string to_toml(const Scene& s) {
                     {"thickness", sample.layer.thickness},
                     {"preparation_stress", sample.preparation_stress},
                     {"preshear_strain", sample.preshear_strain},
-                    {"preshear_inertial_number", sample.preshear_inertial_number}};
+                    {"preshear_inertial_number", sample.preshear_inertial_number},
+                    {"preshear_slow_inertial_number", sample.preshear_slow_inertial_number},
+                    {"preshear_slow_strain", sample.preshear_slow_strain}};
   toml::table walls;
   if (sample.walls.touching)
     walls.insert("spacing", "touching");

@@ -54,12 +54,15 @@ grep -Eq "state=(steady|transient)" "$dir/t.txt" || fail "solve --transient: $(c
 import h5py, sys; f = h5py.File(sys.argv[1]); n = f['series/time'].size
 assert n > 10 and f['series/friction_boundary'].size == n, n" "$dir/t.h5" || fail "solve --transient: no series"
 
-# fit --bootstrap: percentile intervals that hold the estimate.
-"$gouge" fit "$source_dir"/data/example/rbc_I*.h5 --bootstrap 50 -o "$dir/fit.toml" > /dev/null 2>&1 || fail "fit --bootstrap"
+# fit --bootstrap over the reference RBC runs (the steady ones enter): the three intervals of
+# each parameter, the quoted one never narrower than the stated-error one.
+"$gouge" fit "$source_dir"/data/rbc_H96/runs_*/*.h5 --bootstrap 50 -o "$dir/fit.toml" > /dev/null 2>&1 || fail "fit --bootstrap"
 /usr/bin/python3 -c "
 import tomllib, sys; laws = tomllib.load(open(sys.argv[1], 'rb'))['laws']
 for k in ('mu_qs', 'mu_a', 'mu_b'):
-    lo, hi = laws[k + '_ci95']; assert lo <= laws[k] <= hi, (k, lo, laws[k], hi)" "$dir/fit.toml" || fail "fit --bootstrap intervals"
+    lo, hi = laws[k + '_ci95']; assert lo <= laws[k] <= hi, (k, lo, laws[k], hi)
+    slo, shi = laws[k + '_ci95_stated']; assert hi - lo >= shi - slo, (k, lo, hi, slo, shi)
+    blo, bhi = laws[k + '_ci95_bootstrap']; assert blo < bhi, (k, blo, bhi)" "$dir/fit.toml" || fail "fit --bootstrap intervals"
 
 # plot with the fitted laws, a thickness sweep and a stability map.
 "$gouge" plot "$source_dir"/data/example/rbc_I*.h5 --laws "$source_dir/data/example/fit.toml" \

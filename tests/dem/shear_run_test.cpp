@@ -182,14 +182,14 @@ TEST(ShearRun, StressRunStartsAtTheGivenInertialNumber) {
 }
 
 TEST(Preparation, SampleIsDenseAndRelaxed) {
-  const System& s = testing::small_layer(24.0, 16.0);
-  // Compaction reaches random close packing (~0.16); the pre-shear brings the sample to
-  // the porosity of slow shear, phi_qs = 0.186 (Eq. 8), within the scatter of a small sample
-  // (+-0.01 for ~400 grains with 3 d excluded at each wall).
-  const double phi = global_porosity(s, 3.0);
-  EXPECT_NEAR(phi, 0.186, 0.01);
-  EXPECT_NEAR(s.thickness(), 16.0, 2.0);
-  EXPECT_LT(s.last_contacts.max_overlap, 1e-3);
+  // The paper's dense start: compaction reaches random close packing (~0.16), the pre-shear
+  // the critical state of I = 1e-2 (~0.190), and the slow pre-shear down to I = 1e-3 brings the
+  // sample to gouge's phi_qs = 0.1865 within 0.003 (L = 48, H = 24: 1100 grains, 48 x 12 d
+  // measured; its porosity scatters by ~0.001 between seeds, measured 0.1864 and 0.1866).
+  const System& s = testing::small_layer(48.0, 24.0, 1);
+  EXPECT_NEAR(prepared_porosity(s), 0.1865, 0.003);
+  EXPECT_NEAR(s.thickness(), 24.0, 2.0);
+  EXPECT_LT(s.last_contacts.max_overlap, 1e-3);  // relaxed: overlaps of the static load only
 }
 
 TEST(ShearRun, AdoptedSampleKeepsEverySpring) {
@@ -319,8 +319,8 @@ TEST(Preparation, ReachesTheDenseStateAtSeveralShapes) {
   for (const auto& [length, thickness] : {std::pair{24.0, 16.0}, std::pair{40.0, 8.0}, std::pair{12.0, 40.0}}) {
     const System& s = testing::small_layer(length, thickness, 11);
     const PreparationOptions band;
-    EXPECT_NEAR(prepared_porosity(s), band.dense_porosity, band.tolerance_for(thickness))
-        << length << " x " << thickness;
+    EXPECT_TRUE(band.accepts(length, thickness, prepared_porosity(s)))
+        << length << " x " << thickness << ": " << prepared_porosity(s);
     EXPECT_NEAR(s.thickness(), thickness, 0.1 * thickness) << length << " x " << thickness;
   }
 }

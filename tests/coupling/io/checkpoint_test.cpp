@@ -194,6 +194,8 @@ TEST(SampleCache, ADifferentSeedSizeWallOrLawNeverSharesAFile) {
   vary("size_width", [](dem::SampleSpec& s) { s.sizes.width *= 0.5; });
   vary("preparation_stress", [](dem::SampleSpec& s) { s.preparation_stress *= 2; });
   vary("preshear_strain", [](dem::SampleSpec& s) { s.preshear_strain += 1; });
+  vary("preshear_slow_inertial_number", [](dem::SampleSpec& s) { s.preshear_slow_inertial_number *= 2; });
+  vary("preshear_slow_strain", [](dem::SampleSpec& s) { s.preshear_slow_strain += 0.1; });
   std::set<std::string> seen{base_path};
   for (const auto& [what, spec] : variants) {
     const std::string path = io::sample_cache_path(spec, dir);

@@ -46,8 +46,16 @@ dem::DemScene small_scene(dem::LoadingMode mode) {
   return scene;
 }
 
+/// The sample both engines shear. Without the slow pre-shear: the sample then starts near the
+/// flow state of I = 0.1 (porosity ~0.19 rather than the dense ~0.187), so that 8 strains are
+/// mostly steady flow; the engines are compared on the flow, not on the dilation out of a
+/// dense start (measured: from the dense start 8 strains kept 870 samples, 6.8 independent).
 const dem::System& prepared_sample() {
-  static const dem::System sample = dem::prepare_sample(small_scene(dem::LoadingMode::rate).sample);
+  static const dem::System sample = [] {
+    dem::SampleSpec spec = small_scene(dem::LoadingMode::rate).sample;
+    spec.preshear_slow_strain = 0.0;
+    return dem::prepare_sample(spec);
+  }();
   return sample;
 }
 

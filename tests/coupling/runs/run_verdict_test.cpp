@@ -106,6 +106,12 @@ dem::DemScene small_rbc(double strain) {
   return scene;
 }
 
+/// The 24 x 24 sample of small_rbc, prepared once for the tests below.
+const dem::System& small_sample() {
+  static const dem::System sample = dem::prepare_sample(small_rbc(1).sample);
+  return sample;
+}
+
 TEST(RunVerdict, MomentumBalanceHoldsInASteadyRunAndIsNotCheckedInATransientOne) {
   // L = H = 24, I = 0.15: after 12 strains the stress-tensor friction (interior slabs) equals
   // the boundary friction within 3% or 2 combined standard errors (measured 0.411 against
@@ -113,7 +119,7 @@ TEST(RunVerdict, MomentumBalanceHoldsInASteadyRunAndIsNotCheckedInATransientOne)
   // 12 strains hold 12 independent porosity samples, fewer than a reference run's 20: this
   // test of the momentum balance asks for 10 (the verdict's own thresholds are tested in
   // tests/dem/steady_state_test.cpp).
-  const dem::System sample = dem::prepare_sample(small_rbc(12).sample);
+  const dem::System& sample = small_sample();
   dem::RunObserver none;
   dem::DemScene scene = small_rbc(12);
   scene.run.steady_min_samples = 10;
@@ -148,7 +154,7 @@ TEST(RunVerdict, MomentumBalanceHoldsInASteadyRunAndIsNotCheckedInATransientOne)
 
 TEST(RunVerdict, AStoredRunJudgedAgainKeepsItsNumbersAndRelabelsAnOldVerdict) {
   const dem::DemScene scene = small_rbc(4);
-  dem::ShearRun run = dem::start_shear(scene, dem::prepare_sample(scene.sample), 1);
+  dem::ShearRun run = dem::start_shear(scene, small_sample(), 1);
   dem::RunObserver none;
   dem::run_shear(run, none);
   const dem::RunSummary s = dem::summarise(run);
