@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Build gouge and run the demo in about a minute: a DEM shear run, the continuum on the same
+# Build gouge and run the demo in about a minute and a half: a DEM shear run, the continuum on the same
 # scene (gouge compare: friction from the DEM, Eq. 5 and NGF, the profile difference, the wall
 # tails, the regime three ways, the cost of each side), and one figure of the two profiles.
 set -euo pipefail
