@@ -28,8 +28,8 @@ LAW_KEYS = [("mu_qs", "Eq. 5"), ("mu_a", "Eq. 5"), ("mu_b", "Eq. 5"), ("phi_qs",
 
 
 def run_fit(gouge):
-    runs = sorted(glob.glob(f"{ROOT}/data/rbc_H96/runs_*/*.h5") + glob.glob(f"{ROOT}/data/sbc_H96/runs/*.h5"))
-    out = subprocess.run([gouge, "fit", *runs, "-o", f"{ROOT}/{FIT}"], capture_output=True, text=True)
+    runs = sorted(glob.glob("data/rbc_H96/runs_*/*.h5", root_dir=ROOT) + glob.glob("data/sbc_H96/runs/*.h5", root_dir=ROOT))
+    out = subprocess.run([os.path.abspath(gouge), "fit", *runs, "-o", FIT], capture_output=True, text=True, cwd=ROOT)
     if out.returncode not in (0, 1):
         raise SystemExit(f"gouge fit failed: {out.stderr}")
     with open(f"{ROOT}/{FIT}", "rb") as f:
@@ -117,7 +117,8 @@ def preparation_table():
                   key=lambda p: [int(x) if x.isdigit() else x for x in re.split(r"(\d+)", p)])
     for path in logs:
         text = open(path).read()
-        m = re.search(r"prepared sample: H = ([\d.]+), porosity ([\d.]+)", text)
+        m = re.search(r"prepared sample: H = ([\d.]+), porosity ([\d.]+)", text) or \
+            re.search(r"H = ([\d.]+), seed \d+\) ended at porosity ([\d.]+)", text)  # refused by the old band
         g = re.search(r"grains=(\d+)", open(path.replace(".log", ".out")).read()) if os.path.exists(
             path.replace(".log", ".out")) else None
         t = re.search(r"^([\d.]+) s$", text, re.M)  # /usr/bin/time: preparation + 0.01 strain of shear
@@ -126,7 +127,8 @@ def preparation_table():
             rows.append(f"| {name} | not run | | | |")
             continue
         phi = float(m.group(2))
-        rows.append(f"| {name} (H = {float(m.group(1)):.1f}) | {g.group(1) if g else '?'} | {phi:.4f} | "
+        refused = "ended at porosity" in text
+        rows.append(f"| {name} (H = {float(m.group(1)):.1f}){' (refused by the two-sided band then)' if refused else ''} | {g.group(1) if g else '?'} | {phi:.4f} | "
                     f"{phi - 0.1865:+.4f} | {t.group(1) + ' s' if t else '?'} |")
     return rows, len(logs)
 

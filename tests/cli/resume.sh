@@ -19,4 +19,21 @@ s2=$(strain "$dir/r.h5")
 out=$("$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet --resume --set run.strain=0.2 --set loading.normal_stress=1e-3 2>&1)
 rc=$?
 [[ $rc -eq 2 && "$out" == *"scene differs"* ]] || { echo "FAIL: a physics change was not refused (rc $rc): $out"; exit 1; }
-echo "resume: ok ($s1 -> $s2)"
+# run.until_steady across a stop: a run stopped by run.max_time and resumed without it ends
+# where the unbroken run ends, with the same series bit for bit (the chunk boundaries are judged
+# from the stored series, so a resumed run judges at the same samples).
+printf '[layer]\nlength = 12\nthickness = 16\n[loading]\ninertial_number = 5e-2\n[run]\nstrain = 0.1\nmax_strain = 0.3\nuntil_steady = true\ncheckpoint_every = 0.05\n' > "$dir/u.toml"
+"$gouge" dem "$dir/u.toml" -o "$dir/whole.h5" --quiet > /dev/null 2>&1 || { echo "FAIL: until_steady run"; exit 1; }
+"$gouge" dem "$dir/u.toml" -o "$dir/part.h5" --quiet --set run.max_time=150 > /dev/null 2>&1 ||
+  { echo "FAIL: until_steady run with a time limit"; exit 1; }
+out=$("$gouge" dem "$dir/u.toml" -o "$dir/part.h5" --quiet --resume 2>&1) || { echo "FAIL: until_steady resume: $out"; exit 1; }
+/usr/bin/python3 -c "
+import h5py, sys
+a, b = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+assert a['summary'].attrs['strain'] == b['summary'].attrs['strain'], (a['summary'].attrs['strain'], b['summary'].attrs['strain'])
+assert a['summary'].attrs['strain'] > 0.1, a['summary'].attrs['strain']
+for k in ('friction_boundary', 'porosity', 'time'):
+    assert (a['series'][k][:] == b['series'][k][:]).all(), k
+assert a['summary'].attrs['state'] == b['summary'].attrs['state']
+" "$dir/whole.h5" "$dir/part.h5" || { echo "FAIL: until_steady resumed run differs from the unbroken one"; exit 1; }
+echo "resume: ok ($s1 -> $s2; until_steady across a stop)"
