@@ -26,10 +26,13 @@ class OutputObserver : public dem::RunObserver {
   OutputObserver(const DemOptions& o, std::string toml, std::string checkpoint)
       : options_(o), toml_(std::move(toml)), checkpoint_(std::move(checkpoint)), progress_("dem", o.quiet) {}
   void sampled(const dem::ShearRun& run) override {
+    // With run.until_steady the run may go on to its cap: progress is shown against the cap.
+    const double target = run.scene.run.until_steady ? run.scene.run.strain_cap() : run.scene.run.strain;
     char detail[128];
-    std::snprintf(detail, sizeof detail, "strain %.3f/%.3g  t=%.4g  mu=%.3f", run.strain(), run.scene.run.strain,
-                  run.system.time, run.series.back().friction_boundary);
-    progress_.update(std::min(1.0, run.strain() / run.scene.run.strain), detail);
+    std::snprintf(detail, sizeof detail, "strain %.3f/%.3g%s  t=%.4g  mu=%.3f", run.strain(), target,
+                  run.scene.run.until_steady ? " (or steady)" : "", run.system.time,
+                  run.series.back().friction_boundary);
+    progress_.update(std::min(1.0, run.strain() / target), detail);
     if (options_.on_sample) options_.on_sample(run.strain(), run.scene.run.strain, run.series.back().friction_boundary);
   }
   void trajectory_frame(const dem::ShearRun& run) override {
