@@ -24,6 +24,7 @@ add_library(gouge_coupling
   cli/fit_command.cpp
   cli/judge_command.cpp
   cli/progress.cpp
+  cli/stop_signals.cpp
   cli/sweep_command.cpp
   cli/sweep_plan.cpp
   bench/bench_continuum.cpp

@@ -250,6 +250,10 @@ void run_shear(ShearRun& run, RunObserver& observer) {
       advance(s, std::min(run.next_sample_step - s.step - 1, to_check));
       check_overlap();
       check_integrity();
+      if (observer.stop_requested(run)) {
+        account_time();
+        return;
+      }
     }
     step(s, &record);
     check_overlap();
@@ -260,7 +264,7 @@ void run_shear(ShearRun& run, RunObserver& observer) {
       ++run.checkpoints;
       observer.checkpoint(run);
     }
-    if (run.state == RunState::running && !observer.keep_going(run)) break;
+    if (run.state == RunState::running && (!observer.keep_going(run) || observer.stop_requested(run))) break;
   }
   account_time();
 }

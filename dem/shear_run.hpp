@@ -65,6 +65,9 @@ struct RunObserver {
   virtual void checkpoint(const ShearRun&) {}
   /// Return false to end the run early (state stays running; resumable).
   virtual bool keep_going(const ShearRun&) { return true; }
+  /// Asked every integrity_check_steps steps and at each sample: true ends the run there, at a
+  /// whole step (state stays running; a checkpoint taken then resumes bit for bit).
+  virtual bool stop_requested(const ShearRun&) { return false; }
 };
 
 /// Take over a prepared sample for this run: its law, time step, skin and thread split, with

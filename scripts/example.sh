@@ -20,6 +20,8 @@ normal_stress = 1e-4
 inertial_number = 1e-2
 [run]
 strain = 10.0
+until_steady = true
+max_strain = 30.0
 checkpoint_every = 2.0
 TOML
 for I in 1e-2 2e-2 5e-2 1e-1; do

@@ -39,6 +39,7 @@ add_executable(continuum_tests
 target_link_libraries(continuum_tests PRIVATE gouge_continuum GTest::gtest_main)
 gtest_discover_tests(continuum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 add_test(NAME cli_resume_extends COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:gouge>)
+add_test(NAME cli_stop_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stop_signal.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_resume_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_threads.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_stability_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stability_quick.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_h5py_interop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/h5py_interop.sh $<TARGET_FILE:gouge>)

@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "coupling/cli/progress.hpp"
+#include "coupling/cli/stop_signals.hpp"
 #include "coupling/io/checkpoint.hpp"
 #include "coupling/io/scene_file.hpp"
 #include "coupling/io/trajectory_writer.hpp"
@@ -47,6 +49,7 @@ class OutputObserver : public dem::RunObserver {
     io::save_checkpoint(checkpoint_, run, toml_);
     io::write_dem_result(options_.output, toml_, run, dem::summarise(run));
   }
+  bool stop_requested(const dem::ShearRun&) override { return options_.stop_on_signals && StopSignals::requested(); }
   Progress& progress() { return progress_; }
 
  private:
@@ -152,6 +155,10 @@ int run_dem(const DemOptions& o) {
     std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %s\n", version().c_str(), o.scene_path.c_str(),
                  o.output.c_str(), o.threads == 0 ? "auto" : std::to_string(o.threads).c_str());
 
+  // From here on SIGTERM / SIGINT only ask the run to stop (a signal during the preparation
+  // stops it at its first steps, with a checkpoint).
+  std::optional<StopSignals> signals;
+  if (o.stop_on_signals && o.engine == "gouge") signals.emplace();
   dem::ShearRun run;
   if (o.resume && std::filesystem::exists(checkpoint)) {
     std::string stored;
@@ -240,6 +247,14 @@ int run_dem(const DemOptions& o) {
   const dem::RunSummary s = dem::summarise(run);
   io::save_checkpoint(checkpoint, run, toml);
   io::write_dem_result(o.output, toml, run, s);
+  if (o.stop_on_signals && StopSignals::requested() && run.state == dem::RunState::running) {
+    std::fprintf(stderr,
+                 "gouge dem: stopped by %s at strain %.4f (step %llu); checkpoint %s, result %s; continue with "
+                 "--resume\n",
+                 StopSignals::signal_name(), run.strain(), static_cast<unsigned long long>(run.system.step),
+                 checkpoint.c_str(), o.output.c_str());
+    return stopped_exit_status;
+  }
   print_summary(o.output, run, s);
   return 0;
 }

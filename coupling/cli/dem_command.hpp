@@ -24,9 +24,13 @@ struct DemOptions {
   /// Called at every sample with (strain, target strain, boundary friction); may throw to stop
   /// the run (its last checkpoint stays).
   std::function<void(double, double, double)> on_sample;
+  /// SIGTERM / SIGINT stop the run cleanly: checkpoint at that step, exit stopped_exit_status
+  /// (coupling/cli/stop_signals.hpp).
+  bool stop_on_signals = true;
 };
 
-/// Returns the process exit status (0 ok, 1 run failed); throws std::invalid_argument on bad input.
+/// Returns the process exit status (0 ok, 1 run failed, 3 stopped by SIGTERM / SIGINT with a
+/// checkpoint); throws std::invalid_argument on bad input.
 int run_dem(const DemOptions& options);
 
 }  // namespace gouge

@@ -1,8 +1,10 @@
 #include "coupling/cli/sweep_command.hpp"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "coupling/cli/stop_signals.hpp"
 #include "coupling/cli/sweep_mpi.hpp"
 #include "coupling/cli/sweep_plan.hpp"
 #include "coupling/io/checkpoint.hpp"
@@ -51,8 +54,17 @@ int run_dem_sweep_local(const SweepPlan& plan, const SweepOptions& o) {
     if (!std::filesystem::exists(scene_done_marker(plan, i))) pending.push_back(i);
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
-  int failures = 0;
+  int failures = 0, stopped = 0;
+  // SIGTERM / SIGINT: no new scene starts, the running ones are asked to stop (they checkpoint
+  // and exit 3), and the sweep exits 3 once they have; rerunning it resumes them.
+  const StopSignals signals;
+  bool forwarded = false;
   while (next < pending.size() || !running.empty()) {
+    if (StopSignals::requested() && !forwarded) {
+      next = pending.size();
+      for (const auto& [pid, scene] : running) kill(pid, StopSignals::signal_number());
+      forwarded = true;
+    }
     while (next < pending.size() && static_cast<long>(running.size()) < plan.processes) {
       const std::size_t i = pending[next++];
       std::vector<std::string> args{o.self, "dem", plan.scene_path, "-o", scene_result(plan, i).string(), "--quiet"};
@@ -77,11 +89,14 @@ int run_dem_sweep_local(const SweepPlan& plan, const SweepOptions& o) {
     }
     int status = 0;
     const pid_t done = wait(&status);
+    if (done < 0 && errno == EINTR) continue;  // a stop signal: forwarded above
     if (done < 0) break;
     const std::size_t i = running[done];
     running.erase(done);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
       std::ofstream(scene_done_marker(plan, i)) << "ok\n";
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == stopped_exit_status) {
+      ++stopped;
     } else {
       ++failures;
       std::fprintf(stderr, "sweep: %s failed (status %d); rerun the sweep to resume it\n", scene_name(i).c_str(),
@@ -89,6 +104,11 @@ int run_dem_sweep_local(const SweepPlan& plan, const SweepOptions& o) {
     }
   }
   io::write_file_atomically((plan.output / "table.csv").string(), dem_table(plan));
+  if (StopSignals::requested()) {
+    std::fprintf(stderr, "sweep: stopped by %s: %d running scene(s) checkpointed; rerun the sweep to resume\n",
+                 StopSignals::signal_name(), stopped);
+    return failures ? 1 : stopped_exit_status;
+  }
   return report_dem_sweep(plan, failures);
 }
 

@@ -21,6 +21,7 @@
 #include "continuum/laws.hpp"
 #include "coupling/analysis/localization.hpp"
 #include "coupling/cli/dem_command.hpp"
+#include "coupling/cli/stop_signals.hpp"
 #include "coupling/io/result_reader.hpp"
 #include "coupling/io/scene_file.hpp"
 #include "coupling/runs/continuum_run.hpp"
@@ -308,6 +309,13 @@ Result dem(const py::object& scene, const std::string& output, int threads, bool
   }
   if (raised) {
     raised->restore();
+    throw py::error_already_set();
+  }
+  if (status == stopped_exit_status) {
+    // Ctrl-C (or SIGTERM) while the run went on: it stopped cleanly with a checkpoint.
+    PyErr_SetString(
+        PyExc_KeyboardInterrupt,
+        ("gouge.dem: stopped by a signal; checkpoint " + output + ".ckpt written, continue with resume=True").c_str());
     throw py::error_already_set();
   }
   if (status != 0) throw std::runtime_error("gouge.dem: the run failed (see the messages above); " + output);

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# SIGTERM stops a long run cleanly: `gouge dem` writes a checkpoint at that step and its result,
+# names them and exits 3; `--resume` then ends exactly where an unbroken run ends (series bit for
+# bit). A sweep given SIGTERM forwards it to its runs, exits 3, and a rerun finishes them.
+set -u
+gouge=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+export GOUGE_CACHE_DIR="$dir/cache"
+fail() { echo "FAIL: $*"; exit 1; }
+# I = 1e-3 on a 12 x 10 layer: 0.6 strain is ~8e5 steps (~6 s here), checkpoints only at the end;
+# the signal comes 1 s in (a signal while the sample loads stops the run at its first steps).
+printf '[layer]\nlength = 12\nthickness = 10\n[loading]\ninertial_number = 1e-3\n[run]\nstrain = 0.6\ncheckpoint_every = 10\n' > "$dir/s.toml"
+"$gouge" dem "$dir/s.toml" -o "$dir/whole.h5" --quiet > /dev/null 2>&1 || fail "unbroken run"  # prepares the sample
+"$gouge" dem "$dir/s.toml" -o "$dir/part.h5" --quiet > /dev/null 2> "$dir/err" &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[[ $rc -eq 3 ]] || fail "exit status $rc after SIGTERM (want 3): $(cat "$dir/err")"
+grep -q "stopped by SIGTERM" "$dir/err" || fail "no stop message: $(cat "$dir/err")"
+[[ -f "$dir/part.h5.ckpt" && -f "$dir/part.h5" ]] || fail "no checkpoint or result after SIGTERM"
+"$gouge" dem "$dir/s.toml" -o "$dir/part.h5" --quiet --resume > /dev/null 2>&1 || fail "resume after SIGTERM"
+/usr/bin/python3 -c "
+import h5py, sys
+a, b = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+for k in ('time', 'friction_boundary', 'porosity', 'top_velocity_x'):
+    assert (a['series'][k][:] == b['series'][k][:]).all(), k
+assert a['summary'].attrs['steps'] == b['summary'].attrs['steps']
+" "$dir/whole.h5" "$dir/part.h5" || fail "the resumed run differs from the unbroken one"
+
+printf 'scene = "s.toml"\nengine = "dem"\noutput = "sw"\nprocesses = 1\n[grid]\n"run.seed" = [1]\n' > "$dir/sw.toml"
+"$gouge" sweep "$dir/sw.toml" --quiet > /dev/null 2> "$dir/sweep_err" &
+pid=$!
+sleep 1.5
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[[ $rc -eq 3 ]] || fail "sweep exit status $rc after SIGTERM (want 3): $(cat "$dir/sweep_err")"
+grep -q "rerun the sweep to resume" "$dir/sweep_err" || fail "no sweep stop message: $(cat "$dir/sweep_err")"
+[[ -f "$dir/sw/scene0.done" ]] && fail "a stopped scene was marked done"
+"$gouge" sweep "$dir/sw.toml" --quiet > /dev/null 2>&1 || fail "sweep rerun"
+[[ -f "$dir/sw/scene0.done" ]] || fail "the resumed scene is not done"
+echo "stop_signal: ok"
