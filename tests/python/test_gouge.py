@@ -251,3 +251,24 @@ def test_dem_runs_in_process_with_progress_and_can_be_stopped(tmp_path):
 
     with pytest.raises(Stop):
         gouge.dem(scene, output=str(tmp_path / "stopped.h5"), cache_dir=str(tmp_path), progress=stop)
+
+
+def test_dem_stopped_by_sigint_checkpoints_and_raises_keyboard_interrupt(tmp_path):
+    # Ctrl-C during gouge.dem (here SIGINT to a child interpreter 1 s into a ~6 s run): the run
+    # stops within 100 steps with a checkpoint at that step, and Python sees KeyboardInterrupt
+    # naming it; the checkpoint then resumes to the end.
+    scene = {"layer": {"length": 12, "thickness": 10},
+             "loading": {"mode": "rate", "inertial_number": 1e-3, "normal_stress": 1e-4},
+             "run": {"strain": 0.6, "checkpoint_every": 10}}
+    gouge.dem(dict(scene, run={"strain": 1e-3}), output=str(tmp_path / "prep.h5"), cache_dir=str(tmp_path))
+    code = ("import gouge, sys; gouge.dem(" + repr(scene) + ", output=sys.argv[1], cache_dir=sys.argv[2])")
+    child = subprocess.Popen(["/usr/bin/python3", "-c", code, str(tmp_path / "run.h5"), str(tmp_path)],
+                             stderr=subprocess.PIPE, text=True, env=os.environ)
+    time.sleep(1.0)
+    child.send_signal(2)
+    _, err = child.communicate(timeout=120)
+    assert child.returncode != 0
+    assert "KeyboardInterrupt" in err and "checkpoint" in err, err
+    assert os.path.exists(tmp_path / "run.h5.ckpt")
+    r = gouge.dem(scene, output=str(tmp_path / "run.h5"), cache_dir=str(tmp_path), resume=True)
+    assert r.summary["strain"] >= 0.6
