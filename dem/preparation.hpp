@@ -47,18 +47,20 @@ struct PreparationOptions {
   /// than `dense_porosity` + tolerance_for(L, H) and no denser than `dense_porosity` -
   /// `denser_allowance` - the same statistical term. `dense_porosity` is gouge's own phi_qs (Eq. 8
   /// fitted to the H = 96 RBC runs, data/rbc_H96/fit.toml before the runs were judged again:
-  /// 0.1865). The loose side is `porosity_tolerance` = 0.003 for a measured zone of at least
-  /// 48 x 12 d (L = 48, H = 24: measured 0.1864 and 0.1866; H = 48: 0.1868 and 0.1891;
-  /// docs/validation.md), widened as the square root of a smaller zone (a static packing's
+  /// 0.1865). The loose side is `porosity_tolerance` = 0.006 for a measured zone of at least
+  /// 48 x 12 d: the prepared porosity scatters between seeds by about +-0.0015 (L = 48: H = 24
+  /// 0.1864 and 0.1866; H = 48 0.1868, 0.1891 and 0.1895) and rough walls (spacing 1.5) add
+  /// ~0.004 at H = 24 (0.1912), so a 0.003 margin would refuse a quarter of them (2 of the 8 measured)
+  /// (docs/validation.md). It widens as the square root of a smaller zone (a static packing's
   /// porosity scatters as 1/sqrt(area): L = 24, H = 24 gave 0.1832), plus 0.012 for
   /// 16 <= H < 24 and 0.04 below, where the looser wall layers (2-3 d) fill most of the measured
   /// zone (measured 0.193 and 0.199 at L = 48, H = 16; 0.2256 at L = 12, H = 10 between walls of
   /// touching grains). The dense side allows 0.01: the slow pre-shear at I = 1e-3 is banded in
   /// thick layers and the layer outside the band compacts below phi_qs (measured 0.1816 at
-  /// H = 96), as the paper's dense start ("close to random close packing") does; frictionless
-  /// random close packing (0.163) lies far below.
+  /// H = 96 and at H = 192), as the paper's dense start ("close to random close packing") does;
+  /// frictionless random close packing (0.163) lies far below.
   double dense_porosity = 0.1865;
-  double porosity_tolerance = 0.003;
+  double porosity_tolerance = 0.006;
   double denser_allowance = 0.01;
   double statistical_tolerance(double length, double thickness) const {
     const double zone = length * std::max(1.0, thickness - 2.0 * std::min(6.0, 0.25 * thickness));

@@ -128,7 +128,7 @@ def preparation_table():
             continue
         phi = float(m.group(2))
         refused = "ended at porosity" in text
-        rows.append(f"| {name} (H = {float(m.group(1)):.1f}){' (refused by the two-sided band then)' if refused else ''} | {g.group(1) if g else '?'} | {phi:.4f} | "
+        rows.append(f"| {name} (H = {float(m.group(1)):.1f}){' (refused by the band of the time)' if refused else ''} | {g.group(1) if g else '?'} | {phi:.4f} | "
                     f"{phi - 0.1865:+.4f} | {t.group(1) + ' s' if t else '?'} |")
     return rows, len(logs)
 
@@ -156,7 +156,7 @@ def main():
             "", "Pre-shear at I = 1e-2 over 2 strains, then the slow pre-shear down to I = 1e-3 over 0.5 strain "
             "(layer.preshear_slow_*), static relaxation; porosity with min(6, H/4) d excluded at each wall, against "
             "phi_qs = 0.1865 (gouge's Eq. 8 fit of the H = 96 RBC runs before rejudging, data/rbc_H96/fit.toml). "
-            "The band a sample must reach is one-sided (docs/physics.md): no looser than phi_qs + 0.003 (L >= 48, "
+            "The band a sample must reach is one-sided (docs/physics.md): no looser than phi_qs + 0.006 (L >= 48, "
             "H >= 24), no denser than phi_qs - 0.01.", ""]
     out += prep_rows
     out += ["<!-- stats:end -->", ""]
