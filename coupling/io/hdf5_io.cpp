@@ -72,30 +72,25 @@ H5Handle create_file(const std::string& path) {
   return H5Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "H5Fcreate(" + path + ")"));
 }
 
-H5Handle open_file(const std::string& path) {
+namespace {
+H5Handle open_existing(const std::string& path, unsigned flags, const char* how) {
   H5E_BEGIN_TRY {
     if (H5Fis_hdf5(path.c_str()) <= 0) throw std::invalid_argument(path + ": not an HDF5 file, or missing");
   }
   H5E_END_TRY;
   const H5Handle fapl = file_access_without_locking();
   hid_t id;
-  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl); }
+  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), flags, fapl); }
   H5E_END_TRY;
-  if (id < 0) throw std::invalid_argument(path + ": cannot be opened as HDF5");
+  if (id < 0) throw std::invalid_argument(path + ": cannot be opened " + how);
   return H5Handle(id);
 }
+}  // namespace
+
+H5Handle open_file(const std::string& path) { return open_existing(path, H5F_ACC_RDONLY, "as HDF5"); }
 
 H5Handle open_file_for_update(const std::string& path) {
-  H5E_BEGIN_TRY {
-    if (H5Fis_hdf5(path.c_str()) <= 0) throw std::invalid_argument(path + ": not an HDF5 file, or missing");
-  }
-  H5E_END_TRY;
-  const H5Handle fapl = file_access_without_locking();
-  hid_t id;
-  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl); }
-  H5E_END_TRY;
-  if (id < 0) throw std::invalid_argument(path + ": cannot be opened for writing as HDF5");
-  return H5Handle(id);
+  return open_existing(path, H5F_ACC_RDWR, "for writing as HDF5");
 }
 
 H5Handle create_group(hid_t parent, const std::string& name) {
