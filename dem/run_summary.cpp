@@ -95,7 +95,8 @@ void headline_numbers(SeriesSummary& out, const std::vector<SeriesSample>& serie
   out.inertial_number = {thickness.mean > 0 ? units::inertial_number(velocity.mean, thickness.mean, N) : 0.0, I.error,
                          I.samples};
   out.friction_boundary = estimate_of(column(series, [](const SeriesSample& s) { return s.friction_boundary; }), a, e);
-  out.friction = c.mode == LoadingMode::stress ? Estimate{c.shear_stress / N, 0.0, I.samples} : out.friction_boundary;
+  // SBC: mu = tau/N is imposed (no error, no samples behind it); RBC: the boundary friction.
+  out.friction = c.mode == LoadingMode::stress ? Estimate{c.shear_stress / N, 0.0, 0.0} : out.friction_boundary;
   out.porosity = estimate_of(column(series, [](const SeriesSample& s) { return s.porosity; }), a, e);
   out.shear_stress_fluctuation =
       standard_deviation(column(series, [](const SeriesSample& s) { return s.shear_stress_boundary; }), a, e) / N;

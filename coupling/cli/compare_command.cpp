@@ -65,12 +65,12 @@ Comparison compare(const CompareOptions& o) {
   }
   c.profile_rms = used ? std::sqrt(sum / used) : 0.0;
   c.profile_points = used;
-  // Tails at each wall, by the same routine on both profiles.
-  const double ref_bulk = fit::central_shear_rate(ref.y, ref.shear_rate, H),
-               model_bulk = fit::central_shear_rate(p.y, p.shear_rate, p.thickness);
+  // Tails at each wall, by the routine `gouge fit` uses (bulk and decay length together, no cut
+  // on the length), on both profiles: the DEM's with its errors, the model's unweighted.
+  const std::vector<double> ref_rate_err = fit::shear_rate_errors(ref.y, ref.velocity_x_err);
   for (int wall = 0; wall < 2; ++wall) {
-    c.reference_tail[wall] = fit::fit_tail(ref.y, ref.shear_rate, H, wall, ref_bulk, 0.4 * H);
-    c.model_tail[wall] = fit::fit_tail(p.y, p.shear_rate, p.thickness, wall, model_bulk, 0.4 * p.thickness);
+    c.reference_tail[wall] = fit::fit_tail_with_bulk(ref.y, ref.shear_rate, ref_rate_err, H, wall);
+    c.model_tail[wall] = fit::fit_tail_with_bulk(p.y, p.shear_rate, {}, p.thickness, wall);
   }
   c.reference_friction = ref.get("friction");
   c.model_friction = p.friction;
@@ -107,11 +107,13 @@ int run_compare(const CompareOptions& o) {
   std::printf("  velocity profile: RMS(v/V) difference %.4f over %zu slabs, largest at y/H = %.3f\n", c.profile_rms,
               c.profile_points, c.profile_worst_y);
   const char* wall_name[2] = {"bottom", "top"};
+  auto verdict = [](const fit::BulkTailFit& t) {
+    return t.status != fit::FitStatus::converged ? fit::to_string(t.status) : t.resolved ? "resolved" : "not resolved";
+  };
   for (int w = 0; w < 2; ++w)
     std::printf("  tail decay length at the %s wall: reference %.3g +- %.2g d (%s), model %.3g +- %.2g d (%s)\n",
-                wall_name[w], c.reference_tail[w].length, c.reference_tail[w].length_err,
-                fit::to_string(c.reference_tail[w].status), c.model_tail[w].length, c.model_tail[w].length_err,
-                fit::to_string(c.model_tail[w].status));
+                wall_name[w], c.reference_tail[w].length, c.reference_tail[w].length_err, verdict(c.reference_tail[w]),
+                c.model_tail[w].length, c.model_tail[w].length_err, verdict(c.model_tail[w]));
   if (c.rate_controlled)
     std::printf("  RBC: mu reference %.4f, model %.4f, Eq. 5 at the reference's I %.4f\n", c.reference_friction,
                 c.model_friction, c.eq5_friction);
