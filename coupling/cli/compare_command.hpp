@@ -18,9 +18,9 @@ struct CompareOptions {
 };
 
 struct Comparison {
-  double profile_rms = 0;                         ///< RMS of v/V difference over y/H
-  std::size_t profile_points = 0;                 ///< reference slabs the RMS is taken over
-  double profile_worst_y = 0;                     ///< y/H where the difference is largest
+  double profile_rms = 0;                             ///< RMS of v/V difference over y/H
+  std::size_t profile_points = 0;                     ///< reference slabs the RMS is taken over
+  double profile_worst_y = 0;                         ///< y/H where the difference is largest
   fit::BulkTailFit reference_tail[2], model_tail[2];  ///< bottom, top
   bool rate_controlled = true;
   double reference_friction = 0, model_friction = 0;
