@@ -2,6 +2,7 @@
 # to results), cli (commands), bench; analysis and io include nothing above them.
 add_library(gouge_coupling
   io/checkpoint.cpp
+  io/data_files.cpp
   io/hdf5_io.cpp
   io/lammps_deck.cpp
   io/lammps_output.cpp
@@ -53,4 +54,15 @@ if(pybind11_FOUND)
   pybind11_add_module(gouge_python NO_EXTRAS python/module.cpp)
   set_target_properties(gouge_python PROPERTIES OUTPUT_NAME gouge LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   target_link_libraries(gouge_python PRIVATE gouge_coupling tomlplusplus::tomlplusplus)
+endif()
+
+# `cmake --install build [--prefix P]`: the binary, the scripts it runs (found beside it in
+# P/share/gouge, coupling/io/data_files.hpp) and the Python module where Debian's
+# /usr/bin/python3 looks for P = /usr/local (P/lib/python3.X/dist-packages).
+install(TARGETS gouge RUNTIME DESTINATION bin)
+install(FILES plot/gouge_plot.py ${CMAKE_SOURCE_DIR}/bench/continuum_scipy.py DESTINATION share/gouge)
+if(pybind11_FOUND)
+  set(GOUGE_PYTHON_INSTALL_DIR "lib/python3.${Python_VERSION_MINOR}/dist-packages"
+      CACHE STRING "where `cmake --install` puts the Python module, relative to the prefix")
+  install(TARGETS gouge_python LIBRARY DESTINATION ${GOUGE_PYTHON_INSTALL_DIR})
 endif()

@@ -18,6 +18,7 @@
 #include "continuum/steady_solver.hpp"
 #include "continuum/transient_solver.hpp"
 #include "coupling/bench/bench.hpp"
+#include "coupling/io/data_files.hpp"
 #include "coupling/runs/continuum_sweep.hpp"
 
 namespace gouge {
@@ -47,7 +48,7 @@ struct ScipyRow {
 
 std::vector<ScipyRow> scipy_rows(bool quick) {
   std::vector<ScipyRow> out;
-  const std::string script = std::string(GOUGE_SOURCE_DIR) + "/bench/continuum_scipy.py";
+  const std::string script = io::data_file("continuum_scipy.py", "bench/continuum_scipy.py");
   if (std::system("/usr/bin/python3 -c 'import scipy' > /dev/null 2>&1") != 0) return out;
   const std::string cmd = "/usr/bin/python3 " + script + (quick ? " --quick" : "");
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);

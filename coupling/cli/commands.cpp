@@ -14,6 +14,7 @@
 #include "coupling/cli/fit_command.hpp"
 #include "coupling/cli/judge_command.hpp"
 #include "coupling/cli/sweep_command.hpp"
+#include "coupling/io/data_files.hpp"
 #include "coupling/io/version.hpp"
 #include "coupling/runs/continuum_run.hpp"
 
@@ -178,8 +179,8 @@ int run_command_line(int argc, char** argv) {
   if (*plot_cmd) {
     for (const auto& f : plot_inputs)
       if (!std::filesystem::exists(f)) throw std::invalid_argument(f + ": result file not found");
-    std::string cmd =
-        "/usr/bin/python3 '" + std::string(GOUGE_SOURCE_DIR) + "/coupling/plot/gouge_plot.py' -o '" + plot_dir + "'";
+    std::string cmd = "/usr/bin/python3 '" + io::data_file("gouge_plot.py", "coupling/plot/gouge_plot.py") + "' -o '" +
+                      plot_dir + "'";
     if (!plot_laws.empty()) cmd += " --laws '" + plot_laws + "'";
     if (!plot_precision.empty()) cmd += " --precision '" + plot_precision + "'";
     if (!plot_stability.empty()) cmd += " --stability '" + plot_stability + "'";
