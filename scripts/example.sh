@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end example: six small DEM runs (RBC, N = 1e-4, L = 48, H = 24, rough walls with
 # spacing 1.5; I = 2e-3 .. 0.1, the two slowest in data/lowI) -> gouge fit -> gouge compare ->
-# gouge solve -> gouge plot into docs/figures. About 8 minutes on one core.
+# gouge solve -> gouge plot into docs/figures. About 20 minutes on one core (each run until steady).
 # Usage: scripts/example.sh [GOUGE] [OUTDIR]   (finished runs are kept and not rerun)
 set -euo pipefail
 cd "$(dirname "$0")/.."
