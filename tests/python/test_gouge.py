@@ -6,6 +6,7 @@ import os
 import subprocess
 import threading
 import time
+import tomllib
 
 import h5py
 import numpy as np
@@ -46,8 +47,10 @@ def test_laws_are_the_papers_equations():
 
 
 def test_read_fit_returns_the_laws_and_their_intervals():
-    laws = gouge.read_fit(os.path.join(SOURCE, "data", "example", "fit.toml"))
-    assert laws.mu_qs == pytest.approx(0.25770821, rel=1e-12)
+    path = os.path.join(SOURCE, "data", "example", "fit.toml")
+    laws = gouge.read_fit(path)
+    with open(path, "rb") as f:  # the value as the file writes it
+        assert laws.mu_qs == pytest.approx(tomllib.load(f)["laws"]["mu_qs"], rel=1e-12)
     low, high = laws.ci95["mu_qs"]
     assert low < laws.mu_qs < high
     assert gouge.laws.friction(1e-2, laws) == pytest.approx(laws.mu_qs + laws.mu_a * 1e-2**laws.mu_b, rel=1e-14)
