@@ -191,7 +191,6 @@ SeriesContext series_context(const ShearRun& run) {
   c.samples_per_block = run.scene.run.samples_per_block;
   c.state = run.state;
   c.stop_time = run.stop_time;
-  c.stop_strain = run.stop_strain;
   c.stop_window_time = run.scene.run.stop_window * std::sqrt(units::grain_density / c.normal_stress);
   c.criteria = {run.scene.run.steady_drift_z, run.scene.run.steady_min_samples};
   return c;

@@ -35,7 +35,7 @@ struct SeriesContext {
   double shear_stress = 0.0;  ///< SBC: the imposed tau
   std::size_t samples_per_block = 20;
   RunState state = RunState::running;  ///< as the run ended (steady: reached its strain)
-  double stop_time = 0.0, stop_strain = 0.0;
+  double stop_time = 0.0;
   double stop_window_time = 0.0;  ///< run.stop_window inertial times
   SteadyCriteria criteria;
 };

@@ -73,7 +73,6 @@ dem::SeriesContext context_of(const ResultFile& r, const std::vector<dem::Series
   c.samples_per_block = scene.run.samples_per_block;
   c.state = end_state(r, series);
   c.stop_time = r.has("stop_time") ? r.get("stop_time") : 0.0;
-  c.stop_strain = r.has("stop_strain") ? r.get("stop_strain") : 0.0;
   c.stop_window_time = scene.run.stop_window * std::sqrt(units::grain_density / c.normal_stress);
   c.criteria = {scene.run.steady_drift_z, scene.run.steady_min_samples};
   return c;
