@@ -78,29 +78,41 @@ void judge(SeriesSummary& out, const std::vector<SeriesSample>& series, const Se
 }
 
 /// Step 4 for the series: means, errors and independent samples of the kept samples.
+/// The estimate the verdict already computed for a headline quantity over the same samples, or
+/// (a quantity the verdict does not judge under this loading) computed here.
+Estimate judged_or(const SeriesSummary& out, const std::string& name, const std::vector<double>& values) {
+  for (const QuantityJudgement& q : out.judgement.quantities)
+    if (q.name == name) return {q.statistic.mean, q.statistic.error, q.statistic.independent_samples};
+  return estimate_of(values, out.first_sample, out.end_sample);
+}
+
+double mean_of(const std::vector<double>& v, std::size_t first, std::size_t last) {
+  double sum = 0.0;
+  for (std::size_t k = first; k < last && k < v.size(); ++k) sum += v[k];
+  return last > first ? sum / static_cast<double>(last - first) : 0.0;
+}
+
 void headline_numbers(SeriesSummary& out, const std::vector<SeriesSample>& series, const SeriesContext& c) {
   const std::size_t a = out.first_sample, e = out.end_sample;
   const double N = c.normal_stress;
   out.normal_stress = N;
-  const SeriesStatistic velocity =
-      series_statistic(column(series, [](const SeriesSample& s) { return s.top_velocity_x; }), a, e);
-  const SeriesStatistic thickness =
-      series_statistic(column(series, [](const SeriesSample& s) { return s.thickness; }), a, e);
-  out.wall_velocity = velocity.mean;
-  out.thickness = thickness.mean;
-  out.nominal_shear_rate = thickness.mean > 0 ? velocity.mean / thickness.mean : 0.0;
-  const Estimate I = estimate_of(
-      column(series, [&](const SeriesSample& s) { return units::inertial_number(s.top_velocity_x, s.thickness, N); }),
-      a, e);
-  out.inertial_number = {thickness.mean > 0 ? units::inertial_number(velocity.mean, thickness.mean, N) : 0.0, I.error,
-                         I.samples};
-  out.friction_boundary = estimate_of(column(series, [](const SeriesSample& s) { return s.friction_boundary; }), a, e);
+  const double velocity = mean_of(column(series, [](const SeriesSample& s) { return s.top_velocity_x; }), a, e);
+  const double thickness = mean_of(column(series, [](const SeriesSample& s) { return s.thickness; }), a, e);
+  out.wall_velocity = velocity;
+  out.thickness = thickness;
+  out.nominal_shear_rate = thickness > 0 ? velocity / thickness : 0.0;
+  const Estimate I = judged_or(out, "inertial_number", column(series, [&](const SeriesSample& s) {
+                                 return units::inertial_number(s.top_velocity_x, s.thickness, N);
+                               }));
+  out.inertial_number = {thickness > 0 ? units::inertial_number(velocity, thickness, N) : 0.0, I.error, I.samples};
+  out.friction_boundary =
+      judged_or(out, "friction_boundary", column(series, [](const SeriesSample& s) { return s.friction_boundary; }));
   // SBC: mu = tau/N is imposed (no error, no samples behind it); RBC: the boundary friction.
   out.friction = c.mode == LoadingMode::stress ? Estimate{c.shear_stress / N, 0.0, 0.0} : out.friction_boundary;
-  out.porosity = estimate_of(column(series, [](const SeriesSample& s) { return s.porosity; }), a, e);
+  out.porosity = judged_or(out, "porosity", column(series, [](const SeriesSample& s) { return s.porosity; }));
   out.shear_stress_fluctuation =
       standard_deviation(column(series, [](const SeriesSample& s) { return s.shear_stress_boundary; }), a, e) / N;
-  const double v_ref = velocity.mean != 0.0 ? velocity.mean : 1.0;
+  const double v_ref = velocity != 0.0 ? velocity : 1.0;
   const Estimate sb = estimate_of(column(series, [](const SeriesSample& s) { return s.first_layer_bottom_vx; }), a, e);
   const Estimate st =
       estimate_of(column(series, [](const SeriesSample& s) { return s.top_velocity_x - s.first_layer_top_vx; }), a, e);
