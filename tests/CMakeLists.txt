@@ -14,6 +14,7 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABEL
 
 add_executable(coupling_tests
   coupling/io/checkpoint_test.cpp
+  coupling/io/engine_version_test.cpp
   coupling/cli/compare_test.cpp
   coupling/analysis/band_porosity_test.cpp
   coupling/io/fit_file_test.cpp
