@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace gouge::dem {
 
@@ -82,6 +83,27 @@ RowResult contact_rows(const LinearSpringDashpot& law, double dt, const Box& box
   return result;
 }
 
+void pack_records(const Grains& g, std::size_t lo, std::size_t hi, double* records) {
+  pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(), g.vy.data(),
+                     g.omega.data(), lo, hi, records);
+}
+
+/// Rows [row_begin, row_end) by the workspace's kernel (the avx512 one reads the grains'
+/// records, packed beforehand, and the list's flat rows).
+RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box, const Grains& g, NeighbourList& list,
+                      ContactKernel kernel, const double* records, std::uint32_t row_begin, std::uint32_t row_end, double* fx, double* fy,
+                      double* torque, ContactRecord* record) {
+  if (kernel == ContactKernel::avx512) {
+    const KernelInputs in{records, list.row.data(), list.partner.data(), list.spring.data(), box.length, dt};
+    const KernelOutputs out{fx, fy, torque, record ? record->fx.data() : nullptr,
+                            record ? record->fy.data() : nullptr};
+    const KernelResult r = avx512_contact_entries(law, in, list.start[row_begin], list.start[row_end], out);
+    return {r.max_overlap, r.contacts};
+  }
+  return record ? contact_rows<true>(law, dt, box, g, list, row_begin, row_end, fx, fy, torque, record)
+                : contact_rows<false>(law, dt, box, g, list, row_begin, row_end, fx, fy, torque, nullptr);
+}
+
 }  // namespace
 
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
@@ -106,8 +128,11 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
     tq = ws.torque[up].data();
   }
   const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
-  const RowResult r = record ? contact_rows<true>(law, dt, box, g, list, b, e, fx, fy, tq, record)
-                             : contact_rows<false>(law, dt, box, g, list, b, e, fx, fy, tq, nullptr);
+  if (ws.kernel == ContactKernel::avx512) {  // every member packs its share of the records
+    pack_records(g, lo, hi, ws.records());
+#pragma omp barrier
+  }
+  const RowResult r = kernel_rows(law, dt, box, g, list, ws.kernel, ws.records(), b, e, fx, fy, tq, record);
 #pragma omp barrier
   for (std::size_t i = lo; i < hi; ++i)
     for (int q = 1; q < parts; ++q) {
@@ -116,6 +141,17 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
       g.torque[i] += ws.torque[static_cast<std::size_t>(q)][i];
     }
   return {r.max_overlap, r.contacts};
+}
+
+double* ForceWorkspace::records() {
+  const auto at = reinterpret_cast<std::uintptr_t>(record_storage.data());
+  return record_storage.data() + ((64 - at % 64) % 64) / sizeof(double);
+}
+
+void prepare_records(ForceWorkspace& ws, std::size_t n) {
+  if (ws.kernel != ContactKernel::avx512) return;
+  const std::size_t needed = n * record_field::size + 64 / sizeof(double);
+  if (ws.record_storage.size() != needed) ws.record_storage.assign(needed, 0.0);
 }
 
 void prepare_workspace(ForceWorkspace& ws, int parts) {
@@ -136,14 +172,19 @@ ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt,
   }
   const int parts = std::max(1, static_cast<int>(list.thread_rows.size()) - 1);
   if (parts == 1 || threads <= 1) {
-    const RowResult r = record ? contact_rows<true>(law, dt, box, g, list, 0, static_cast<std::uint32_t>(n),
-                                                    g.fx.data(), g.fy.data(), g.torque.data(), record)
-                               : contact_rows<false>(law, dt, box, g, list, 0, static_cast<std::uint32_t>(n),
-                                                     g.fx.data(), g.fy.data(), g.torque.data(), nullptr);
+    if (ws.kernel == ContactKernel::avx512) {
+      prepare_records(ws, n);
+      ensure_flat_rows(list);
+      pack_records(g, 0, n, ws.records());
+    }
+    const RowResult r = kernel_rows(law, dt, box, g, list, ws.kernel, ws.records(), 0, static_cast<std::uint32_t>(n),
+                                    g.fx.data(), g.fy.data(), g.torque.data(), record);
     return {r.max_overlap, r.contacts};
   }
   std::vector<ContactSummary> results(static_cast<std::size_t>(parts));
   prepare_workspace(ws, parts);
+  prepare_records(ws, n);
+  ensure_flat_rows(list);
 #pragma omp parallel num_threads(parts)
   {
     const int me = omp_get_thread_num();

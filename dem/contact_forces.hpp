@@ -6,16 +6,25 @@
 #include <vector>
 
 #include "dem/box.hpp"
+#include "dem/contact_kernel.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/grains.hpp"
 #include "dem/neighbour_list.hpp"
 
 namespace gouge::dem {
 
-/// Per-thread force buffers, reused between steps.
+/// Per-thread force buffers, reused between steps, and the kernel that walks the list
+/// (contact_kernel.hpp; all kernels give bitwise the same result, so it is not part of the state).
 struct ForceWorkspace {
   std::vector<std::vector<double>> fx, fy, torque;
+  ContactKernel kernel = resolve_kernel(ContactKernel::automatic);
+  std::vector<double> record_storage;  ///< the avx512 kernel's grain records (and alignment slack)
+  /// The 64-byte aligned records of n grains inside record_storage (sized by prepare_records).
+  double* records();
 };
+
+/// Sizes the grain records for n grains (outside any parallel region).
+void prepare_records(ForceWorkspace& workspace, std::size_t n);
 
 /// Forces of every listed pair, kept only when asked (for stress measurements).
 struct ContactRecord {

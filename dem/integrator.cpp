@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "dem/grain_motion.hpp"
 #include "dem/spatial_sort.hpp"
 
 namespace gouge::dem {
@@ -34,11 +35,10 @@ void half_kick(System& s) {
   Grains& g = s.grains;
   const double h = 0.5 * s.dt;
   const long n = static_cast<long>(g.free_count);
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1 && g.free_count > parallel_grains)
-  for (long i = 0; i < n; ++i) {
-    g.vx[i] += h * g.fx[i] * g.inv_mass[i];
-    g.vy[i] += h * g.fy[i] * g.inv_mass[i];
-    g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
+#pragma omp parallel num_threads(s.threads) if (s.threads > 1 && g.free_count > parallel_grains)
+  {
+    const auto parts = static_cast<long>(omp_get_num_threads()), me = static_cast<long>(omp_get_thread_num());
+    half_kick_range(g, static_cast<std::size_t>(n * me / parts), static_cast<std::size_t>(n * (me + 1) / parts), h);
   }
   top_wall_half_kick(s);
 }
@@ -46,10 +46,11 @@ void half_kick(System& s) {
 void drift(System& s) {
   Grains& g = s.grains;
   const long n = static_cast<long>(g.free_count);
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1 && g.free_count > parallel_grains)
-  for (long i = 0; i < n; ++i) {
-    g.x[i] = s.box.wrap(g.x[i] + s.dt * g.vx[i]);
-    g.y[i] += s.dt * g.vy[i];
+#pragma omp parallel num_threads(s.threads) if (s.threads > 1 && g.free_count > parallel_grains)
+  {
+    const auto parts = static_cast<long>(omp_get_num_threads()), me = static_cast<long>(omp_get_thread_num());
+    drift_range(g, s.box, static_cast<std::size_t>(n * me / parts), static_cast<std::size_t>(n * (me + 1) / parts),
+                s.dt);
   }
   s.top.displacement_x += s.dt * s.top.vx;
   s.top.y += s.dt * s.top.vy;
@@ -129,65 +130,70 @@ void advance(System& s, std::uint64_t steps) {
   const double limit_sq = 0.25 * s.list.skin * s.list.skin;
   std::vector<double> moved(static_cast<std::size_t>(team), 0.0);
   std::vector<ContactSummary> summaries(static_cast<std::size_t>(team));
+  std::vector<double> overlaps(static_cast<std::size_t>(team), 0.0);
   prepare_workspace(s.workspace, team);
+  prepare_records(s.workspace, g.size());
+  ensure_flat_rows(s.list);
   // Three barriers a step. Each member kicks and drifts its share of the free grains, which is
   // inside its share of the force reduction (free grains come first and are split the same
   // way), so its half kicks read only forces it summed itself; the member whose share holds
-  // the top wall's grains (the last) finishes the wall's step alone.
+  // the top wall's grains (the last) finishes the wall's step alone. When a step needs a new
+  // neighbour list the team stops after its drift, the list is rebuilt by a team of its own
+  // (build_neighbour_list), and the team starts again at that step's forces.
   const std::size_t n = g.size();
   const bool wall_in_last_share = g.top_begin() >= n * static_cast<std::size_t>(team - 1) / team;
+  std::uint64_t done = 0;
+  bool resume_at_forces = false;
+  while (done < steps) {
+    std::uint64_t stopped_at = steps;  // the step whose list is to be rebuilt, or steps
 #pragma omp parallel num_threads(team)
-  {
-    const int me = omp_get_thread_num();
-    const auto mine = static_cast<std::size_t>(me);
-    const std::size_t free_lo = std::min(g.free_count, n * mine / team),
-                      free_hi = std::min(g.free_count, n * (mine + 1) / team);
-    const double h = 0.5 * s.dt;
-    double my_overlap = 0.0;
-    for (std::uint64_t k = 0; k < steps; ++k) {
-      for (std::size_t i = free_lo; i < free_hi; ++i) {  // half kick
-        g.vx[i] += h * g.fx[i] * g.inv_mass[i];
-        g.vy[i] += h * g.fy[i] * g.inv_mass[i];
-        g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
-      }
-      for (std::size_t i = free_lo; i < free_hi; ++i) {  // drift
-        g.x[i] = s.box.wrap(g.x[i] + s.dt * g.vx[i]);
-        g.y[i] += s.dt * g.vy[i];
-      }
-      moved[mine] = largest_move_sq(s.list, g, s.box, free_lo, free_hi);
+    {
+      const int me = omp_get_thread_num();
+      const auto mine = static_cast<std::size_t>(me);
+      const std::size_t free_lo = std::min(g.free_count, n * mine / team),
+                        free_hi = std::min(g.free_count, n * (mine + 1) / team);
+      const double h = 0.5 * s.dt;
+      for (std::uint64_t k = done; k < steps; ++k) {
+        if (!(resume_at_forces && k == done)) {
+          half_kick_range(g, free_lo, free_hi, h);
+          drift_range(g, s.box, free_lo, free_hi, s.dt);
+          moved[mine] = largest_move_sq(s.list, g, s.box, free_lo, free_hi);
 #pragma omp barrier
 #pragma omp single
-      {
-        top_wall_half_kick(s);
-        s.top.displacement_x += s.dt * s.top.vx;
-        s.top.y += s.dt * s.top.vy;
-        sync_wall_grains(s);
-        const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
-        if (std::max(walls, *std::max_element(moved.begin(), moved.end())) > limit_sq) rebuild_neighbours(s, team);
-      }
-      const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me);
-      my_overlap = std::max(my_overlap, c.max_overlap);
-      summaries[mine].contacts = c.contacts;
-      if (!wall_in_last_share) {
+          {
+            top_wall_half_kick(s);
+            s.top.displacement_x += s.dt * s.top.vx;
+            s.top.y += s.dt * s.top.vy;
+            sync_wall_grains(s);
+            const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
+            if (std::max(walls, *std::max_element(moved.begin(), moved.end())) > limit_sq) stopped_at = k;
+          }
+          if (stopped_at == k) break;  // every member reads it after the single's barrier
+        }
+        const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me);
+        overlaps[mine] = std::max(overlaps[mine], c.max_overlap);
+        summaries[mine].contacts = c.contacts;
+        if (!wall_in_last_share) {
 #pragma omp barrier
-      }
-      if (me == team - 1) {
-        apply_walls(s);
-        top_wall_half_kick(s);
-        s.time += s.dt;
-        ++s.step;
-      }
-      for (std::size_t i = free_lo; i < free_hi; ++i) {  // second half kick
-        g.vx[i] += h * g.fx[i] * g.inv_mass[i];
-        g.vy[i] += h * g.fy[i] * g.inv_mass[i];
-        g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
+        }
+        if (me == team - 1) {
+          apply_walls(s);
+          top_wall_half_kick(s);
+          s.time += s.dt;
+          ++s.step;
+        }
+        half_kick_range(g, free_lo, free_hi, h);  // the second half kick
       }
     }
-    summaries[mine].max_overlap = my_overlap;
+    if (stopped_at == steps) break;
+    rebuild_neighbours(s, team);
+    done = stopped_at;
+    resume_at_forces = true;
   }
   double max_overlap = 0.0;
   std::size_t contacts = 0;
-  for (const auto& c : summaries) contacts += c.contacts, max_overlap = std::max(max_overlap, c.max_overlap);
+  for (std::size_t m = 0; m < summaries.size(); ++m)
+    contacts += summaries[m].contacts, max_overlap = std::max(max_overlap, overlaps[m]);
   s.last_contacts = {max_overlap, contacts};
 }
 

@@ -23,6 +23,13 @@ bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& b
   return worst > limit_sq;
 }
 
+void ensure_flat_rows(NeighbourList& list) {
+  if (list.row.size() == list.partner.size()) return;
+  list.row.resize(list.partner.size());
+  for (std::uint32_t i = 0; i + 1 < list.start.size(); ++i)
+    std::fill(list.row.begin() + list.start[i], list.row.begin() + list.start[i + 1], i);
+}
+
 namespace {
 bool both_walls(const Grains& g, std::size_t i, std::size_t j) { return g.is_wall(i) && g.is_wall(j); }
 
@@ -34,89 +41,126 @@ bool within(const Grains& g, const Box& box, std::size_t i, std::size_t j, doubl
 }
 }  // namespace
 
-void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, int threads) {
+namespace {
+
+/// Grains binned into square-ish cells at least one list reach wide (periodic in x).
+struct CellGrid {
+  int nx = 1, ny = 1;
+  std::vector<std::uint32_t> cell_of, cell_start, order;
+  /// The distinct cells in x around column cx (fewer than 3 when the grid is that narrow).
+  int columns_around(int cx, int out[3]) const {
+    if (nx == 1) return out[0] = 0, 1;
+    if (nx == 2) return out[0] = 0, out[1] = 1, 2;
+    out[0] = (cx + nx - 1) % nx, out[1] = cx, out[2] = (cx + 1) % nx;
+    return 3;
+  }
+};
+
+CellGrid bin_grains(const Grains& g, const Box& box, double skin) {
   const std::size_t n = g.size();
   const double max_radius = *std::max_element(g.radius.begin(), g.radius.end());
-  const double reach = 2.0 * max_radius + list.skin;
+  const double reach = 2.0 * max_radius + skin;
   const double y_min = *std::min_element(g.y.begin(), g.y.end());
   const double y_max = *std::max_element(g.y.begin(), g.y.end());
-  const int nx = std::max(1, static_cast<int>(std::floor(box.length / reach)));
-  const int ny = std::max(1, static_cast<int>(std::floor((y_max - y_min) / reach)) + 1);
-  const double cell_x = box.length / nx;
-
+  CellGrid grid;
+  grid.nx = std::max(1, static_cast<int>(std::floor(box.length / reach)));
+  grid.ny = std::max(1, static_cast<int>(std::floor((y_max - y_min) / reach)) + 1);
+  const double cell_x = box.length / grid.nx;
   // Counting sort of grains into cells.
-  std::vector<std::uint32_t> cell_of(n), cell_start(static_cast<std::size_t>(nx) * ny + 1, 0), order(n);
+  grid.cell_of.resize(n);
+  grid.cell_start.assign(static_cast<std::size_t>(grid.nx) * grid.ny + 1, 0);
+  grid.order.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    int cx = static_cast<int>(box.wrap(g.x[i]) / cell_x);
-    cx = std::min(cx, nx - 1);
-    int cy = std::min(static_cast<int>((g.y[i] - y_min) / reach), ny - 1);
-    cell_of[i] = static_cast<std::uint32_t>(cy * nx + cx);
-    ++cell_start[cell_of[i] + 1];
+    const int cx = std::min(static_cast<int>(box.wrap(g.x[i]) / cell_x), grid.nx - 1);
+    const int cy = std::min(static_cast<int>((g.y[i] - y_min) / reach), grid.ny - 1);
+    grid.cell_of[i] = static_cast<std::uint32_t>(cy * grid.nx + cx);
+    ++grid.cell_start[grid.cell_of[i] + 1];
   }
-  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
-  {
-    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  for (std::size_t c = 1; c < grid.cell_start.size(); ++c) grid.cell_start[c] += grid.cell_start[c - 1];
+  std::vector<std::uint32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) grid.order[fill[grid.cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  return grid;
+}
 
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  pairs.reserve(n * 3);
-  auto consider = [&](std::uint32_t i, std::uint32_t j) {
-    if (both_walls(g, i, j) || !within(g, box, i, j, list.skin)) return;
-    pairs.emplace_back(std::min(i, j), std::max(i, j));
-  };
-  // Half stencil: own cell (i < j), then E, NE, N, NW. With fewer than 3 cells in x the
-  // periodic neighbours coincide, so fall back to the full row of cells once.
-  const int offsets[4][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}};
-  for (int cy = 0; cy < ny; ++cy) {
-    for (int cx = 0; cx < nx; ++cx) {
-      const std::uint32_t c = static_cast<std::uint32_t>(cy * nx + cx);
-      for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a)
-        for (std::uint32_t b = a + 1; b < cell_start[c + 1]; ++b) consider(order[a], order[b]);
-      if (nx < 3) {
-        // All distinct cells of the next row(s) and the other cells of this row, once each.
-        for (int ox = 0; ox < nx; ++ox) {
-          for (int oy = 0; oy <= 1; ++oy) {
-            if (oy == 0 && ox <= cx) continue;
-            const int ky = cy + oy;
-            if (ky >= ny) continue;
-            const std::uint32_t k = static_cast<std::uint32_t>(ky * nx + ox);
-            for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a)
-              for (std::uint32_t b = cell_start[k]; b < cell_start[k + 1]; ++b) consider(order[a], order[b]);
+/// Rows [lo, hi): every j > i within reach in the 3 x 3 cells around i, each row sorted by j;
+/// the partners go to `partners` row after row, each row's length to count[i]. Wall grains have
+/// empty rows (every j > i of a wall grain is a wall grain).
+void find_rows(const CellGrid& grid, const Grains& g, const Box& box, double skin, std::size_t lo, std::size_t hi,
+               std::vector<std::uint32_t>& partners, std::uint32_t* count) {
+  partners.clear();
+  for (std::size_t i = lo; i < hi; ++i) {
+    const std::size_t first = partners.size();
+    if (!g.is_wall(i)) {
+      const int cx = static_cast<int>(grid.cell_of[i] % static_cast<std::uint32_t>(grid.nx));
+      const int cy = static_cast<int>(grid.cell_of[i] / static_cast<std::uint32_t>(grid.nx));
+      int columns[3];
+      const int nc = grid.columns_around(cx, columns);
+      for (int ky = std::max(0, cy - 1); ky <= std::min(grid.ny - 1, cy + 1); ++ky)
+        for (int c = 0; c < nc; ++c) {
+          const std::size_t k = static_cast<std::size_t>(ky) * static_cast<std::size_t>(grid.nx) +
+                                static_cast<std::size_t>(columns[c]);
+          for (std::uint32_t a = grid.cell_start[k]; a < grid.cell_start[k + 1]; ++a) {
+            const std::uint32_t j = grid.order[a];
+            if (j > i && within(g, box, i, j, skin)) partners.push_back(j);
           }
         }
-        continue;
-      }
-      for (const auto& o : offsets) {
-        const int ky = cy + o[1];
-        if (ky >= ny) continue;
-        const int kx = (cx + o[0] + nx) % nx;
-        const std::uint32_t k = static_cast<std::uint32_t>(ky * nx + kx);
-        for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a)
-          for (std::uint32_t b = cell_start[k]; b < cell_start[k + 1]; ++b) consider(order[a], order[b]);
-      }
+      std::sort(partners.begin() + static_cast<std::ptrdiff_t>(first), partners.end());
+    }
+    count[i] = static_cast<std::uint32_t>(partners.size() - first);
+  }
+}
+
+/// Rows [lo, hi) of the new list take the springs of the same pairs in the old one (both
+/// sorted by partner).
+void carry_springs(const NeighbourList& old, std::vector<double>& spring, const std::vector<std::uint32_t>& start,
+                   const std::vector<std::uint32_t>& partner, std::size_t lo, std::size_t hi) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    std::uint32_t o = old.start[i];
+    const std::uint32_t old_end = old.start[i + 1];
+    for (std::uint32_t k = start[i]; k < start[i + 1] && o < old_end; ++k) {
+      while (o < old_end && old.partner[o] < partner[k]) ++o;
+      if (o < old_end && old.partner[o] == partner[k]) spring[k] = old.spring[o];
     }
   }
-  std::sort(pairs.begin(), pairs.end());
+}
 
-  std::vector<std::uint32_t> start(n + 1, 0), partner(pairs.size());
-  std::vector<double> spring(pairs.size(), 0.0);
-  for (const auto& p : pairs) ++start[p.first + 1];
-  for (std::size_t i = 1; i <= n; ++i) start[i] += start[i - 1];
-  for (std::size_t k = 0; k < pairs.size(); ++k) partner[k] = pairs[k].second;
-  // Carry the springs over: both old and new rows are sorted by partner.
-  if (list.start.size() == n + 1) {
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t old = list.start[i];
-      const std::uint32_t old_end = list.start[i + 1];
-      for (std::uint32_t k = start[i]; k < start[i + 1] && old < old_end; ++k) {
-        while (old < old_end && list.partner[old] < partner[k]) ++old;
-        if (old < old_end && list.partner[old] == partner[k]) spring[k] = list.spring[old];
-      }
+/// Below this many grains a rebuild runs on one thread (the team's start costs more).
+constexpr std::size_t parallel_build_grains = 3000;
+
+}  // namespace
+
+void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, int threads) {
+  const std::size_t n = g.size();
+  const CellGrid grid = bin_grains(g, box, list.skin);
+  const int parts = threads > 1 && n >= parallel_build_grains ? threads : 1;
+  std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(parts));
+  std::vector<std::uint32_t> start(n + 1, 0), partner, row;
+  std::vector<double> spring;
+  const bool carry = list.start.size() == n + 1;
+  // Rows are found by every member for its share of the grains, then laid end to end: the
+  // list is the same for any number of members.
+#pragma omp parallel num_threads(parts) if (parts > 1)
+  {
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+    const auto m = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t lo = n * me / m, hi = n * (me + 1) / m;
+    find_rows(grid, g, box, list.skin, lo, hi, found[me], start.data() + 1);
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 1; i <= n; ++i) start[i] += start[i - 1];
+      partner.resize(start[n]);
+      row.resize(start[n]);
+      spring.assign(start[n], 0.0);
     }
+    std::copy(found[me].begin(), found[me].end(), partner.begin() + start[lo]);
+    for (std::size_t i = lo; i < hi; ++i)
+      std::fill(row.begin() + start[i], row.begin() + start[i + 1], static_cast<std::uint32_t>(i));
+    if (carry) carry_springs(list, spring, start, partner, lo, hi);
   }
   list.start = std::move(start);
   list.partner = std::move(partner);
+  list.row = std::move(row);
   list.spring = std::move(spring);
   list.x_ref = g.x;
   list.y_ref = g.y;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dem/box.hpp"
+#include "dem/grain_motion.hpp"
 #include "dem/grains.hpp"
 
 namespace gouge::dem {
@@ -16,6 +17,7 @@ struct NeighbourList {
   double skin = 0.3;                       ///< extra distance beyond contact, d
   std::vector<std::uint32_t> start;        ///< row starts, size n + 1
   std::vector<std::uint32_t> partner;      ///< j for each entry (j > i)
+  std::vector<std::uint32_t> row;          ///< i for each entry (the flat form of `start`)
   std::vector<double> spring;              ///< lambda for each entry; 0 when not in contact
   std::vector<double> x_ref, y_ref;        ///< positions at the last build
   std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance entries over threads
@@ -25,13 +27,13 @@ struct NeighbourList {
 /// Largest squared displacement since the last build over grains [begin, end).
 inline double largest_move_sq(const NeighbourList& list, const Grains& grains, const Box& box, std::size_t begin,
                               std::size_t end) {
-  double worst = 0.0;
-  for (std::size_t i = begin; i < end; ++i) {
-    const double dx = box.min_image(grains.x[i] - list.x_ref[i]), dy = grains.y[i] - list.y_ref[i];
-    worst = dx * dx + dy * dy > worst ? dx * dx + dy * dy : worst;
-  }
-  return worst;
+  return largest_move_sq_range(grains.x.data(), grains.y.data(), list.x_ref.data(), list.y_ref.data(), box, begin,
+                               end);
 }
+
+/// Fill `row` from `start` when it does not match the entries (a list built elsewhere, or read
+/// from a checkpoint, which stores only the compressed rows).
+void ensure_flat_rows(NeighbourList& list);
 
 /// True when some grain has moved more than skin/2 since the last build (or none was made).
 bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& box);

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(dem_tests
+  dem/contact_kernel_test.cpp
   dem/contact_law_test.cpp
   dem/integrator_test.cpp
   dem/measurements_test.cpp

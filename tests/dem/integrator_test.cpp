@@ -171,6 +171,31 @@ TEST(NeighbourList, CellListMatchesBruteForce) {
   }
 }
 
+TEST(NeighbourList, ARebuildOnTwoThreadsIsTheRebuildOnOne) {
+  // 4800 jittered disks: large enough that the rebuild splits its rows over the threads.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Disk> disks;
+  for (int row = 0; row < 60; ++row)
+    for (int col = 0; col < 80; ++col) disks.push_back({col * 1.0 + 0.2 * u(rng), row * 1.0 + 0.2 * u(rng), 0.8 + 0.4 * u(rng)});
+  System s = free_disks(disks, 80.0, LinearSpringDashpot{}, 0.05);
+  for (double& lambda : s.list.spring) lambda = u(rng) < 0.5 ? 0.0 : u(rng);
+  for (std::size_t i = 0; i < s.grains.size(); ++i) s.grains.x[i] = s.box.wrap(s.grains.x[i] + 0.05 * (u(rng) - 0.5));
+  NeighbourList one = s.list, two = s.list;
+  build_neighbour_list(one, s.grains, s.box, 1);
+  build_neighbour_list(two, s.grains, s.box, 2);
+  ASSERT_GT(one.partner.size(), 2 * disks.size());
+  EXPECT_EQ(one.start, two.start);
+  EXPECT_EQ(one.partner, two.partner);
+  EXPECT_EQ(one.row, two.row);
+  EXPECT_EQ(one.spring, two.spring);
+  std::size_t kept = 0;
+  for (double lambda : one.spring) kept += lambda != 0.0;
+  EXPECT_GT(kept, one.spring.size() / 4) << "springs of pairs still listed are carried over";
+  for (std::uint32_t i = 0; i < s.grains.size(); ++i)
+    for (std::uint32_t k = one.start[i]; k < one.start[i + 1]; ++k) ASSERT_EQ(one.row[k], i);
+}
+
 TEST(NeighbourList, SpringsSurviveRebuilds) {
   System s = testing::small_layer();
   s.loading.wall_velocity = 1e-3;

@@ -1,0 +1,21 @@
+#pragma once
+// The per-grain loops of velocity Verlet (integrator.hpp) over a range of free grains, and the
+// largest move since the last neighbour build. Plain elementwise loops, built twice (for
+// AVX-512 and for any x86-64, picked at load time): the same operations in the same order, so
+// both give bitwise the same numbers (no fused multiply-add: -ffp-contract=off).
+#include <cstddef>
+
+#include "dem/box.hpp"
+#include "dem/grains.hpp"
+
+namespace gouge::dem {
+
+/// v += h F/m, w += h T/I for grains [lo, hi) (h = dt/2).
+void half_kick_range(Grains& grains, std::size_t lo, std::size_t hi, double h);
+/// x += dt v (x wrapped into [0, L)), y += dt v_y for grains [lo, hi).
+void drift_range(Grains& grains, const Box& box, std::size_t lo, std::size_t hi, double dt);
+/// The largest squared displacement of grains [lo, hi) from (x_ref, y_ref), x periodic.
+double largest_move_sq_range(const double* x, const double* y, const double* x_ref, const double* y_ref,
+                             const Box& box, std::size_t lo, std::size_t hi);
+
+}  // namespace gouge::dem
