@@ -30,6 +30,7 @@ add_library(gouge_coupling
   cli/sweep_plan.cpp
   bench/bench_continuum.cpp
   bench/bench_dem.cpp
+  bench/plain_loop.cpp
 )
 target_compile_definitions(gouge_coupling PRIVATE GOUGE_VERSION="${PROJECT_VERSION}" GOUGE_GIT_HASH="${GOUGE_GIT_HASH}"
   GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -107,7 +107,8 @@ RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box,
 }  // namespace
 
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
-                                   NeighbourList& list, ForceWorkspace& ws, int member, ContactRecord* record) {
+                                   NeighbourList& list, ForceWorkspace& ws, int member, ContactRecord* record,
+                                   bool records_packed) {
   const std::size_t n = g.size();
   const int parts = static_cast<int>(list.thread_rows.size()) - 1;
   const auto up = static_cast<std::size_t>(member);
@@ -128,7 +129,7 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
     tq = ws.torque[up].data();
   }
   const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
-  if (ws.kernel == ContactKernel::avx512) {  // every member packs its share of the records
+  if (ws.kernel == ContactKernel::avx512 && !records_packed) {  // every member packs its share
     pack_records(g, lo, hi, ws.records());
 #pragma omp barrier
   }

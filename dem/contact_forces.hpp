@@ -43,10 +43,12 @@ struct ContactSummary {
 /// barrier before reading other shares or calling this again. The positions must be final
 /// (a barrier) before the call, and the workspace prepared for the team (prepare_workspace).
 /// compute_contact_forces with several threads is one team calling this. A record must be
-/// sized beforehand.
+/// sized beforehand. The avx512 kernel reads the grains' records: each member packs its share
+/// (and the team meets at a barrier) unless `records_packed` says the caller has packed them all
+/// (move_grains).
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
                                    NeighbourList& list, ForceWorkspace& workspace, int member,
-                                   ContactRecord* record = nullptr);
+                                   ContactRecord* record = nullptr, bool records_packed = false);
 
 /// Sizes the per-member buffers for a team of `parts` (outside the parallel region).
 void prepare_workspace(ForceWorkspace& workspace, int parts);

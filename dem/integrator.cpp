@@ -57,7 +57,7 @@ void drift(System& s) {
   sync_wall_grains(s);
 }
 
-void apply_walls(System& s) {
+void sum_wall_forces(System& s) {
   Grains& g = s.grains;
   double fx = 0.0, fy = 0.0;
   for (std::size_t i = g.top_begin(); i < g.size(); ++i) {
@@ -66,13 +66,21 @@ void apply_walls(System& s) {
   }
   s.top.contact_fx = fx;
   s.top.contact_fy = fy;
-  if (s.background_damping > 0.0) {
-    for (std::size_t i = 0; i < g.free_count; ++i) {
-      g.fx[i] -= s.background_damping * g.mass[i] * g.vx[i];
-      g.fy[i] -= s.background_damping * g.mass[i] * g.vy[i];
-      g.torque[i] -= s.background_damping * g.omega[i] / g.inv_inertia[i];
-    }
+}
+
+/// The preparation's viscous drag on free grains [lo, hi), from their half-step velocities.
+void apply_background_damping(System& s, std::size_t lo, std::size_t hi) {
+  Grains& g = s.grains;
+  for (std::size_t i = lo; i < hi; ++i) {
+    g.fx[i] -= s.background_damping * g.mass[i] * g.vx[i];
+    g.fy[i] -= s.background_damping * g.mass[i] * g.vy[i];
+    g.torque[i] -= s.background_damping * g.omega[i] / g.inv_inertia[i];
   }
+}
+
+void apply_walls(System& s) {
+  sum_wall_forces(s);
+  if (s.background_damping > 0.0) apply_background_damping(s, 0, s.grains.free_count);
 }
 
 void compute_forces(System& s, ContactRecord* record) {
@@ -113,20 +121,11 @@ void initialise_forces(System& s) {
 }
 
 void advance(System& s, std::uint64_t steps) {
-  if (s.threads <= 1 || steps == 0 || s.background_damping > 0.0) {
-    ContactSummary worst;
-    for (std::uint64_t k = 0; k < steps; ++k) {
-      step(s);
-      worst.max_overlap = std::max(worst.max_overlap, s.last_contacts.max_overlap);
-      worst.contacts = s.last_contacts.contacts;
-    }
-    if (steps) s.last_contacts = worst;
-    return;
-  }
-  if (needs_rebuild(s.list, s.grains, s.box) || s.list.thread_rows.size() != static_cast<std::size_t>(s.threads) + 1)
-    build_neighbour_list(s.list, s.grains, s.box, s.threads);
+  if (steps == 0) return;
+  const int team = std::max(1, s.threads);
+  if (needs_rebuild(s.list, s.grains, s.box) || s.list.thread_rows.size() != static_cast<std::size_t>(team) + 1)
+    build_neighbour_list(s.list, s.grains, s.box, team);
   Grains& g = s.grains;
-  const int team = s.threads;
   const double limit_sq = 0.25 * s.list.skin * s.list.skin;
   std::vector<double> moved(static_cast<std::size_t>(team), 0.0);
   std::vector<ContactSummary> summaries(static_cast<std::size_t>(team));
@@ -134,12 +133,15 @@ void advance(System& s, std::uint64_t steps) {
   prepare_workspace(s.workspace, team);
   prepare_records(s.workspace, g.size());
   ensure_flat_rows(s.list);
-  // Three barriers a step. Each member kicks and drifts its share of the free grains, which is
-  // inside its share of the force reduction (free grains come first and are split the same
-  // way), so its half kicks read only forces it summed itself; the member whose share holds
-  // the top wall's grains (the last) finishes the wall's step alone. When a step needs a new
-  // neighbour list the team stops after its drift, the list is rebuilt by a team of its own
-  // (build_neighbour_list), and the team starts again at that step's forces.
+  const bool packed = s.workspace.kernel == ContactKernel::avx512;
+  // Three barriers a step. Each member moves its share of the free grains, which is inside its
+  // share of the force reduction (free grains come first and are split the same way), so its
+  // half kicks read only forces it summed itself; the member whose share holds the top wall's
+  // grains (the last) finishes the wall's step alone. A grain's second half kick is taken in
+  // the same pass as the next step's first and its drift (move_grains: the same operations, in
+  // the same order). When a step needs a new neighbour list the team stops after its drift, the
+  // list is rebuilt by a team of its own (build_neighbour_list), and the team starts again at
+  // that step's forces.
   const std::size_t n = g.size();
   const bool wall_in_last_share = g.top_begin() >= n * static_cast<std::size_t>(team - 1) / team;
   std::uint64_t done = 0;
@@ -153,11 +155,11 @@ void advance(System& s, std::uint64_t steps) {
       const std::size_t free_lo = std::min(g.free_count, n * mine / team),
                         free_hi = std::min(g.free_count, n * (mine + 1) / team);
       const double h = 0.5 * s.dt;
+      double* records = packed ? s.workspace.records() : nullptr;
       for (std::uint64_t k = done; k < steps; ++k) {
         if (!(resume_at_forces && k == done)) {
-          half_kick_range(g, free_lo, free_hi, h);
-          drift_range(g, s.box, free_lo, free_hi, s.dt);
-          moved[mine] = largest_move_sq(s.list, g, s.box, free_lo, free_hi);
+          moved[mine] = move_grains(g, s.box, free_lo, free_hi, h, s.dt, k > done, records, s.list.x_ref.data(),
+                                    s.list.y_ref.data(), packed);
 #pragma omp barrier
 #pragma omp single
           {
@@ -165,27 +167,34 @@ void advance(System& s, std::uint64_t steps) {
             s.top.displacement_x += s.dt * s.top.vx;
             s.top.y += s.dt * s.top.vy;
             sync_wall_grains(s);
+            if (records)
+              pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(),
+                                 g.vy.data(), g.omega.data(), g.free_count, n, records);
             const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
             if (std::max(walls, *std::max_element(moved.begin(), moved.end())) > limit_sq) stopped_at = k;
           }
           if (stopped_at == k) break;  // every member reads it after the single's barrier
         }
-        const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me);
+        const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me, nullptr,
+                                                     packed && !(resume_at_forces && k == done));
         overlaps[mine] = std::max(overlaps[mine], c.max_overlap);
         summaries[mine].contacts = c.contacts;
+        // The member's share of the forces is final here: the drag (preparation) on its grains.
+        if (s.background_damping > 0.0) apply_background_damping(s, free_lo, free_hi);
         if (!wall_in_last_share) {
 #pragma omp barrier
         }
         if (me == team - 1) {
-          apply_walls(s);
+          sum_wall_forces(s);
           top_wall_half_kick(s);
           s.time += s.dt;
           ++s.step;
         }
-        half_kick_range(g, free_lo, free_hi, h);  // the second half kick
+        if (k + 1 == steps) half_kick_range(g, free_lo, free_hi, h);  // the last step's second half kick
       }
     }
     if (stopped_at == steps) break;
+    // The step stopped after its drift: its second half kick and the previous one's are done.
     rebuild_neighbours(s, team);
     done = stopped_at;
     resume_at_forces = true;

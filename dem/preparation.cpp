@@ -43,7 +43,7 @@ void slow_preshear(System& s, const SampleSpec& spec, double thickness) {
     const double I = spec.preshear_inertial_number * std::pow(ratio, progress);
     s.loading.wall_velocity = units::wall_velocity_for(I, thickness, spec.preparation_stress);
     const auto steps = static_cast<std::uint64_t>(std::ceil(piece * thickness / (s.loading.wall_velocity * s.dt)));
-    for (std::uint64_t k = 0; k < steps; ++k) step(s);
+    advance(s, steps);
   }
 }
 
@@ -57,10 +57,15 @@ std::uint64_t settle(System& s, double normal_stress, double damping, std::uint6
   // grain below 1e-8 N (both checked every 500 steps).
   const double still_speed = 1e-4 * std::sqrt(normal_stress / units::grain_density);
   const double still_energy = 1e-8 * normal_stress * static_cast<double>(s.grains.free_count);
-  std::uint64_t k = 0;
-  for (; k < max_steps; ++k) {
-    step(s);
-    if (k % 500 == 499 && std::abs(s.top.vy) < still_speed && kinetic_energy(s) < still_energy) break;
+  std::uint64_t k = 0;  // steps taken; on a still check, the index of the step checked
+  while (k < max_steps) {
+    const std::uint64_t chunk = std::min<std::uint64_t>(500 - k % 500, max_steps - k);
+    advance(s, chunk);
+    k += chunk;
+    if (k % 500 == 0 && std::abs(s.top.vy) < still_speed && kinetic_energy(s) < still_energy) {
+      --k;
+      break;
+    }
   }
   s.background_damping = saved;
   return k;
@@ -69,7 +74,7 @@ std::uint64_t settle(System& s, double normal_stress, double damping, std::uint6
 void relax(System& s, double damping, std::uint64_t steps) {
   const double saved = s.background_damping;
   s.background_damping = damping;
-  for (std::uint64_t k = 0; k < steps; ++k) step(s);
+  advance(s, steps);
   s.background_damping = saved;
 }
 
@@ -190,7 +195,7 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
       s.grains.vx[i] = s.loading.wall_velocity * std::clamp((s.grains.y[i] - s.bottom_y) / thickness, 0.0, 1.0);
     s.top.vx = s.loading.wall_velocity;
     const auto steps = static_cast<std::uint64_t>(spec.preshear_strain * thickness / (s.loading.wall_velocity * s.dt));
-    for (std::uint64_t k = 0; k < steps; ++k) step(s);
+    advance(s, steps);
     slow_preshear(s, spec, thickness);
     s.loading.wall_velocity = 0.0;
     s.top.vx = 0.0;

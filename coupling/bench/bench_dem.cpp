@@ -17,6 +17,7 @@
 
 #include "common/units.hpp"
 #include "coupling/bench/bench.hpp"
+#include "coupling/bench/plain_loop.hpp"
 #include "coupling/io/checkpoint.hpp"
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
@@ -88,10 +89,10 @@ dem::System prepared(const dem::DemScene& scene) {
   return s;
 }
 
-/// Seconds per step after a warm-up, for a given thread count (sort_every 0: no spatial sort).
-double time_steps(dem::ShearRun run, int threads, std::uint64_t steps, std::uint64_t sort_every) {
+/// Seconds per step after a warm-up, for a given thread count and contact kernel.
+double time_steps(dem::ShearRun run, int threads, std::uint64_t steps, dem::ContactKernel kernel) {
   dem::use_threads(run.system, threads);
-  run.system.sort_every = sort_every;
+  run.system.workspace.kernel = kernel;
   dem::initialise_forces(run.system);
   dem::advance(run.system, steps / 5);
   const auto t0 = std::chrono::steady_clock::now();
@@ -154,6 +155,86 @@ double lammps_rate(const dem::ShearRun& run, std::uint64_t steps, const std::str
   return -1.0;
 }
 
+/// A whole `gouge dem` run as a process (this binary), its wall time and its step count.
+struct WholeRun {
+  double seconds = -1.0;
+  std::uint64_t steps = 0;
+};
+
+WholeRun whole_run(const std::string& scene_path, const std::string& kernel, const std::string& output) {
+  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  const std::string cmd = "'" + self + "' dem '" + scene_path + "' -o '" + output + "' --quiet --threads 1 --kernel " +
+                          kernel + " 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return {};
+  std::string text;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+  const int status = pclose(pipe);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::smatch m;
+  if (status != 0 || !std::regex_search(text, m, std::regex(R"(steps=(\d+))"))) return {};
+  return {seconds, std::stoull(m[1])};
+}
+
+/// The whole-run rows: `gouge dem` on the 4.8k-grain layer (sample from the cache) with each
+/// kernel, against the plain loop on the same state, alternated over the rounds.
+void whole_run_rows(const BenchOptions& o) {
+  const BenchScene b{"L=48 H=96", 48, 96, 1, 0};
+  const dem::DemScene scene = bench_scene(b);
+  const dem::System sample = prepared(scene);
+  const double strain = o.quick ? 0.02 : 0.2;
+  const auto dir = std::filesystem::temp_directory_path() / "gouge-bench-whole";
+  std::filesystem::create_directories(dir);
+  const std::string scene_path = (dir / "scene.toml").string();
+  std::ofstream(scene_path) << "[layer]\nlength = 48\nthickness = 96\n[loading]\nmode = \"rate\"\n"
+                               "normal_stress = 1e-4\ninertial_number = 1e-2\n[run]\nstrain = "
+                            << strain << "\n";
+  const double n = static_cast<double>(sample.grains.free_count);
+  const int rounds = o.quick ? 1 : 3;
+  const dem::ContactKernel fast = dem::resolve_kernel(dem::ContactKernel::automatic);
+  std::vector<double> fast_rates, scalar_rates, plain_rates;
+  std::uint64_t steps = 0;
+  for (int r = 0; r < rounds; ++r) {
+    const WholeRun a = whole_run(scene_path, dem::kernel_name(fast), (dir / "fast.h5").string());
+    const WholeRun c = whole_run(scene_path, "scalar", (dir / "scalar.h5").string());
+    if (a.seconds <= 0 || c.seconds <= 0) {
+      std::printf("whole run: gouge dem failed (scene %s)\n", scene_path.c_str());
+      return;
+    }
+    steps = a.steps;
+    fast_rates.push_back(n * static_cast<double>(a.steps) / a.seconds);
+    scalar_rates.push_back(n * static_cast<double>(c.steps) / c.seconds);
+    dem::ShearRun start = dem::start_shear(scene, sample, 1);
+    const std::uint64_t plain_steps = std::min<std::uint64_t>(a.steps, o.quick ? 2000 : 20000);
+    plain_rates.push_back(n * static_cast<double>(plain_steps) / bench::run_plain_loop(start.system, plain_steps));
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  // The plain loop computes the same physics: after 200 steps from one state it is where the
+  // engine is, to the round-off of another summation order.
+  dem::ShearRun engine = dem::start_shear(scene, sample, 1), plain = engine;
+  dem::advance(engine.system, 200);
+  bench::run_plain_loop(plain.system, 200);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < engine.system.grains.free_count; ++i)
+    worst = std::max(worst, std::abs(engine.system.grains.y[i] - plain.system.grains.y[i]));
+  const double plain_rate = median(plain_rates);
+  std::printf(
+      "\nwhole gouge dem runs (%s, %.0f grains, strain %g = %llu steps, 1 thread; process wall time with the sample\n"
+      "read from the cache and the result written), against the plain loop (coupling/bench/plain_loop.hpp) on the\n"
+      "same state, medians of %d alternating rounds; plain loop vs engine after 200 steps: max |dy| = %.1e d\n",
+      b.name, n, strain, static_cast<unsigned long long>(steps), rounds, worst);
+  std::printf("%-24s %13s %11s\n", "", "p-steps/s", "/ plain");
+  std::printf("%-24s %13.3e %11.2f\n", ("gouge dem, " + dem::kernel_name(fast)).c_str(), median(fast_rates),
+              median(fast_rates) / plain_rate);
+  std::printf("%-24s %13.3e %11.2f\n", "gouge dem, scalar", median(scalar_rates), median(scalar_rates) / plain_rate);
+  std::printf("%-24s %13.3e %11.2f\n", "plain loop (steps only)", plain_rate, 1.0);
+}
+
 }  // namespace
 
 int run_dem_bench(const BenchOptions& o) {
@@ -162,11 +243,13 @@ int run_dem_bench(const BenchOptions& o) {
                                {"paper L=96 H=96", 96, 96, 1, o.quick ? 200u : 4000u},
                                {"L=384 H=96 (4x)", 96, 96, 4, o.quick ? 100u : 1500u}};
   const bool lammps = !o.skip_reference && std::system("command -v lmp > /dev/null 2>&1") == 0;
+  const dem::ContactKernel fast = dem::resolve_kernel(dem::ContactKernel::automatic);
   std::printf(
       "gouge bench dem: RBC I=1e-2 N=1e-4, dt=0.08, skin 0.3, particle-steps/s (free grains x steps / wall s),\n"
-      "medians of %d alternating rounds\n",
-      o.quick ? 1 : 5);
-  std::printf("%-16s %6s %11s %11s %7s %11s %7s %11s %9s %9s\n", "scene", "grains", "1 thread", "unsorted", "sort",
+      "medians of %d alternating rounds; '1 thread' and '2 threads' with the %s kernel, 'scalar' the portable\n"
+      "kernel on 1 thread (the same numbers bit for bit)\n",
+      o.quick ? 1 : 5, dem::kernel_name(fast).c_str());
+  std::printf("%-16s %6s %11s %11s %7s %11s %7s %11s %9s %9s\n", "scene", "grains", "1 thread", "scalar", "1t/sc",
               "2 threads", "2/1", "LAMMPS 1c", "gouge/L", "ns/p-step");
   for (const auto& b : scenes) {
     const dem::DemScene scene = bench_scene(b);
@@ -178,12 +261,11 @@ int run_dem_bench(const BenchOptions& o) {
     // The machine is shared: alternate the variants and LAMMPS five times and quote medians,
     // so that a slow spell hits all of them alike.
     const int rounds = o.quick ? 1 : 5;
-    std::vector<double> ones, unsorted, twos, refs;
-    const std::uint64_t sort_default = dem::System{}.sort_every;
+    std::vector<double> ones, scalars, twos, refs;
     for (int r = 0; r < rounds; ++r) {
-      ones.push_back(n / time_steps(run, 1, b.steps, sort_default));
-      unsorted.push_back(n / time_steps(run, 1, b.steps, 0));
-      twos.push_back(n / time_steps(run, 2, b.steps, sort_default));
+      ones.push_back(n / time_steps(run, 1, b.steps, fast));
+      scalars.push_back(n / time_steps(run, 1, b.steps, dem::ContactKernel::scalar));
+      twos.push_back(n / time_steps(run, 2, b.steps, fast));
       if (lammps)
         refs.push_back(
             lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string()));
@@ -192,7 +274,7 @@ int run_dem_bench(const BenchOptions& o) {
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
-    const double one = median(ones), plain = median(unsorted), two = median(twos),
+    const double one = median(ones), plain = median(scalars), two = median(twos),
                  ref = refs.empty() ? -1.0 : median(refs);
     std::printf("%-16s %6.0f %11.3e %11.3e %7.2f %11.3e %7.2f ", b.name, n, one, plain, one / plain, two, two / one);
     if (ref > 0)
@@ -202,6 +284,7 @@ int run_dem_bench(const BenchOptions& o) {
     std::fflush(stdout);
   }
   if (!lammps && !o.skip_reference) std::printf("(LAMMPS not found: `scripts/setup.sh --bench` installs it)\n");
+  whole_run_rows(o);
   return 0;
 }
 

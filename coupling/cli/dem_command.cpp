@@ -146,14 +146,17 @@ int run_dem(const DemOptions& o) {
   if (o.engine == "gouge" && o.keep_dumps) throw std::invalid_argument("--keep-dumps: only with --engine lammps");
   if (o.engine == "lammps" && o.resume)
     throw std::invalid_argument("--resume: not available with --engine lammps (rerun LAMMPS' deck, or the command)");
+  const dem::ContactKernel kernel = dem::resolve_kernel(dem::parse_kernel(o.kernel));
+  if (o.engine == "lammps" && o.kernel != "auto") throw std::invalid_argument("--kernel: only with --engine gouge");
   const std::string checkpoint = o.output + ".ckpt";
   const int threads = std::max(1, o.threads);  // auto: decided below, on the run's own state
   if (o.engine == "lammps")
     std::fprintf(stderr, "gouge %s  dem %s -> %s  engine lammps, ranks %d\n", version().c_str(), o.scene_path.c_str(),
                  o.output.c_str(), o.ranks);
   else
-    std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %s\n", version().c_str(), o.scene_path.c_str(),
-                 o.output.c_str(), o.threads == 0 ? "auto" : std::to_string(o.threads).c_str());
+    std::fprintf(stderr, "gouge %s  dem %s -> %s  threads %s, kernel %s\n", version().c_str(), o.scene_path.c_str(),
+                 o.output.c_str(), o.threads == 0 ? "auto" : std::to_string(o.threads).c_str(),
+                 dem::kernel_name(kernel).c_str());
 
   // From here on SIGTERM / SIGINT only ask the run to stop (a signal during the preparation
   // stops it at its first steps, with a checkpoint).
@@ -220,6 +223,7 @@ int run_dem(const DemOptions& o) {
     run = dem::start_shear(scene.dem, std::move(sample), threads);
   }
   if (o.engine == "lammps") return run_with_lammps(o, toml, run);
+  run.system.workspace.kernel = kernel;
   if (o.threads == 0) {
     const dem::ThreadChoice choice = dem::fastest_thread_count(run.system);
     dem::use_threads(run.system, choice.threads);

@@ -12,6 +12,9 @@ struct DemOptions {
   std::vector<std::string> overrides;
   int threads = 1;  ///< 0: auto (a short trial on the run's own state picks the fastest count)
   bool resume = false;
+  /// The contact kernel (dem/contact_kernel.hpp): "auto", "scalar" or "avx512". Not part of the
+  /// scene or checkpoint: every kernel computes bitwise the same numbers.
+  std::string kernel = "auto";
   /// "gouge" (the built-in engine) or "lammps" (the same scene run by LAMMPS: runs/lammps_run.hpp;
   /// its deck and outputs go to OUTPUT's stem + ".lammps/").
   std::string engine = "gouge";
