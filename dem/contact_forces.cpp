@@ -108,39 +108,50 @@ RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box,
 
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
                                    NeighbourList& list, ForceWorkspace& ws, int member, ContactRecord* record,
-                                   bool records_packed) {
+                                   TeamReady ready) {
   const std::size_t n = g.size();
   const int parts = static_cast<int>(list.thread_rows.size()) - 1;
   const auto up = static_cast<std::size_t>(member);
   const std::size_t lo = n * up / parts, hi = n * (up + 1) / parts;
-  // Member 0 alone writes the grains' arrays, every other member only its own buffer, so no
-  // barrier is needed before the rows (the caller's barrier orders the positions).
+  const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
+  // Member 0 alone writes the grains' arrays, every other member only its own buffer, and
+  // only between its first row and its reach (list.thread_reach), so no barrier is needed
+  // before the rows (the caller's barrier orders the positions).
   double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
   if (member == 0) {
-    std::fill(g.fx.begin(), g.fx.end(), 0.0);
-    std::fill(g.fy.begin(), g.fy.end(), 0.0);
-    std::fill(g.torque.begin(), g.torque.end(), 0.0);
+    if (!ready.forces_zeroed) {
+      std::fill(g.fx.begin(), g.fx.end(), 0.0);
+      std::fill(g.fy.begin(), g.fy.end(), 0.0);
+      std::fill(g.torque.begin(), g.torque.end(), 0.0);
+    }
   } else {
-    ws.fx[up].assign(n, 0.0);
-    ws.fy[up].assign(n, 0.0);
-    ws.torque[up].assign(n, 0.0);
+    for (auto* buffer : {&ws.fx[up], &ws.fy[up], &ws.torque[up]}) {
+      if (buffer->size() != n) buffer->assign(n, 0.0);
+      std::fill(buffer->begin() + b, buffer->begin() + list.thread_reach[up], 0.0);
+    }
     fx = ws.fx[up].data();
     fy = ws.fy[up].data();
     tq = ws.torque[up].data();
   }
-  const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
-  if (ws.kernel == ContactKernel::avx512 && !records_packed) {  // every member packs its share
+  if (ws.kernel == ContactKernel::avx512 && !ready.records_packed) {  // every member packs its share
     pack_records(g, lo, hi, ws.records());
 #pragma omp barrier
   }
   const RowResult r = kernel_rows(law, dt, box, g, list, ws.kernel, ws.records(), b, e, fx, fy, tq, record);
 #pragma omp barrier
-  for (std::size_t i = lo; i < hi; ++i)
-    for (int q = 1; q < parts; ++q) {
-      g.fx[i] += ws.fx[static_cast<std::size_t>(q)][i];
-      g.fy[i] += ws.fy[static_cast<std::size_t>(q)][i];
-      g.torque[i] += ws.torque[static_cast<std::size_t>(q)][i];
+  // Each grain of the member's share takes the buffers of the parts that reach it, in part
+  // order (the others hold exact zeros there).
+  for (int q = 1; q < parts; ++q) {
+    const auto part = static_cast<std::size_t>(q);
+    const std::size_t from = std::max<std::size_t>(lo, list.thread_rows[part]),
+                      to = std::min<std::size_t>(hi, list.thread_reach[part]);
+    const double *bx = ws.fx[part].data(), *by = ws.fy[part].data(), *bt = ws.torque[part].data();
+    for (std::size_t i = from; i < to; ++i) {
+      g.fx[i] += bx[i];
+      g.fy[i] += by[i];
+      g.torque[i] += bt[i];
     }
+  }
   return {r.max_overlap, r.contacts};
 }
 
@@ -186,10 +197,11 @@ ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt,
   prepare_workspace(ws, parts);
   prepare_records(ws, n);
   ensure_flat_rows(list);
+  const TeamReady ready{false, true};  // zeroed above
 #pragma omp parallel num_threads(parts)
   {
     const int me = omp_get_thread_num();
-    results[static_cast<std::size_t>(me)] = team_contact_forces(law, dt, box, g, list, ws, me, record);
+    results[static_cast<std::size_t>(me)] = team_contact_forces(law, dt, box, g, list, ws, me, record, ready);
   }
   ContactSummary s;
   for (const auto& r : results) {

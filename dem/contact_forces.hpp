@@ -36,6 +36,12 @@ struct ContactSummary {
   std::size_t contacts = 0;
 };
 
+/// What the caller of team_contact_forces has done already (before the team's last barrier).
+struct TeamReady {
+  bool records_packed = false;  ///< every grain's kernel record is current
+  bool forces_zeroed = false;   ///< every grain's force and torque is zero
+};
+
 /// Inside a parallel team of list.thread_rows.size() - 1 threads (called by every member):
 /// zero, accumulate the member's rows (member 0 into the grains, the others into their
 /// buffers), one barrier, then sum the buffers into the member's own share of the grains
@@ -44,11 +50,11 @@ struct ContactSummary {
 /// (a barrier) before the call, and the workspace prepared for the team (prepare_workspace).
 /// compute_contact_forces with several threads is one team calling this. A record must be
 /// sized beforehand. The avx512 kernel reads the grains' records: each member packs its share
-/// (and the team meets at a barrier) unless `records_packed` says the caller has packed them all
-/// (move_grains).
+/// (and the team meets at a barrier) unless `ready` says the caller has packed them all; member
+/// 0 zeroes the grains' forces unless the caller has (move_grains does both).
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
                                    NeighbourList& list, ForceWorkspace& workspace, int member,
-                                   ContactRecord* record = nullptr, bool records_packed = false);
+                                   ContactRecord* record = nullptr, TeamReady ready = {});
 
 /// Sizes the per-member buffers for a team of `parts` (outside the parallel region).
 void prepare_workspace(ForceWorkspace& workspace, int parts);

@@ -64,15 +64,17 @@ GOUGE_CLONES double largest_move_sq_range(const double* __restrict x, const doub
 namespace {
 
 /// move_grains one grain at a time.
-double move_grains_scalar(Grains& g, const Box& box, std::size_t lo, std::size_t hi, double h, double dt,
-                          bool finish_previous, double* records, const double* x_ref, const double* y_ref) {
-  if (finish_previous) half_kick_range(g, lo, hi, h);
-  half_kick_range(g, lo, hi, h);
-  drift_range(g, box, lo, hi, dt);
-  if (records)
+double move_grains_scalar(Grains& g, const Box& box, std::size_t lo, std::size_t hi, const MotionPass& p) {
+  if (lo >= hi) return 0.0;
+  if (p.finish_previous) half_kick_range(g, lo, hi, p.h);
+  half_kick_range(g, lo, hi, p.h);
+  drift_range(g, box, lo, hi, p.dt);
+  if (p.records)
     pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(), g.vy.data(),
-                       g.omega.data(), lo, hi, records);
-  return largest_move_sq_range(g.x.data(), g.y.data(), x_ref, y_ref, box, lo, hi);
+                       g.omega.data(), lo, hi, p.records);
+  if (p.zero_forces)
+    for (auto* v : {&g.fx, &g.fy, &g.torque}) std::fill(v->begin() + lo, v->begin() + hi, 0.0);
+  return largest_move_sq_range(g.x.data(), g.y.data(), p.x_ref, p.y_ref, box, lo, hi);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -107,19 +109,22 @@ __attribute__((target("avx512f"))) inline void store_records(const __m512d in[re
 }
 
 __attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Box& box, std::size_t lo,
-                                                            std::size_t hi, double h, double dt, bool finish_previous,
-                                                            double* records, const double* x_ref,
-                                                            const double* y_ref) {
-  const __m512d vh = _mm512_set1_pd(h), vdt = _mm512_set1_pd(dt), length = _mm512_set1_pd(box.length);
+                                                            std::size_t hi, const MotionPass& p) {
+  const __m512d vh = _mm512_set1_pd(p.h), vdt = _mm512_set1_pd(p.dt), length = _mm512_set1_pd(box.length);
+  const __m512d zero = _mm512_setzero_pd();
+  double* records = p.records;
+  const double *x_ref = p.x_ref, *y_ref = p.y_ref;
+  const bool finish_previous = p.finish_previous;
   const __m512d half_length = _mm512_set1_pd(0.5 * box.length), minus_half_length = _mm512_set1_pd(-(0.5 * box.length));
   double *x = g.x.data(), *y = g.y.data(), *vx = g.vx.data(), *vy = g.vy.data(), *w = g.omega.data();
-  const double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data(), *im = g.inv_mass.data(),
-               *ii = g.inv_inertia.data(), *rad = g.radius.data(), *icm = g.inv_contact_mass.data();
+  double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
+  const double *im = g.inv_mass.data(), *ii = g.inv_inertia.data(), *rad = g.radius.data(),
+               *icm = g.inv_contact_mass.data();
   __m512d worst = _mm512_setzero_pd();
   std::size_t i = lo;
   // Records are stored whole, eight at a time: start on a multiple of 8 grains.
   const std::size_t head = std::min(hi, (lo + 7) / 8 * 8);
-  double tail_worst = move_grains_scalar(g, box, lo, head, h, dt, finish_previous, records, x_ref, y_ref);
+  double tail_worst = move_grains_scalar(g, box, lo, head, p);
   for (i = head; i + 8 <= hi; i += 8) {
     const __m512d kick_x = _mm512_mul_pd(_mm512_mul_pd(vh, _mm512_loadu_pd(fx + i)), _mm512_loadu_pd(im + i));
     const __m512d kick_y = _mm512_mul_pd(_mm512_mul_pd(vh, _mm512_loadu_pd(fy + i)), _mm512_loadu_pd(im + i));
@@ -133,6 +138,11 @@ __attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Bo
     u = _mm512_add_pd(u, kick_x);
     v = _mm512_add_pd(v, kick_y);
     o = _mm512_add_pd(o, kick_w);
+    if (p.zero_forces) {
+      _mm512_storeu_pd(fx + i, zero);
+      _mm512_storeu_pd(fy + i, zero);
+      _mm512_storeu_pd(tq + i, zero);
+    }
     // Drift, x wrapped as Box::wrap.
     __m512d xi = _mm512_add_pd(_mm512_loadu_pd(x + i), _mm512_mul_pd(vdt, u));
     xi = _mm512_sub_pd(xi, _mm512_mul_pd(length, _mm512_roundscale_pd(_mm512_div_pd(xi, length),
@@ -146,7 +156,7 @@ __attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Bo
     _mm512_storeu_pd(y + i, yi);
     if (records) {
       const __m512d fields[record_field::size] = {xi, yi, _mm512_loadu_pd(rad + i), _mm512_loadu_pd(icm + i),
-                                                  u,  v,  o, _mm512_setzero_pd()};
+                                                  u,  v,  o, zero};
       store_records(fields, records + i * record_field::size);
     }
     // The move since the last build, dx by Box::min_image.
@@ -159,7 +169,7 @@ __attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Bo
     const __m512d d = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
     worst = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(d, worst, _CMP_GT_OQ), worst, d);
   }
-  const double rest = move_grains_scalar(g, box, i, hi, h, dt, finish_previous, records, x_ref, y_ref);
+  const double rest = move_grains_scalar(g, box, i, hi, p);
   alignas(64) double lanes[8];
   _mm512_store_pd(lanes, worst);
   for (double d : lanes) tail_worst = d > tail_worst ? d : tail_worst;
@@ -170,12 +180,11 @@ __attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Bo
 
 }  // namespace
 
-double move_grains(Grains& g, const Box& box, std::size_t lo, std::size_t hi, double h, double dt,
-                   bool finish_previous, double* records, const double* x_ref, const double* y_ref, bool vector) {
+double move_grains(Grains& g, const Box& box, std::size_t lo, std::size_t hi, const MotionPass& p) {
 #ifdef GOUGE_AVX512_MOTION
-  if (vector) return move_grains_avx512(g, box, lo, hi, h, dt, finish_previous, records, x_ref, y_ref);
+  if (p.vector) return move_grains_avx512(g, box, lo, hi, p);
 #endif
-  return move_grains_scalar(g, box, lo, hi, h, dt, finish_previous, records, x_ref, y_ref);
+  return move_grains_scalar(g, box, lo, hi, p);
 }
 
 }  // namespace gouge::dem

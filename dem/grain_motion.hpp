@@ -21,11 +21,18 @@ double largest_move_sq_range(const double* x, const double* y, const double* x_r
 /// One pass over grains [lo, hi) between two force evaluations of velocity Verlet: (when
 /// `finish_previous`) the previous step's second half kick, this step's first half kick and
 /// drift, then (when `records` is not null) the grains' contact-kernel records
-/// (contact_kernel.hpp), and the largest squared move since (x_ref, y_ref). The same
-/// operations, per grain and in order, as half_kick_range (twice), drift_range,
-/// pack_grain_records and largest_move_sq_range, in one sweep through memory.
-/// `vector`: AVX-512 eight grains at a time (only where avx512_available()), else one by one.
-double move_grains(Grains& grains, const Box& box, std::size_t lo, std::size_t hi, double h, double dt,
-                   bool finish_previous, double* records, const double* x_ref, const double* y_ref, bool vector);
+/// (contact_kernel.hpp), the forces zeroed for the next evaluation (when `zero_forces`), and
+/// the largest squared move since (x_ref, y_ref). The same operations, per grain and in order,
+/// as half_kick_range (twice), drift_range, pack_grain_records and largest_move_sq_range, in
+/// one sweep through memory.
+struct MotionPass {
+  double h = 0.0, dt = 0.0;  ///< the half step and the step
+  bool finish_previous = false;
+  bool zero_forces = false;
+  bool vector = false;         ///< AVX-512, eight grains at a time (only where avx512_available())
+  double* records = nullptr;
+  const double *x_ref = nullptr, *y_ref = nullptr;
+};
+double move_grains(Grains& grains, const Box& box, std::size_t lo, std::size_t hi, const MotionPass& pass);
 
 }  // namespace gouge::dem

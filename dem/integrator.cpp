@@ -158,8 +158,16 @@ void advance(System& s, std::uint64_t steps) {
       double* records = packed ? s.workspace.records() : nullptr;
       for (std::uint64_t k = done; k < steps; ++k) {
         if (!(resume_at_forces && k == done)) {
-          moved[mine] = move_grains(g, s.box, free_lo, free_hi, h, s.dt, k > done, records, s.list.x_ref.data(),
-                                    s.list.y_ref.data(), packed);
+          MotionPass pass;
+          pass.h = h;
+          pass.dt = s.dt;
+          pass.finish_previous = k > done;
+          pass.zero_forces = true;
+          pass.vector = packed;
+          pass.records = records;
+          pass.x_ref = s.list.x_ref.data();
+          pass.y_ref = s.list.y_ref.data();
+          moved[mine] = move_grains(g, s.box, free_lo, free_hi, pass);
 #pragma omp barrier
 #pragma omp single
           {
@@ -167,6 +175,7 @@ void advance(System& s, std::uint64_t steps) {
             s.top.displacement_x += s.dt * s.top.vx;
             s.top.y += s.dt * s.top.vy;
             sync_wall_grains(s);
+            for (auto* v : {&g.fx, &g.fy, &g.torque}) std::fill(v->begin() + g.free_count, v->end(), 0.0);
             if (records)
               pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(),
                                  g.vy.data(), g.omega.data(), g.free_count, n, records);
@@ -175,8 +184,10 @@ void advance(System& s, std::uint64_t steps) {
           }
           if (stopped_at == k) break;  // every member reads it after the single's barrier
         }
-        const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me, nullptr,
-                                                     packed && !(resume_at_forces && k == done));
+        TeamReady ready;
+        ready.records_packed = packed && !(resume_at_forces && k == done);
+        ready.forces_zeroed = true;  // by the pass and the single above
+        const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me, nullptr, ready);
         overlaps[mine] = std::max(overlaps[mine], c.max_overlap);
         summaries[mine].contacts = c.contacts;
         // The member's share of the forces is final here: the drag (preparation) on its grains.

@@ -23,7 +23,21 @@ bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& b
   return worst > limit_sq;
 }
 
+namespace {
+void compute_thread_reach(NeighbourList& list) {
+  const std::size_t parts = list.thread_rows.empty() ? 0 : list.thread_rows.size() - 1;
+  list.thread_reach.assign(parts, 0);
+  for (std::size_t p = 0; p < parts; ++p) {
+    std::uint32_t reach = list.thread_rows[p + 1];
+    for (std::uint32_t k = list.start[list.thread_rows[p]]; k < list.start[list.thread_rows[p + 1]]; ++k)
+      reach = std::max(reach, list.partner[k] + 1);
+    list.thread_reach[p] = reach;
+  }
+}
+}  // namespace
+
 void ensure_flat_rows(NeighbourList& list) {
+  if (list.thread_reach.size() + 1 != list.thread_rows.size()) compute_thread_reach(list);
   if (list.row.size() == list.partner.size()) return;
   list.row.resize(list.partner.size());
   for (std::uint32_t i = 0; i + 1 < list.start.size(); ++i)
@@ -182,6 +196,7 @@ void balance_rows(NeighbourList& list, int threads) {
     list.thread_rows[static_cast<std::size_t>(p)] = static_cast<std::uint32_t>(row);
   }
   list.thread_rows[static_cast<std::size_t>(parts)] = static_cast<std::uint32_t>(n);
+  compute_thread_reach(list);
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Grains& g, const Box& box, double skin) {

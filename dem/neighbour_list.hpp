@@ -21,6 +21,9 @@ struct NeighbourList {
   std::vector<double> spring;              ///< lambda for each entry; 0 when not in contact
   std::vector<double> x_ref, y_ref;        ///< positions at the last build
   std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance entries over threads
+  /// For each part of thread_rows: one past the largest grain its rows touch (the part's own
+  /// rows and their partners); a part's force buffer is zero beyond it.
+  std::vector<std::uint32_t> thread_reach;
   std::uint64_t builds = 0;
 };
 
@@ -31,8 +34,8 @@ inline double largest_move_sq(const NeighbourList& list, const Grains& grains, c
                                end);
 }
 
-/// Fill `row` from `start` when it does not match the entries (a list built elsewhere, or read
-/// from a checkpoint, which stores only the compressed rows).
+/// Fill `row` from `start`, and `thread_reach` from thread_rows, when they do not match the
+/// entries (a list built elsewhere, or read from a checkpoint, which stores only the rows).
 void ensure_flat_rows(NeighbourList& list);
 
 /// True when some grain has moved more than skin/2 since the last build (or none was made).

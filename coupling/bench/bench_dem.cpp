@@ -161,10 +161,11 @@ struct WholeRun {
   std::uint64_t steps = 0;
 };
 
-WholeRun whole_run(const std::string& scene_path, const std::string& kernel, const std::string& output) {
+WholeRun whole_run(const std::string& scene_path, const std::string& kernel, const std::string& threads,
+                   const std::string& output) {
   const std::string self = std::filesystem::canonical("/proc/self/exe").string();
-  const std::string cmd = "'" + self + "' dem '" + scene_path + "' -o '" + output + "' --quiet --threads 1 --kernel " +
-                          kernel + " 2>&1";
+  const std::string cmd = "'" + self + "' dem '" + scene_path + "' -o '" + output + "' --quiet --threads " + threads +
+                          " --kernel " + kernel + " 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return {};
@@ -194,20 +195,24 @@ void whole_run_rows(const BenchOptions& o) {
   const double n = static_cast<double>(sample.grains.free_count);
   const int rounds = o.quick ? 1 : 3;
   const dem::ContactKernel fast = dem::resolve_kernel(dem::ContactKernel::automatic);
-  std::vector<double> fast_rates, scalar_rates, plain_rates;
+  // Rows: (kernel, threads) of each whole run.
+  const std::vector<std::pair<std::string, std::string>> variants = {
+      {dem::kernel_name(fast), "1"}, {"scalar", "1"}, {dem::kernel_name(fast), "2"}, {dem::kernel_name(fast), "auto"}};
+  std::vector<std::vector<double>> rates(variants.size());
+  std::vector<double> plain_rates;
   std::uint64_t steps = 0;
   for (int r = 0; r < rounds; ++r) {
-    const WholeRun a = whole_run(scene_path, dem::kernel_name(fast), (dir / "fast.h5").string());
-    const WholeRun c = whole_run(scene_path, "scalar", (dir / "scalar.h5").string());
-    if (a.seconds <= 0 || c.seconds <= 0) {
-      std::printf("whole run: gouge dem failed (scene %s)\n", scene_path.c_str());
-      return;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const WholeRun a = whole_run(scene_path, variants[v].first, variants[v].second, (dir / "run.h5").string());
+      if (a.seconds <= 0) {
+        std::printf("whole run: gouge dem failed (scene %s)\n", scene_path.c_str());
+        return;
+      }
+      steps = a.steps;
+      rates[v].push_back(n * static_cast<double>(a.steps) / a.seconds);
     }
-    steps = a.steps;
-    fast_rates.push_back(n * static_cast<double>(a.steps) / a.seconds);
-    scalar_rates.push_back(n * static_cast<double>(c.steps) / c.seconds);
     dem::ShearRun start = dem::start_shear(scene, sample, 1);
-    const std::uint64_t plain_steps = std::min<std::uint64_t>(a.steps, o.quick ? 2000 : 20000);
+    const std::uint64_t plain_steps = std::min<std::uint64_t>(steps, o.quick ? 2000 : 20000);
     plain_rates.push_back(n * static_cast<double>(plain_steps) / bench::run_plain_loop(start.system, plain_steps));
   }
   auto median = [](std::vector<double> v) {
@@ -224,15 +229,17 @@ void whole_run_rows(const BenchOptions& o) {
     worst = std::max(worst, std::abs(engine.system.grains.y[i] - plain.system.grains.y[i]));
   const double plain_rate = median(plain_rates);
   std::printf(
-      "\nwhole gouge dem runs (%s, %.0f grains, strain %g = %llu steps, 1 thread; process wall time with the sample\n"
-      "read from the cache and the result written), against the plain loop (coupling/bench/plain_loop.hpp) on the\n"
-      "same state, medians of %d alternating rounds; plain loop vs engine after 200 steps: max |dy| = %.1e d\n",
+      "\nwhole gouge dem runs (%s, %.0f grains, strain %g = %llu steps; process wall time with the sample read\n"
+      "from the cache, the settling under N, the measurements and the result written; auto includes its trial),\n"
+      "against the plain loop (coupling/bench/plain_loop.hpp, steps only, 1 thread) on the same state, medians of\n"
+      "%d alternating rounds; plain loop vs engine after 200 steps: max |dy| = %.1e d\n",
       b.name, n, strain, static_cast<unsigned long long>(steps), rounds, worst);
-  std::printf("%-24s %13s %11s\n", "", "p-steps/s", "/ plain");
-  std::printf("%-24s %13.3e %11.2f\n", ("gouge dem, " + dem::kernel_name(fast)).c_str(), median(fast_rates),
-              median(fast_rates) / plain_rate);
-  std::printf("%-24s %13.3e %11.2f\n", "gouge dem, scalar", median(scalar_rates), median(scalar_rates) / plain_rate);
-  std::printf("%-24s %13.3e %11.2f\n", "plain loop (steps only)", plain_rate, 1.0);
+  std::printf("%-30s %13s %11s\n", "", "p-steps/s", "/ plain");
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const std::string label = "gouge dem, " + variants[v].first + ", threads " + variants[v].second;
+    std::printf("%-30s %13.3e %11.2f\n", label.c_str(), median(rates[v]), median(rates[v]) / plain_rate);
+  }
+  std::printf("%-30s %13.3e %11.2f\n", "plain loop", plain_rate, 1.0);
 }
 
 }  // namespace
