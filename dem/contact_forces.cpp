@@ -125,10 +125,9 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
       std::fill(g.torque.begin(), g.torque.end(), 0.0);
     }
   } else {
-    for (auto* buffer : {&ws.fx[up], &ws.fy[up], &ws.torque[up]}) {
+    // A buffer is all zeros between calls: the sums below clear what they read.
+    for (auto* buffer : {&ws.fx[up], &ws.fy[up], &ws.torque[up]})
       if (buffer->size() != n) buffer->assign(n, 0.0);
-      std::fill(buffer->begin() + b, buffer->begin() + list.thread_reach[up], 0.0);
-    }
     fx = ws.fx[up].data();
     fy = ws.fy[up].data();
     tq = ws.torque[up].data();
@@ -140,16 +139,18 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
   const RowResult r = kernel_rows(law, dt, box, g, list, ws.kernel, ws.records(), b, e, fx, fy, tq, record);
 #pragma omp barrier
   // Each grain of the member's share takes the buffers of the parts that reach it, in part
-  // order (the others hold exact zeros there).
+  // order (the others hold exact zeros there), and clears them for the next call: the shares
+  // cover every grain, so each buffer is all zeros again.
   for (int q = 1; q < parts; ++q) {
     const auto part = static_cast<std::size_t>(q);
     const std::size_t from = std::max<std::size_t>(lo, list.thread_rows[part]),
                       to = std::min<std::size_t>(hi, list.thread_reach[part]);
-    const double *bx = ws.fx[part].data(), *by = ws.fy[part].data(), *bt = ws.torque[part].data();
+    double *bx = ws.fx[part].data(), *by = ws.fy[part].data(), *bt = ws.torque[part].data();
     for (std::size_t i = from; i < to; ++i) {
       g.fx[i] += bx[i];
       g.fy[i] += by[i];
       g.torque[i] += bt[i];
+      bx[i] = by[i] = bt[i] = 0.0;
     }
   }
   return {r.max_overlap, r.contacts};

@@ -29,6 +29,10 @@ void compute_thread_reach(NeighbourList& list) {
   list.thread_reach.assign(parts, 0);
   for (std::size_t p = 0; p < parts; ++p) {
     std::uint32_t reach = list.thread_rows[p + 1];
+    if (list.start.empty()) {  // no list yet
+      list.thread_reach[p] = reach;
+      continue;
+    }
     for (std::uint32_t k = list.start[list.thread_rows[p]]; k < list.start[list.thread_rows[p + 1]]; ++k)
       reach = std::max(reach, list.partner[k] + 1);
     list.thread_reach[p] = reach;

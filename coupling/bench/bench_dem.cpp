@@ -185,7 +185,7 @@ void whole_run_rows(const BenchOptions& o) {
   const BenchScene b{"L=48 H=96", 48, 96, 1, 0};
   const dem::DemScene scene = bench_scene(b);
   const dem::System sample = prepared(scene);
-  const double strain = o.quick ? 0.02 : 0.2;
+  const double strain = o.quick ? 0.02 : 1.0;
   const auto dir = std::filesystem::temp_directory_path() / "gouge-bench-whole";
   std::filesystem::create_directories(dir);
   const std::string scene_path = (dir / "scene.toml").string();
