@@ -112,7 +112,7 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
   const std::size_t n = g.size();
   const int parts = static_cast<int>(list.thread_rows.size()) - 1;
   const auto up = static_cast<std::size_t>(member);
-  const std::size_t lo = n * up / parts, hi = n * (up + 1) / parts;
+  const std::size_t lo = share_begin(n, parts, member), hi = share_begin(n, parts, member + 1);
   const std::uint32_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
   // Member 0 alone writes the grains' arrays, every other member only its own buffer, and
   // only between its first row and its reach (list.thread_reach), so no barrier is needed
@@ -154,6 +154,13 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
     }
   }
   return {r.max_overlap, r.contacts};
+}
+
+std::size_t share_begin(std::size_t n, int parts, int member) {
+  if (member <= 0) return 0;
+  if (member >= parts) return n;
+  const double first = 1.5, total = first + (parts - 1);
+  return std::min(n, static_cast<std::size_t>(static_cast<double>(n) * (first + (member - 1)) / total));
 }
 
 double* ForceWorkspace::records() {

@@ -44,9 +44,8 @@ struct TeamReady {
 
 /// Inside a parallel team of list.thread_rows.size() - 1 threads (called by every member):
 /// zero, accumulate the member's rows (member 0 into the grains, the others into their
-/// buffers), one barrier, then sum the buffers into the member's own share of the grains
-/// (grains n*m/parts .. n*(m+1)/parts). On return only that share is final: the caller needs a
-/// barrier before reading other shares or calling this again. The positions must be final
+/// buffers), one barrier, then sum the buffers into the member's own share of the grains. On return only that share is final: the caller needs a
+/// barrier before reading other shares or calling this again (shares: share_begin). The positions must be final
 /// (a barrier) before the call, and the workspace prepared for the team (prepare_workspace).
 /// compute_contact_forces with several threads is one team calling this. A record must be
 /// sized beforehand. The avx512 kernel reads the grains' records: each member packs its share
@@ -55,6 +54,13 @@ struct TeamReady {
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
                                    NeighbourList& list, ForceWorkspace& workspace, int member,
                                    ContactRecord* record = nullptr, TeamReady ready = {});
+
+/// The first grain of a member's share (share m is [share_begin(m), share_begin(m + 1))): the
+/// grains whose force sums, kicks and drift the member takes. Member 0 takes a larger share,
+/// since every other member also sums its own buffer into its share: with weight 1.5 against 1
+/// the two members of a team of 2 finish together on the paper's scene. Which member takes a
+/// grain changes no number (those steps are per grain); only thread_rows orders the sums.
+std::size_t share_begin(std::size_t n, int parts, int member);
 
 /// Sizes the per-member buffers for a team of `parts` (outside the parallel region).
 void prepare_workspace(ForceWorkspace& workspace, int parts);

@@ -6,7 +6,9 @@
 
 // GCC 12's AVX-512 headers start some intrinsics from _mm512_undefined_pd(), which its
 // -Wmaybe-uninitialized reports (GCC bug 105593); the values are all defined.
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 namespace gouge::dem {
 

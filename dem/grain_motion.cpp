@@ -81,7 +81,9 @@ double move_grains_scalar(Grains& g, const Box& box, std::size_t lo, std::size_t
 #define GOUGE_AVX512_MOTION 1
 // GCC 12's AVX-512 headers start some intrinsics from _mm512_undefined_pd() (GCC bug 105593).
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 /// Eight grains' fields (one vector each, field f in in[f]) as eight records, transposed.
 __attribute__((target("avx512f"))) inline void store_records(const __m512d in[record_field::size], double* out) {

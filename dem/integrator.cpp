@@ -143,7 +143,7 @@ void advance(System& s, std::uint64_t steps) {
   // list is rebuilt by a team of its own (build_neighbour_list), and the team starts again at
   // that step's forces.
   const std::size_t n = g.size();
-  const bool wall_in_last_share = g.top_begin() >= n * static_cast<std::size_t>(team - 1) / team;
+  const bool wall_in_last_share = g.top_begin() >= share_begin(n, team, team - 1);
   std::uint64_t done = 0;
   bool resume_at_forces = false;
   while (done < steps) {
@@ -152,8 +152,8 @@ void advance(System& s, std::uint64_t steps) {
     {
       const int me = omp_get_thread_num();
       const auto mine = static_cast<std::size_t>(me);
-      const std::size_t free_lo = std::min(g.free_count, n * mine / team),
-                        free_hi = std::min(g.free_count, n * (mine + 1) / team);
+      const std::size_t free_lo = std::min(g.free_count, share_begin(n, team, me)),
+                        free_hi = std::min(g.free_count, share_begin(n, team, me + 1));
       const double h = 0.5 * s.dt;
       double* records = packed ? s.workspace.records() : nullptr;
       for (std::uint64_t k = done; k < steps; ++k) {

@@ -10,6 +10,7 @@ add_executable(dem_tests
   dem/preparation_version_test.cpp
   dem/steady_state_test.cpp
 )
+target_include_directories(dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_tests PRIVATE gouge_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 

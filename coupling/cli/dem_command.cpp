@@ -146,6 +146,10 @@ int run_dem(const DemOptions& o) {
   if (o.engine == "gouge" && o.keep_dumps) throw std::invalid_argument("--keep-dumps: only with --engine lammps");
   if (o.engine == "lammps" && o.resume)
     throw std::invalid_argument("--resume: not available with --engine lammps (rerun LAMMPS' deck, or the command)");
+  if (o.kernel != "auto" && o.kernel != "scalar" && o.kernel != "avx512")
+    throw std::invalid_argument("--kernel = " + o.kernel + ": allowed auto, scalar or avx512");
+  if (o.kernel == "avx512" && !dem::avx512_available())
+    throw std::invalid_argument("--kernel = avx512: this CPU lacks AVX-512F/DQ (allowed here: auto, scalar)");
   const dem::ContactKernel kernel = dem::resolve_kernel(dem::parse_kernel(o.kernel));
   if (o.engine == "lammps" && o.kernel != "auto") throw std::invalid_argument("--kernel: only with --engine gouge");
   const std::string checkpoint = o.output + ".ckpt";

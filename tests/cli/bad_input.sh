@@ -22,6 +22,7 @@ expect 2 "unknown key grains.bogus" "$gouge" dem "$dir/unknown.toml" -o "$dir/x.
 expect 2 "scene file not found" "$gouge" dem "$dir/missing.toml" -o "$dir/x.h5" --quiet
 expect 2 "run.strain" "$gouge" dem "$dir/neg.toml" --set loading.normal_stress=1e-4 --set run.strain=0 -o "$dir/x.h5" --quiet
 expect 2 "--threads" "$gouge" dem "$dir/neg.toml" --set loading.normal_stress=1e-4 --threads 0 -o "$dir/x.h5" --quiet
+expect 2 "--kernel = sse: allowed auto, scalar or avx512" "$gouge" dem "$dir/neg.toml" --set loading.normal_stress=1e-4 --kernel sse -o "$dir/x.h5" --quiet
 expect 2 "" "$gouge" no-such-verb
 [[ -f "$dir/x.h5" ]] && { echo "FAIL: a refused run wrote a result file"; fail=1; }
 # A numerical blow-up (overlap above run.max_overlap) stops with the step and exits 1.

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "checksum.hpp"
 #include "dem/preparation.hpp"
 
 namespace gouge::dem {
@@ -14,16 +15,10 @@ namespace {
 
 /// FNV-1a over the bytes of every grain's position and radius and the top wall's height.
 std::uint64_t sample_checksum(const System& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto add = [&](double v) {
-    unsigned char bytes[sizeof v];
-    std::memcpy(bytes, &v, sizeof v);
-    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ULL;
-  };
-  for (const std::vector<double>* a : {&s.grains.x, &s.grains.y, &s.grains.radius})
-    for (double v : *a) add(v);
-  add(s.top.y);
-  return h;
+  gouge::testing::Checksum h;
+  for (const std::vector<double>* a : {&s.grains.x, &s.grains.y, &s.grains.radius}) h.add_all(*a);
+  h.add(s.top.y);
+  return h.value();
 }
 
 TEST(PreparationVersion, ASmallSampleChangesOnlyWithTheVersion) {

@@ -12,6 +12,7 @@
 
 #include "dem/integrator.hpp"
 #include "dem/preparation.hpp"
+#include "checksum.hpp"
 #include "coupling/io/checkpoint.hpp"
 #include "dem/shear_run.hpp"
 
@@ -21,18 +22,12 @@ namespace {
 
 /// FNV-1a over the bytes of every grain's state, every listed spring and the top wall.
 std::uint64_t state_checksum(const System& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto add = [&](double v) {
-    unsigned char bytes[sizeof v];
-    std::memcpy(bytes, &v, sizeof v);
-    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ULL;
-  };
+  gouge::testing::Checksum h;
   const Grains& g = s.grains;
-  for (const std::vector<double>* a : {&g.x, &g.y, &g.vx, &g.vy, &g.omega, &g.fx, &g.fy, &g.torque})
-    for (double v : *a) add(v);
-  for (double v : s.list.spring) add(v);
-  for (double v : {s.top.y, s.top.vx, s.top.vy, s.top.displacement_x, s.time}) add(v);
-  return h;
+  for (const std::vector<double>* a : {&g.x, &g.y, &g.vx, &g.vy, &g.omega, &g.fx, &g.fy, &g.torque}) h.add_all(*a);
+  h.add_all(s.list.spring);
+  for (double v : {s.top.y, s.top.vx, s.top.vy, s.top.displacement_x, s.time}) h.add(v);
+  return h.value();
 }
 
 std::uint64_t sheared_checksum(const SampleSpec& spec, const System& prepared, int threads) {
