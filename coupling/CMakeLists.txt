@@ -1,6 +1,7 @@
 # Rooms (ARCHITECTURE.md): io (file formats), analysis (computations on results), runs (engines
 # to results), cli (commands), bench; analysis and io include nothing above them.
 add_library(gouge_coupling
+  io/atomic_file.cpp
   io/checkpoint.cpp
   io/data_files.cpp
   io/hdf5_io.cpp

@@ -91,12 +91,11 @@ void pack_records(const Grains& g, std::size_t lo, std::size_t hi, double* recor
 /// Rows [row_begin, row_end) by the workspace's kernel (the avx512 one reads the grains'
 /// records, packed beforehand, and the list's flat rows).
 RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box, const Grains& g, NeighbourList& list,
-                      ContactKernel kernel, const double* records, std::uint32_t row_begin, std::uint32_t row_end, double* fx, double* fy,
-                      double* torque, ContactRecord* record) {
+                      ContactKernel kernel, const double* records, std::uint32_t row_begin, std::uint32_t row_end,
+                      double* fx, double* fy, double* torque, ContactRecord* record) {
   if (kernel == ContactKernel::avx512) {
     const KernelInputs in{records, list.row.data(), list.partner.data(), list.spring.data(), box.length, dt};
-    const KernelOutputs out{fx, fy, torque, record ? record->fx.data() : nullptr,
-                            record ? record->fy.data() : nullptr};
+    const KernelOutputs out{fx, fy, torque, record ? record->fx.data() : nullptr, record ? record->fy.data() : nullptr};
     const KernelResult r = avx512_contact_entries(law, in, list.start[row_begin], list.start[row_end], out);
     return {r.max_overlap, r.contacts};
   }

@@ -44,9 +44,9 @@ struct TeamReady {
 
 /// Inside a parallel team of list.thread_rows.size() - 1 threads (called by every member):
 /// zero, accumulate the member's rows (member 0 into the grains, the others into their
-/// buffers), one barrier, then sum the buffers into the member's own share of the grains. On return only that share is final: the caller needs a
-/// barrier before reading other shares or calling this again (shares: share_begin). The positions must be final
-/// (a barrier) before the call, and the workspace prepared for the team (prepare_workspace).
+/// buffers), one barrier, then sum the buffers into the member's own share of the grains. On return only that share is
+/// final: the caller needs a barrier before reading other shares or calling this again (shares: share_begin). The
+/// positions must be final (a barrier) before the call, and the workspace prepared for the team (prepare_workspace).
 /// compute_contact_forces with several threads is one team calling this. A record must be
 /// sized beforehand. The avx512 kernel reads the grains' records: each member packs its share
 /// (and the team meets at a barrier) unless `ready` says the caller has packed them all; member

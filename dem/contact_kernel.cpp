@@ -29,9 +29,12 @@ ContactKernel resolve_kernel(ContactKernel requested) {
 
 std::string kernel_name(ContactKernel kernel) {
   switch (kernel) {
-    case ContactKernel::scalar: return "scalar";
-    case ContactKernel::avx512: return "avx512";
-    default: return "automatic";
+    case ContactKernel::scalar:
+      return "scalar";
+    case ContactKernel::avx512:
+      return "avx512";
+    default:
+      return "automatic";
   }
 }
 
@@ -84,7 +87,7 @@ struct RowSums {
 
 /// The records of eight grains, transposed: field f of grain `index[l]` in lane l of out[f].
 __attribute__((target("avx512f"))) inline void load_transposed(const double* records, const std::uint32_t* index,
-                                                              __m512d out[record_field::size]) {
+                                                               __m512d out[record_field::size]) {
   __m512d r[8];
   for (unsigned l = 0; l < 8; ++l) r[l] = _mm512_load_pd(records + std::size_t{index[l]} * record_field::size);
   // Three stages of an 8 x 8 transpose: pairs within 128-bit lanes, then lanes, then halves.
@@ -96,7 +99,7 @@ __attribute__((target("avx512f"))) inline void load_transposed(const double* rec
   const __m512i low_lanes = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
   const __m512i high_lanes = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
   __m512d u[8];
-  for (unsigned h = 0; h < 2; ++h)      // grains 0-3, 4-7
+  for (unsigned h = 0; h < 2; ++h)  // grains 0-3, 4-7
     for (unsigned odd = 0; odd < 2; ++odd) {
       const __m512d a = t[4 * h + odd], b = t[4 * h + 2 + odd];
       u[4 * h + 2 * odd] = _mm512_permutex2var_pd(a, low_lanes, b);       // fields (0|1) and (4|5)
@@ -115,9 +118,9 @@ __attribute__((target("avx512f"))) inline void load_transposed(const double* rec
 // Every operation below mirrors one of contact_forces.cpp's scalar loop and contact_law.hpp,
 // in the same order and with the same operands (no FMA: -ffp-contract=off).
 __attribute__((target("avx512f,avx512dq"))) KernelResult avx512_contact_entries(const LinearSpringDashpot& law,
-                                                                               const KernelInputs& in,
-                                                                               std::uint32_t begin, std::uint32_t end,
-                                                                               const KernelOutputs& out) {
+                                                                                const KernelInputs& in,
+                                                                                std::uint32_t begin, std::uint32_t end,
+                                                                                const KernelOutputs& out) {
   const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5);
   const __m512d sign = _mm512_set1_pd(-0.0);
   const __m512d length = _mm512_set1_pd(in.box_length);
@@ -176,13 +179,13 @@ __attribute__((target("avx512f,avx512dq"))) KernelResult avx512_contact_entries(
       const __m512d normal_speed = _mm512_add_pd(_mm512_mul_pd(dvx, nx), _mm512_mul_pd(dvy, ny));
       const __m512d half_overlap = _mm512_mul_pd(half, overlap);
       const __m512d arm_i = _mm512_sub_pd(ri, half_overlap), arm_j = _mm512_sub_pd(rj, half_overlap);
-      const __m512d tangential_speed = _mm512_sub_pd(
-          _mm512_add_pd(_mm512_mul_pd(_mm512_xor_pd(dvx, sign), ny), _mm512_mul_pd(dvy, nx)),
-          _mm512_add_pd(_mm512_mul_pd(arm_i, wi), _mm512_mul_pd(arm_j, wj)));
+      const __m512d tangential_speed =
+          _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(_mm512_xor_pd(dvx, sign), ny), _mm512_mul_pd(dvy, nx)),
+                        _mm512_add_pd(_mm512_mul_pd(arm_i, wi), _mm512_mul_pd(arm_j, wj)));
       const __m512d m_eff = _mm512_div_pd(one, _mm512_add_pd(icm_i, icm_j));
       // Eq. 1, clamped at zero unless attraction is allowed.
-      const __m512d raw_normal = _mm512_sub_pd(_mm512_mul_pd(kn, overlap),
-                                               _mm512_mul_pd(_mm512_mul_pd(gamma_n, m_eff), normal_speed));
+      const __m512d raw_normal =
+          _mm512_sub_pd(_mm512_mul_pd(kn, overlap), _mm512_mul_pd(_mm512_mul_pd(gamma_n, m_eff), normal_speed));
       const __m512d fn = law.allow_attraction
                              ? raw_normal
                              : _mm512_mask_blend_pd(_mm512_cmp_pd_mask(raw_normal, zero, _CMP_GT_OQ), zero, raw_normal);
@@ -190,8 +193,7 @@ __attribute__((target("avx512f,avx512dq"))) KernelResult avx512_contact_entries(
       const __m512d tangential_damping = _mm512_mul_pd(_mm512_mul_pd(gamma_t, m_eff), tangential_speed);
       const __m512d lambda = _mm512_add_pd(spring, _mm512_mul_pd(tangential_speed, dt));
       const __m512d trial = _mm512_add_pd(_mm512_mul_pd(kt, lambda), tangential_damping);
-      const __m512d cap =
-          _mm512_mul_pd(mu_g, _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_GT_OQ), zero, fn));
+      const __m512d cap = _mm512_mul_pd(mu_g, _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_GT_OQ), zero, fn));
       const __mmask8 within = _mm512_cmp_pd_mask(_mm512_andnot_pd(sign, trial), cap, _CMP_LE_OQ);
       const __m512d capped = _mm512_or_pd(_mm512_andnot_pd(sign, cap), _mm512_and_pd(sign, trial));
       const __m512d slid = stiff_tangent ? _mm512_div_pd(_mm512_sub_pd(capped, tangential_damping), kt) : zero;

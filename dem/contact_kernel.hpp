@@ -50,8 +50,8 @@ struct KernelInputs {
   double dt;
 };
 struct KernelOutputs {
-  double *fx, *fy, *torque;            ///< accumulated into (not zeroed)
-  double *record_fx, *record_fy;       ///< force on i of each entry, or null
+  double *fx, *fy, *torque;       ///< accumulated into (not zeroed)
+  double *record_fx, *record_fy;  ///< force on i of each entry, or null
 };
 struct KernelResult {
   double max_overlap = 0.0;

@@ -110,8 +110,8 @@ __attribute__((target("avx512f"))) inline void store_records(const __m512d in[re
   }
 }
 
-__attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Box& box, std::size_t lo,
-                                                            std::size_t hi, const MotionPass& p) {
+__attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Box& box, std::size_t lo, std::size_t hi,
+                                                             const MotionPass& p) {
   const __m512d vh = _mm512_set1_pd(p.h), vdt = _mm512_set1_pd(p.dt), length = _mm512_set1_pd(box.length);
   const __m512d zero = _mm512_setzero_pd();
   double* records = p.records;
@@ -148,7 +148,7 @@ __attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Bo
     // Drift, x wrapped as Box::wrap.
     __m512d xi = _mm512_add_pd(_mm512_loadu_pd(x + i), _mm512_mul_pd(vdt, u));
     xi = _mm512_sub_pd(xi, _mm512_mul_pd(length, _mm512_roundscale_pd(_mm512_div_pd(xi, length),
-                                                                       _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)));
+                                                                      _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)));
     xi = _mm512_mask_sub_pd(xi, _mm512_cmp_pd_mask(xi, length, _CMP_GE_OQ), xi, length);
     const __m512d yi = _mm512_add_pd(_mm512_loadu_pd(y + i), _mm512_mul_pd(vdt, v));
     _mm512_storeu_pd(vx + i, u);
@@ -157,8 +157,8 @@ __attribute__((target("avx512f"))) double move_grains_avx512(Grains& g, const Bo
     _mm512_storeu_pd(x + i, xi);
     _mm512_storeu_pd(y + i, yi);
     if (records) {
-      const __m512d fields[record_field::size] = {xi, yi, _mm512_loadu_pd(rad + i), _mm512_loadu_pd(icm + i),
-                                                  u,  v,  o, zero};
+      const __m512d fields[record_field::size] = {xi, yi,  _mm512_loadu_pd(rad + i), _mm512_loadu_pd(icm + i), u, v,
+                                                  o,  zero};
       store_records(fields, records + i * record_field::size);
     }
     // The move since the last build, dx by Box::min_image.

@@ -15,8 +15,8 @@ void half_kick_range(Grains& grains, std::size_t lo, std::size_t hi, double h);
 /// x += dt v (x wrapped into [0, L)), y += dt v_y for grains [lo, hi).
 void drift_range(Grains& grains, const Box& box, std::size_t lo, std::size_t hi, double dt);
 /// The largest squared displacement of grains [lo, hi) from (x_ref, y_ref), x periodic.
-double largest_move_sq_range(const double* x, const double* y, const double* x_ref, const double* y_ref,
-                             const Box& box, std::size_t lo, std::size_t hi);
+double largest_move_sq_range(const double* x, const double* y, const double* x_ref, const double* y_ref, const Box& box,
+                             std::size_t lo, std::size_t hi);
 
 /// One pass over grains [lo, hi) between two force evaluations of velocity Verlet: (when
 /// `finish_previous`) the previous step's second half kick, this step's first half kick and
@@ -29,7 +29,7 @@ struct MotionPass {
   double h = 0.0, dt = 0.0;  ///< the half step and the step
   bool finish_previous = false;
   bool zero_forces = false;
-  bool vector = false;         ///< AVX-512, eight grains at a time (only where avx512_available())
+  bool vector = false;  ///< AVX-512, eight grains at a time (only where avx512_available())
   double* records = nullptr;
   const double *x_ref = nullptr, *y_ref = nullptr;
 };

@@ -115,8 +115,8 @@ void find_rows(const CellGrid& grid, const Grains& g, const Box& box, double ski
       const int nc = grid.columns_around(cx, columns);
       for (int ky = std::max(0, cy - 1); ky <= std::min(grid.ny - 1, cy + 1); ++ky)
         for (int c = 0; c < nc; ++c) {
-          const std::size_t k = static_cast<std::size_t>(ky) * static_cast<std::size_t>(grid.nx) +
-                                static_cast<std::size_t>(columns[c]);
+          const std::size_t k =
+              static_cast<std::size_t>(ky) * static_cast<std::size_t>(grid.nx) + static_cast<std::size_t>(columns[c]);
           for (std::uint32_t a = grid.cell_start[k]; a < grid.cell_start[k + 1]; ++a) {
             const std::uint32_t j = grid.order[a];
             if (j > i && within(g, box, i, j, skin)) partners.push_back(j);

@@ -30,8 +30,7 @@ struct NeighbourList {
 /// Largest squared displacement since the last build over grains [begin, end).
 inline double largest_move_sq(const NeighbourList& list, const Grains& grains, const Box& box, std::size_t begin,
                               std::size_t end) {
-  return largest_move_sq_range(grains.x.data(), grains.y.data(), list.x_ref.data(), list.y_ref.data(), box, begin,
-                               end);
+  return largest_move_sq_range(grains.x.data(), grains.y.data(), list.x_ref.data(), list.y_ref.data(), box, begin, end);
 }
 
 /// Fill `row` from `start`, and `thread_reach` from thread_rows, when they do not match the

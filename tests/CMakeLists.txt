@@ -76,10 +76,17 @@ if(TARGET gouge_python)
   add_test(NAME python_module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GOUGE_CLI=$<TARGET_FILE:gouge>;PYTHONDONTWRITEBYTECODE=1")
+  # The notebook (examples/tour.ipynb), executed as a reader would run it, outputs discarded.
+  add_test(NAME python_notebook COMMAND /usr/bin/python3 -m nbconvert --to notebook --execute
+    --ExecutePreprocessor.timeout=300 --output-dir ${CMAKE_BINARY_DIR}/notebook ${CMAKE_SOURCE_DIR}/examples/tour.ipynb)
+  set_tests_properties(python_notebook PROPERTIES TIMEOUT 400
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GOUGE_CLI=$<TARGET_FILE:gouge>;GOUGE_ROOT=${CMAKE_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 elseif(GOUGE_PYTHON)
   add_test(NAME python_module_not_built
     COMMAND sh -c "echo 'the Python module was not built: pybind11-dev missing (scripts/setup.sh installs it)'; exit 1")
 endif()
+add_test(NAME cli_disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/disk_full.sh $<TARGET_FILE:gouge>)
+set_tests_properties(cli_disk_full PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_read_while_running COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_while_running.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_lammps_engine COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_engine.sh $<TARGET_FILE:gouge>)

@@ -52,7 +52,8 @@ void rebuild(PairList& list, const dem::System& s) {
   std::vector<double> spring(pairs.size(), 0.0);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto at = std::lower_bound(list.pairs.begin(), list.pairs.end(), pairs[k]);
-    if (at != list.pairs.end() && *at == pairs[k]) spring[k] = list.spring[static_cast<std::size_t>(at - list.pairs.begin())];
+    if (at != list.pairs.end() && *at == pairs[k])
+      spring[k] = list.spring[static_cast<std::size_t>(at - list.pairs.begin())];
   }
   list.pairs = std::move(pairs);
   list.spring = std::move(spring);

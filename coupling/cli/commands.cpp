@@ -51,9 +51,10 @@ int run_command_line(int argc, char** argv) {
           },
           "OpenMP threads, or auto (the faster count from a short trial, said in the run's header)")
       ->default_str("1");
-  dem_cmd->add_option("--kernel", dem.kernel,
-                      "contact kernel: auto (avx512 where the CPU has it), scalar or avx512; all give bitwise the "
-                      "same result")
+  dem_cmd
+      ->add_option("--kernel", dem.kernel,
+                   "contact kernel: auto (avx512 where the CPU has it), scalar or avx512; all give bitwise the "
+                   "same result")
       ->capture_default_str();
   dem_cmd->add_flag("--resume", dem.resume, "continue from OUTPUT.ckpt if present");
   dem_cmd->add_flag("--quiet", dem.quiet, "no progress on stderr");

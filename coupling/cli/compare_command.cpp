@@ -127,9 +127,8 @@ int run_compare(const CompareOptions& o) {
   std::printf("  cost: reference %.3g CPU s, model %.3g CPU s (ratio %.3g)\n", c.reference_cpu, c.model_cpu,
               c.model_cpu > 0 ? c.reference_cpu / c.model_cpu : 0.0);
   if (!o.output.empty()) {
-    const std::string tmp = o.output + ".tmp" + std::to_string(::getpid());
     {
-      io::H5Handle file = io::create_file(tmp);
+      io::H5Handle file = io::create_memory_file();
       io::H5Handle g = io::create_group(file, "comparison");
       io::write_attribute(g, "reference", o.input);
       io::write_attribute(g, "model", c.model);
@@ -148,8 +147,9 @@ int run_compare(const CompareOptions& o) {
       io::write_attribute(g, "regime_localizing", c.localizing_regime);
       io::write_attribute(g, "cpu_reference", c.reference_cpu);
       io::write_attribute(g, "cpu_model", c.model_cpu);
+      g = io::H5Handle();
+      io::save_memory_file(file, o.output);
     }
-    std::filesystem::rename(tmp, o.output);
   }
   return 0;
 }

@@ -193,27 +193,6 @@ std::string unframe(const std::string& path, const std::string& data, const char
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& data) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) throw std::runtime_error(tmp + ": cannot be written (" + std::strerror(errno) + ")");
-    std::size_t done = 0;
-    while (done < data.size()) {
-      const ssize_t w = ::write(fd, data.data() + done, data.size() - done);
-      if (w < 0) {
-        ::close(fd);
-        throw std::runtime_error(tmp + ": write failed (" + std::strerror(errno) + ")");
-      }
-      done += static_cast<std::size_t>(w);
-    }
-    ::fsync(fd);
-    ::close(fd);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": rename failed (" + std::strerror(errno) + ")");
-}
-
 void save_checkpoint(const std::string& path, const dem::ShearRun& run, const std::string& scene_toml) {
   Writer w;
   w.put(scene_toml);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "coupling/io/atomic_file.hpp"
 #include "dem/shear_run.hpp"
 #include "dem/system.hpp"
 
@@ -16,9 +17,6 @@ namespace gouge::io {
 /// checkpoint is never continued by a gouge that computes differently. 6: snapshots uniform in
 /// time, the verdict of dem/run_summary.hpp, run.until_steady.
 inline constexpr std::uint32_t checkpoint_version = 6;
-
-/// Write `data` to `path` atomically (temporary file in the same folder, fsync, rename).
-void write_file_atomically(const std::string& path, const std::string& data);
 
 void save_checkpoint(const std::string& path, const dem::ShearRun& run, const std::string& scene_toml);
 /// Throws std::runtime_error for a missing, torn, foreign or other-version file.

@@ -1,6 +1,11 @@
 #include "coupling/io/hdf5_io.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <stdexcept>
+
+#include "coupling/io/atomic_file.hpp"
 
 namespace gouge::io {
 
@@ -70,6 +75,47 @@ hid_t check(hid_t value, const std::string& call) {
 H5Handle create_file(const std::string& path) {
   const H5Handle fapl = file_access_without_locking();
   return H5Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "H5Fcreate(" + path + ")"));
+}
+
+namespace {
+/// File access in memory: grows by 1 MiB, never written back by HDF5 itself.
+H5Handle memory_access() {
+  quiet_hdf5_errors();
+  H5Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
+  check(H5Pset_fapl_core(fapl, 1 << 20, false), "H5Pset_fapl_core");
+  return fapl;
+}
+}  // namespace
+
+H5Handle create_memory_file() {
+  // The name only labels the file among the open ones: unique per process and call.
+  static std::atomic<unsigned long> counter{0};
+  const std::string name = "gouge-memory-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".h5";
+  const H5Handle fapl = memory_access();
+  return H5Handle(check(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "H5Fcreate(in memory)"));
+}
+
+H5Handle open_file_in_memory(const std::string& path) {
+  H5E_BEGIN_TRY {
+    if (H5Fis_hdf5(path.c_str()) <= 0) throw std::invalid_argument(path + ": not an HDF5 file, or missing");
+  }
+  H5E_END_TRY;
+  const H5Handle fapl = memory_access();
+  hid_t id;
+  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl); }
+  H5E_END_TRY;
+  if (id < 0) throw std::invalid_argument(path + ": cannot be opened as HDF5");
+  return H5Handle(id);
+}
+
+void save_memory_file(hid_t file, const std::string& path) {
+  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "H5Fflush(" + path + ")");
+  const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+  if (size < 0) throw std::runtime_error(path + ": HDF5 gave no file image");
+  std::string image(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(file, image.data(), image.size()) != size)
+    throw std::runtime_error(path + ": HDF5 file image incomplete");
+  write_file_atomically(path, image);
 }
 
 namespace {

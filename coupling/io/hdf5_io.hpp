@@ -29,6 +29,14 @@ class H5Handle {
 hid_t check(hid_t value, const std::string& call);
 
 H5Handle create_file(const std::string& path);
+/// A new HDF5 file held in memory (core driver, no backing store): nothing reaches the disk until
+/// save_memory_file, so a full disk can never leave a torn or half-flushed HDF5 file.
+H5Handle create_memory_file();
+/// An existing file read into memory to be changed there (the file on disk is not touched).
+H5Handle open_file_in_memory(const std::string& path);
+/// Writes a memory file's image to `path` with write_file_atomically (atomic_file.hpp): the
+/// previous file stays whole when the write fails, and the error names `path`.
+void save_memory_file(hid_t file, const std::string& path);
 /// Opens read-only without file locking; throws std::invalid_argument for a missing or
 /// non-HDF5 file.
 H5Handle open_file(const std::string& path);

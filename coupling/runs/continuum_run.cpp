@@ -150,9 +150,8 @@ void write_continuum_result(const std::string& path, const std::string& toml, co
         throw std::runtime_error("continuum solve failed with non-finite values: " + run.profile.message);
   }
   const ResultFile r = continuum_result(toml, run);
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
-    H5Handle file = create_file(tmp);
+    H5Handle file = create_memory_file();
     write_scene_group(file, toml, r.engine);
     {
       H5Handle g = create_group(file, "summary");
@@ -167,8 +166,8 @@ void write_continuum_result(const std::string& path, const std::string& toml, co
       H5Handle g = create_group(file, "series");
       for (const auto& [name, values] : r.series) write_dataset(g, name, values);
     }
+    save_memory_file(file, path);
   }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace gouge

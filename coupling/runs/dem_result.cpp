@@ -85,20 +85,17 @@ void write_snapshots(hid_t file, const dem::Snapshots& snapshots, const std::vec
 
 void write_dem_result(const std::string& path, const std::string& scene_toml, const dem::ShearRun& run,
                       const dem::RunSummary& s, const std::string& dem_engine) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  H5Handle file = create_memory_file();
+  write_scene_group(file, scene_toml, std::string("dem"));
   {
-    H5Handle file = create_file(tmp);
-    write_scene_group(file, scene_toml, std::string("dem"));
-    {
-      H5Handle g = create_group(file, "summary");
-      write_series_verdict(g, s);
-      write_run_attributes(g, run, s, dem_engine);
-    }
-    write_profiles(file, s);
-    write_series(file, run.series);
-    write_snapshots(file, run.snapshots, s.y);
+    H5Handle g = create_group(file, "summary");
+    write_series_verdict(g, s);
+    write_run_attributes(g, run, s, dem_engine);
   }
-  std::filesystem::rename(tmp, path);
+  write_profiles(file, s);
+  write_series(file, run.series);
+  write_snapshots(file, run.snapshots, s.y);
+  save_memory_file(file, path);
 }
 
 LocalizationReport run_localization(const dem::ShearRun& run, const dem::RunSummary& s) {

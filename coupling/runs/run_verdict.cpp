@@ -133,10 +133,8 @@ Rejudged rejudge_result(const std::string& path) {
   const dem::SeriesContext context = context_of(r, series);
   const dem::SeriesSummary s = dem::summarise_series(series, context);
   Rejudged out{path, r.state, dem::to_string(s.state), s.reason};
-  const std::string tmp = path + ".judge" + std::to_string(::getpid());
-  std::filesystem::copy_file(path, tmp, std::filesystem::copy_options::overwrite_existing);
-  try {
-    H5Handle file = open_file_for_update(tmp);
+  {  // changed in memory, then written whole: the file on disk is the old one until then
+    H5Handle file = open_file_in_memory(path);
     H5Handle g = open_group(file, "summary");
     if (!r.has("profiles_transient_strain"))
       write_attribute(g, "profiles_transient_strain", r.has("transient_strain") ? r.get("transient_strain") : 0.0);
@@ -153,11 +151,9 @@ Rejudged rejudge_result(const std::string& path) {
                     s.state == dem::RunState::steady && r.has("friction_stress")
                         ? dem::momentum_balance(stress, s.friction_boundary)
                         : std::string("not_checked"));
-  } catch (...) {
-    std::filesystem::remove(tmp);
-    throw;
+    g = H5Handle();
+    save_memory_file(file, path);
   }
-  std::filesystem::rename(tmp, path);
   return out;
 }
 

@@ -177,7 +177,8 @@ TEST(NeighbourList, ARebuildOnTwoThreadsIsTheRebuildOnOne) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Disk> disks;
   for (int row = 0; row < 60; ++row)
-    for (int col = 0; col < 80; ++col) disks.push_back({col * 1.0 + 0.2 * u(rng), row * 1.0 + 0.2 * u(rng), 0.8 + 0.4 * u(rng)});
+    for (int col = 0; col < 80; ++col)
+      disks.push_back({col * 1.0 + 0.2 * u(rng), row * 1.0 + 0.2 * u(rng), 0.8 + 0.4 * u(rng)});
   System s = free_disks(disks, 80.0, LinearSpringDashpot{}, 0.05);
   for (double& lambda : s.list.spring) lambda = u(rng) < 0.5 ? 0.0 : u(rng);
   for (std::size_t i = 0; i < s.grains.size(); ++i) s.grains.x[i] = s.box.wrap(s.grains.x[i] + 0.05 * (u(rng) - 0.5));

@@ -10,15 +10,14 @@
 #include <cstring>
 #include <vector>
 
-#include "dem/integrator.hpp"
-#include "dem/preparation.hpp"
 #include "checksum.hpp"
 #include "coupling/io/checkpoint.hpp"
+#include "dem/integrator.hpp"
+#include "dem/preparation.hpp"
 #include "dem/shear_run.hpp"
 
 namespace gouge::dem {
 namespace {
-
 
 /// FNV-1a over the bytes of every grain's state, every listed spring and the top wall.
 std::uint64_t state_checksum(const System& s) {
@@ -52,7 +51,8 @@ TEST(EngineVersion, AShearedStateChangesOnlyWithTheCheckpointVersion) {
   spec.seed = 3;
   const System prepared = prepare_sample(spec);
   const std::uint64_t one = sheared_checksum(spec, prepared, 1), two = sheared_checksum(spec, prepared, 2);
-  EXPECT_EQ(io::checkpoint_version, recorded_version) << "record this engine's checksums: " << std::hex << one << " " << two;
+  EXPECT_EQ(io::checkpoint_version, recorded_version)
+      << "record this engine's checksums: " << std::hex << one << " " << two;
   EXPECT_EQ(one, recorded_one_thread) << "one thread: the engine computes differently from the one that wrote "
                                          "version-6 checkpoints: raise checkpoint_version and record "
                                       << std::hex << one;
