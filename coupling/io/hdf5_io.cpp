@@ -39,6 +39,14 @@ void close_id(hid_t id) {
   }
 }
 
+H5Handle file_access_without_locking() {
+  quiet_hdf5_errors();
+  H5Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
+  check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
+  return fapl;
+}
+}  // namespace
+
 // HDF5 prints its error stack to stderr by default: a page for one missing attribute. gouge
 // turns each failure into one message naming the call and object instead.
 void quiet_hdf5_errors() {
@@ -48,14 +56,6 @@ void quiet_hdf5_errors() {
   }();
   (void)done;
 }
-
-H5Handle file_access_without_locking() {
-  quiet_hdf5_errors();
-  H5Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
-  check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
-  return fapl;
-}
-}  // namespace
 
 H5Handle& H5Handle::operator=(H5Handle&& o) noexcept {
   if (this != &o) {

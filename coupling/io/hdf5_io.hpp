@@ -25,6 +25,9 @@ class H5Handle {
   hid_t id_ = H5I_INVALID_HID;
 };
 
+/// Stops HDF5 from printing its error stack (each failure becomes one message instead).
+void quiet_hdf5_errors();
+
 /// Throws std::runtime_error naming the call when an HDF5 id or status is negative.
 hid_t check(hid_t value, const std::string& call);
 

@@ -102,6 +102,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const dem::ShearRun&
   m.xdmf_path = std::filesystem::path(path).replace_extension(".xdmf").string();
   m.particles = run.system.grains.size();
   const hsize_t n = m.particles;
+  quiet_hdf5_errors();
   H5Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
   check(H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
   check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
@@ -182,6 +183,17 @@ TrajectoryWriter::~TrajectoryWriter() = default;
 std::uint64_t TrajectoryWriter::frames() const { return impl_->frames; }
 
 void TrajectoryWriter::append(const dem::ShearRun& run) {
+  try {
+    append_frame(run);
+  } catch (const std::runtime_error& e) {
+    // The frames are appended in place: name the file (the checkpoint holds how many frames
+    // count; a resume cuts the rest). The XDMF index is written atomically and names itself.
+    if (std::string(e.what()).find(": cannot be written") != std::string::npos) throw;
+    throw std::runtime_error(impl_->path + ": cannot be written (" + e.what() + "; disk full?)");
+  }
+}
+
+void TrajectoryWriter::append_frame(const dem::ShearRun& run) {
   Impl& m = *impl_;
   const auto& g = run.system.grains;
   const hsize_t n = m.particles;

@@ -24,6 +24,7 @@ class TrajectoryWriter {
 
  private:
   struct Impl;
+  void append_frame(const dem::ShearRun& run);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -30,4 +30,13 @@ status=$?
 check '[[ $status -eq 1 ]] && grep -q "cannot be written" "$logs/judge.log"' "gouge judge on a full disk exits 1 naming the file (got $status: $(tail -1 "$logs/judge.log"))"
 check '[[ "$(md5sum "$disk/r.h5" "$disk/r.h5.ckpt")" == "$before" && -z "$(ls "$disk" | grep -E "tmp|judge")" ]]' \
   "and leaves the result as it was, with no temporary file"
+# A trajectory (appended in place, frame by frame) on a disk that fills: one message naming it.
+rm -f "$disk"/*
+umount "$disk" && mount -t tmpfs -o size=200k tmpfs "$disk"
+printf '[layer]\nlength = 12\nthickness = 10\n[loading]\nmode = "rate"\nnormal_stress = 1e-3\ninertial_number = 0.05\n[run]\nstrain = 2\nseed = 3\ntrajectory_every = 0.01\n' > "$disk/scene.toml"
+"$gouge" dem "$disk/scene.toml" -o "$disk/t.h5" --quiet > "$logs/trajectory.log" 2>&1
+status=$?
+check '[[ $status -eq 1 ]] && grep -q "$disk/t-traj.*cannot be written" "$logs/trajectory.log"' \
+  "a trajectory on a full disk exits 1 naming its file (got $status: $(tail -1 "$logs/trajectory.log"))"
+check '[[ $(grep -c . "$logs/trajectory.log") -le 3 ]]' "with no HDF5 error stack ($(grep -c . "$logs/trajectory.log") lines)"
 exit $fail
