@@ -16,8 +16,10 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp  # leaks inside libhd
 # The unit tests under the sanitizers: all continuum and coupling tests, and the DEM tests that
 # do not prepare large samples (the rest run unsanitized in the main suite).
 build-asan/tests/continuum_tests --gtest_brief=1
-# (less the two long runs of both DEM engines and the verdict's DEM runs; the LAMMPS readers and the deck's step check stay)
-build-asan/tests/coupling_tests --gtest_brief=1 --gtest_filter='-LammpsEngine.*Agree:RunVerdict.*'
+# (less the two long runs of both DEM engines and the verdict's DEM runs; the LAMMPS readers and the deck's step check stay;
+# less EngineVersion: its checksums are those of the GCC release build, and this clang build rounds
+# the sheared state differently)
+build-asan/tests/coupling_tests --gtest_brief=1 --gtest_filter='-LammpsEngine.*Agree:RunVerdict.*:EngineVersion.*'
 build-asan/tests/dem_tests --gtest_brief=1 \
   --gtest_filter='ContactLaw.*:SizeDistribution.*:SteadyState.*:TimeSeries.*:SteadyVerdict.*:SlabGeometry.*:NeighbourList.*:SpatialSort.*:ShearRun.EveryGrain*'
 # Fuzz smoke: each target from its committed seeds for a few seconds, on a scratch copy of the
