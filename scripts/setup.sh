@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libsundials-dev libeigen3-dev libgsl-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-h5py python3-numpy clang-format
-  clang libclang-rt-14-dev libomp-14-dev pybind11-dev python3-dev python3-pytest python3-nbconvert python3-ipykernel lammps)
+  clang libclang-rt-14-dev libomp-14-dev pybind11-dev python3-dev python3-pytest python3-nbconvert python3-ipykernel python3-mdanalysis lammps)
 if [[ "${1:-}" == "--bench" ]]; then packages+=(python3-scipy); fi
 missing=()
 for p in "${packages[@]}"; do

@@ -65,7 +65,7 @@ struct TrajectoryWriter::Impl {
   std::string path, xdmf_path;
   H5Handle file;
   H5Handle position, position_step, position_time, velocity, velocity_step, velocity_time, omega, omega_step,
-      omega_time;
+      omega_time, edges, edges_step, edges_time;
   hsize_t particles = 0;
   std::uint64_t frames = 0;
   std::vector<double> times;
@@ -78,16 +78,16 @@ struct TrajectoryWriter::Impl {
     for (std::uint64_t f = 0; f < frames; ++f) {
       x << "<Grid Name=\"frame" << f << "\"><Time Value=\"" << times[f] << "\"/>\n"
         << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << particles << "\"/>\n"
-        << "<Geometry GeometryType=\"XY\"><DataItem ItemType=\"HyperSlab\" Dimensions=\"" << particles << " 2\">"
-        << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << f << " 0 0 1 1 1 1 " << particles << " 2</DataItem>"
-        << "<DataItem Dimensions=\"" << frames << " " << particles << " 2\" Format=\"HDF\">" << h5
+        << "<Geometry GeometryType=\"XYZ\"><DataItem ItemType=\"HyperSlab\" Dimensions=\"" << particles << " 3\">"
+        << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << f << " 0 0 1 1 1 1 " << particles << " 3</DataItem>"
+        << "<DataItem Dimensions=\"" << frames << " " << particles << " 3\" Format=\"HDF\">" << h5
         << ":/particles/all/position/value</DataItem></DataItem></Geometry>\n"
         << "<Attribute Name=\"radius\" Center=\"Node\"><DataItem Dimensions=\"" << particles << "\" Format=\"HDF\">"
         << h5 << ":/particles/all/radius</DataItem></Attribute>\n"
         << "<Attribute Name=\"velocity\" Center=\"Node\" AttributeType=\"Vector\"><DataItem ItemType=\"HyperSlab\" "
            "Dimensions=\""
-        << particles << " 2\"><DataItem Dimensions=\"3 3\" Format=\"XML\">" << f << " 0 0 1 1 1 1 " << particles
-        << " 2</DataItem><DataItem Dimensions=\"" << frames << " " << particles << " 2\" Format=\"HDF\">" << h5
+        << particles << " 3\"><DataItem Dimensions=\"3 3\" Format=\"XML\">" << f << " 0 0 1 1 1 1 " << particles
+        << " 3</DataItem><DataItem Dimensions=\"" << frames << " " << particles << " 3\" Format=\"HDF\">" << h5
         << ":/particles/all/velocity/value</DataItem></DataItem></Attribute>\n</Grid>\n";
     }
     x << "</Grid>\n</Domain>\n</Xdmf>\n";
@@ -119,15 +119,19 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const dem::ShearRun&
     m.omega = open("/particles/all/angular_velocity/value");
     m.omega_step = open("/particles/all/angular_velocity/step");
     m.omega_time = open("/particles/all/angular_velocity/time");
+    m.edges = open("/particles/all/box/edges/value");
+    m.edges_step = open("/particles/all/box/edges/step");
+    m.edges_time = open("/particles/all/box/edges/time");
     // Cut frames written after the checkpoint.
     std::vector<double> times = read_dataset(m.file, "/particles/all/position/time");
     m.frames = std::min<std::uint64_t>(keep_frames, times.size());
     m.times.assign(times.begin(), times.begin() + static_cast<long>(m.frames));
-    const hsize_t vec[3] = {m.frames, n, 2}, scal[2] = {m.frames, n}, one[1] = {m.frames};
+    const hsize_t vec[3] = {m.frames, n, 3}, scal[2] = {m.frames, n}, one[1] = {m.frames}, box[3] = {m.frames, 3, 3};
     for (hid_t set : {m.position.get(), m.velocity.get()}) check(H5Dset_extent(set, vec), "H5Dset_extent");
     check(H5Dset_extent(m.omega, scal), "H5Dset_extent");
+    check(H5Dset_extent(m.edges, box), "H5Dset_extent");
     for (hid_t set : {m.position_step.get(), m.position_time.get(), m.velocity_step.get(), m.velocity_time.get(),
-                      m.omega_step.get(), m.omega_time.get()})
+                      m.omega_step.get(), m.omega_time.get(), m.edges_step.get(), m.edges_time.get()})
       check(H5Dset_extent(set, one), "H5Dset_extent");
   } else {
     m.file = H5Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "H5Fcreate(" + path + ")"));
@@ -148,13 +152,19 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const dem::ShearRun&
     H5Handle all = create_group(particles, "all");
     {
       H5Handle box = create_group(all, "box");
-      const int dim = 2;
+      // The 2D layer as a z = 0 slab of a 3D box, one grain diameter deep: H5MD's clients
+      // (MDAnalysis' reader among them) take three-dimensional boxes only.
+      const int dim = 3;
       H5Handle s(check(H5Screate(H5S_SCALAR), "H5Screate"));
       H5Handle a(check(H5Acreate2(box, "dimension", H5T_STD_I32LE, s, H5P_DEFAULT, H5P_DEFAULT), "dimension"));
       check(H5Awrite(a, H5T_NATIVE_INT, &dim), "H5Awrite");
-      string_array_attribute(box, "boundary", {"periodic", "none"});
-      // Edges: L in x; y is not periodic, the value is the layer thickness at the start.
-      write_dataset(box, "edges", std::vector<double>{run.system.box.length, run.thickness0});
+      string_array_attribute(box, "boundary", {"periodic", "none", "none"});
+      // Edges, a time-dependent element of 3 x 3 box matrices (as MDAnalysis reads them):
+      // diag(L, the layer's thickness at the frame (y is not periodic), 1 d in z).
+      H5Handle edges = create_group(box, "edges");
+      m.edges = create_series(edges, "value", H5T_IEEE_F64LE, {3, 3});
+      m.edges_step = create_series(edges, "step", H5T_STD_I64LE, {});
+      m.edges_time = create_series(edges, "time", H5T_IEEE_F64LE, {});
     }
     // Rows in grain-id order (the engine re-sorts free grains in space now and then).
     std::vector<double> radius(n);
@@ -171,8 +181,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const dem::ShearRun&
       step = create_series(g, "step", H5T_STD_I64LE, {});
       time = create_series(g, "time", H5T_IEEE_F64LE, {});
     };
-    element("position", {n, 2}, m.position, m.position_step, m.position_time);
-    element("velocity", {n, 2}, m.velocity, m.velocity_step, m.velocity_time);
+    element("position", {n, 3}, m.position, m.position_step, m.position_time);
+    element("velocity", {n, 3}, m.velocity, m.velocity_step, m.velocity_time);
     element("angular_velocity", {n}, m.omega, m.omega_step, m.omega_time);
   }
   check(H5Fstart_swmr_write(m.file), "H5Fstart_swmr_write");
@@ -197,24 +207,28 @@ void TrajectoryWriter::append_frame(const dem::ShearRun& run) {
   Impl& m = *impl_;
   const auto& g = run.system.grains;
   const hsize_t n = m.particles;
-  std::vector<double> xy(2 * n), v(2 * n), omega(n);
+  std::vector<double> xyz(3 * n, 0.0), v(3 * n, 0.0), omega(n);  // z = 0
   for (hsize_t i = 0; i < n; ++i) {  // row = grain id
     const hsize_t row = g.id[i];
-    xy[2 * row] = g.x[i];
-    xy[2 * row + 1] = g.y[i];
-    v[2 * row] = g.vx[i];
-    v[2 * row + 1] = g.vy[i];
+    xyz[3 * row] = g.x[i];
+    xyz[3 * row + 1] = g.y[i];
+    v[3 * row] = g.vx[i];
+    v[3 * row + 1] = g.vy[i];
     omega[row] = g.omega[i];
   }
   const long long step = static_cast<long long>(run.system.step);
   const double time = run.system.time;
-  append_row(m.position, xy.data(), H5T_NATIVE_DOUBLE, {n, 2}, m.frames);
-  append_row(m.velocity, v.data(), H5T_NATIVE_DOUBLE, {n, 2}, m.frames);
+  append_row(m.position, xyz.data(), H5T_NATIVE_DOUBLE, {n, 3}, m.frames);
+  append_row(m.velocity, v.data(), H5T_NATIVE_DOUBLE, {n, 3}, m.frames);
   append_row(m.omega, omega.data(), H5T_NATIVE_DOUBLE, {n}, m.frames);
   for (hid_t set : {m.position_step.get(), m.velocity_step.get(), m.omega_step.get()})
     append_row(set, &step, H5T_NATIVE_LLONG, {}, m.frames);
   for (hid_t set : {m.position_time.get(), m.velocity_time.get(), m.omega_time.get()})
     append_row(set, &time, H5T_NATIVE_DOUBLE, {}, m.frames);
+  const double box[9] = {run.system.box.length, 0, 0, 0, run.system.thickness(), 0, 0, 0, 1.0};
+  append_row(m.edges, box, H5T_NATIVE_DOUBLE, {3, 3}, m.frames);
+  append_row(m.edges_step, &step, H5T_NATIVE_LLONG, {}, m.frames);
+  append_row(m.edges_time, &time, H5T_NATIVE_DOUBLE, {}, m.frames);
   ++m.frames;
   m.times.push_back(time);
   check(H5Fflush(m.file, H5F_SCOPE_GLOBAL), "H5Fflush");

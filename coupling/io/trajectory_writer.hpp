@@ -1,5 +1,6 @@
 #pragma once
-// Particle trajectories in H5MD 1.1 (dimension 2, boundary periodic/none; radius and angular
+// Particle trajectories in H5MD 1.1 (the 2D layer as a z = 0 slab of a 3D box: dimension 3,
+// boundary periodic/none/none, z edge 1 d, as H5MD clients such as MDAnalysis need; radius and angular
 // velocity as extra elements) with an XDMF sidecar so ParaView opens them. The file is written
 // in SWMR mode and flushed after every frame, so h5py (swmr=True) can read it while the run
 // goes on. On resume, frames after the checkpoint are cut before appending.
