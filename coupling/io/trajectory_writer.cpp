@@ -208,7 +208,7 @@ void TrajectoryWriter::append_frame(const dem::ShearRun& run) {
   const auto& g = run.system.grains;
   const hsize_t n = m.particles;
   std::vector<double> xyz(3 * n, 0.0), v(3 * n, 0.0), omega(n);  // z = 0
-  for (hsize_t i = 0; i < n; ++i) {  // row = grain id
+  for (hsize_t i = 0; i < n; ++i) {                              // row = grain id
     const hsize_t row = g.id[i];
     xyz[3 * row] = g.x[i];
     xyz[3 * row + 1] = g.y[i];
