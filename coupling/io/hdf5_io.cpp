@@ -95,19 +95,6 @@ H5Handle create_memory_file() {
   return H5Handle(check(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "H5Fcreate(in memory)"));
 }
 
-H5Handle open_file_in_memory(const std::string& path) {
-  H5E_BEGIN_TRY {
-    if (H5Fis_hdf5(path.c_str()) <= 0) throw std::invalid_argument(path + ": not an HDF5 file, or missing");
-  }
-  H5E_END_TRY;
-  const H5Handle fapl = memory_access();
-  hid_t id;
-  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl); }
-  H5E_END_TRY;
-  if (id < 0) throw std::invalid_argument(path + ": cannot be opened as HDF5");
-  return H5Handle(id);
-}
-
 void save_memory_file(hid_t file, const std::string& path) {
   check(H5Fflush(file, H5F_SCOPE_GLOBAL), "H5Fflush(" + path + ")");
   const ssize_t size = H5Fget_file_image(file, nullptr, 0);
@@ -119,19 +106,26 @@ void save_memory_file(hid_t file, const std::string& path) {
 }
 
 namespace {
-H5Handle open_existing(const std::string& path, unsigned flags, const char* how) {
+/// Opens an existing HDF5 file with the given access (on disk, or read into memory).
+H5Handle open_existing(const std::string& path, unsigned flags, const char* how, const H5Handle& fapl) {
   H5E_BEGIN_TRY {
     if (H5Fis_hdf5(path.c_str()) <= 0) throw std::invalid_argument(path + ": not an HDF5 file, or missing");
   }
   H5E_END_TRY;
-  const H5Handle fapl = file_access_without_locking();
   hid_t id;
   H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), flags, fapl); }
   H5E_END_TRY;
   if (id < 0) throw std::invalid_argument(path + ": cannot be opened " + how);
   return H5Handle(id);
 }
+H5Handle open_existing(const std::string& path, unsigned flags, const char* how) {
+  return open_existing(path, flags, how, file_access_without_locking());
+}
 }  // namespace
+
+H5Handle open_file_in_memory(const std::string& path) {
+  return open_existing(path, H5F_ACC_RDWR, "as HDF5", memory_access());
+}
 
 H5Handle open_file(const std::string& path) { return open_existing(path, H5F_ACC_RDONLY, "as HDF5"); }
 
