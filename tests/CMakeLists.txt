@@ -38,6 +38,7 @@ add_executable(continuum_tests
   continuum/steady_solver_test.cpp
   continuum/jacobian_test.cpp
   continuum/transient_solver_test.cpp
+  continuum/steady_reference_test.cpp
 )
 target_link_libraries(continuum_tests PRIVATE gouge_continuum GTest::gtest_main)
 gtest_discover_tests(continuum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
