@@ -2,6 +2,9 @@ add_library(gouge_continuum
   column.cpp
   model_choice.cpp
   model_spec.cpp
+  serial_vector.cpp
+  bordered_tridiagonal.cpp
+  newton.cpp
   steady_solver.cpp
   transient_solver.cpp
 )

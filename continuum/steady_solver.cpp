@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "continuum/bordered_tridiagonal.hpp"
 #include "continuum/dual.hpp"
-#include "continuum/sundials_support.hpp"
+#include "continuum/newton.hpp"
 
 namespace gouge::continuum {
 
@@ -41,13 +42,23 @@ T stress_row(const StressProblem& p, int j, const T& below, const T& g, const T&
 }
 
 void stress_residual(const StressProblem& p, const double* g, double* f) {
-  const int n = p.column->cells;
-  for (int j = 0; j < n; ++j) f[j] = stress_row(p, j, j > 0 ? g[j - 1] : 0.0, g[j], j + 1 < n ? g[j + 1] : 0.0);
+  const Column& c = *p.column;
+  const int n = c.cells;
+  if (c.form != FluidityForm::kamrin_koval || n < 3) {
+    for (int j = 0; j < n; ++j) f[j] = stress_row(p, j, j > 0 ? g[j - 1] : 0.0, g[j], j + 1 < n ? g[j + 1] : 0.0);
+    return;
+  }
+  // The wall rows through stress_row, the interior as its kamrin_koval branch, term for term.
+  f[0] = stress_row(p, 0, 0.0, g[0], g[1]);
+  const double h = c.cell_width(), diffusivity = c.diffusivity(), h2 = h * h;
+  const double coop = p.cooperativity, g_loc = p.local_fluidity;
+  for (int j = 1; j + 1 < n; ++j) f[j] = diffusivity * (g[j - 1] - 2.0 * g[j] + g[j + 1]) / h2 - coop * (g[j] - g_loc);
+  f[n - 1] = stress_row(p, n - 1, g[n - 2], g[n - 1], 0.0);
 }
 
 /// The exact tridiagonal Jacobian, row j from g_{j-1}, g_j, g_{j+1} seeded.
 template <class Put>
-void stress_jacobian(const StressProblem& p, const double* g, Put&& put) {
+[[gnu::flatten]] void stress_jacobian(const StressProblem& p, const double* g, Put&& put) {
   using D = Dual<3>;
   const int n = p.column->cells;
   for (int j = 0; j < n; ++j) {
@@ -69,6 +80,37 @@ int stress_jacobian_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Ve
   SUNMatZero(J);
   stress_jacobian(*static_cast<const StressProblem*>(user), N_VGetArrayPointer(u),
                   [J](long row, long col, double v) { SM_ELEMENT_B(J, row, col) = v; });
+  return 0;
+}
+
+[[gnu::flatten]] int stress_tridiagonal_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
+  using D = Dual<3>;
+  const auto& p = *static_cast<const StressProblem*>(user);
+  const int n = p.column->cells;
+  const double* g = N_VGetArrayPointer(u);
+  BorderedTridiagonal& t = bordered_tridiagonal(J);
+  auto put_row = [&](int j, const D& row) {
+    t.lower[j] = j > 0 ? row.d[0] : 0.0;
+    t.diagonal[j] = row.d[1];
+    t.upper[j] = j + 1 < n ? row.d[2] : 0.0;
+  };
+  auto row_at = [&](int j) {
+    return stress_row(p, j, D::seed(j > 0 ? g[j - 1] : 0.0, 0), D::seed(g[j], 1),
+                      D::seed(j + 1 < n ? g[j + 1] : 0.0, 2));
+  };
+  if (p.column->form != FluidityForm::kamrin_koval || n < 3) {
+    for (int j = 0; j < n; ++j) put_row(j, row_at(j));
+    return 0;
+  }
+  // kamrin_koval at fixed mu: every interior row is the same linear function of its stencil.
+  put_row(0, row_at(0));
+  const D interior = row_at(1);
+  for (int j = 1; j + 1 < n; ++j) {
+    t.lower[j] = interior.d[0];
+    t.diagonal[j] = interior.d[1];
+    t.upper[j] = interior.d[2];
+  }
+  put_row(n - 1, row_at(n - 1));
   return 0;
 }
 
@@ -157,7 +199,87 @@ int rate_jacobian_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vect
   return 0;
 }
 
-void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vector<double>& g) {
+// ---- RBC bordered: unknowns (g_0 .. g_{n-1}, mu), the same discrete equations as the
+// interleaved form (the w chain summed: h mu sum_j g_j = V). What depends on mu alone (the
+// walls' values; for kamrin_koval the cooperativity and g_loc) is computed once per
+// evaluation, not once per cell.
+
+template <class T>
+struct RateCoefficients {
+  T mu, cooperativity, local_fluidity;
+  BasicWallValue<T> bottom, top;
+};
+
+template <class T>
+RateCoefficients<T> rate_coefficients(const Column& c, const T& mu) {
+  using std::abs;
+  RateCoefficients<T> k{mu, T(0.0), T(0.0), resolve_wall(c.bottom, c.law, mu, c.normal_stress),
+                        resolve_wall(c.top, c.law, mu, c.normal_stress)};
+  if (c.form == FluidityForm::kamrin_koval) {
+    const T m = abs(mu);
+    k.cooperativity = cooperativity(m, c.law.friction.mu_qs, c.alpha);
+    k.local_fluidity = local_fluidity(c.law, m, c.normal_stress);
+  }
+  return k;
+}
+
+/// Fluidity row j of the bordered RBC residual (rate_rows' first row, term for term).
+template <class T>
+T bordered_rate_row(const Column& c, const RateCoefficients<T>& k, int j, const T& below, const T& g, const T& above) {
+  const double h = c.cell_width();
+  const T lo = j > 0 ? below : ghost_fluidity(k.bottom, g, h);
+  const T hi = j + 1 < c.cells ? above : ghost_fluidity(k.top, g, h);
+  if (c.form == FluidityForm::kamrin_koval)
+    return c.diffusivity() * (lo - 2.0 * g + hi) / (h * h) - k.cooperativity * (g - k.local_fluidity);
+  return fluidity_residual(c, lo, g, hi, k.mu);
+}
+
+int bordered_rate_callback(N_Vector u, N_Vector f, void* user) {
+  const auto* p = static_cast<const RateProblem*>(user);
+  const Column& c = *p->column;
+  const int n = c.cells;
+  const double* x = N_VGetArrayPointer(u);
+  double* out = N_VGetArrayPointer(f);
+  const double mu = x[n];
+  if (!(mu > 0.0)) return 1;  // recoverable: friction must stay positive
+  const RateCoefficients<double> k = rate_coefficients(c, mu);
+  double total = 0.0;
+  for (int j = 0; j < n; ++j) {
+    out[j] = bordered_rate_row(c, k, j, j > 0 ? x[j - 1] : 0.0, x[j], j + 1 < n ? x[j + 1] : 0.0);
+    total += x[j];
+  }
+  const double V = p->wall_velocity;
+  out[n] = (c.cell_width() * mu * total - V) / V;
+  return 0;
+}
+
+[[gnu::flatten]] int bordered_rate_jacobian_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector,
+                                                     N_Vector) {
+  using D = Dual<4>;
+  const auto* p = static_cast<const RateProblem*>(user);
+  const Column& c = *p->column;
+  const int n = c.cells;
+  const double* x = N_VGetArrayPointer(u);
+  BorderedTridiagonal& t = bordered_tridiagonal(J);
+  const double mu = x[n];
+  const RateCoefficients<D> k = rate_coefficients(c, D::seed(mu, 3));
+  double total = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const D row = bordered_rate_row(c, k, j, D::seed(j > 0 ? x[j - 1] : 0.0, 0), D::seed(x[j], 1),
+                                    D::seed(j + 1 < n ? x[j + 1] : 0.0, 2));
+    t.lower[j] = j > 0 ? row.d[0] : 0.0;
+    t.diagonal[j] = row.d[1];
+    t.upper[j] = j + 1 < n ? row.d[2] : 0.0;
+    t.column[j] = row.d[3];
+    total += x[j];
+  }
+  const double V = p->wall_velocity, h = c.cell_width();
+  for (int j = 0; j < n; ++j) t.row[j] = h * mu / V;
+  t.corner = h * total / V;
+  return 0;
+}
+
+void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vector<double>& g, bool porosity = true) {
   const int n = c.cells;
   const double h = c.cell_width();
   out.friction = mu;
@@ -167,73 +289,30 @@ void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vec
   out.fluidity = g;
   out.shear_rate.resize(n);
   out.velocity.resize(n);
-  out.porosity.resize(n);
+  out.porosity.resize(porosity ? n : 0);
   double face = 0.0;
   for (int j = 0; j < n; ++j) {
     out.y[j] = c.centre(j);
     out.shear_rate[j] = mu * g[j];
     out.velocity[j] = face + 0.5 * h * out.shear_rate[j];
     face += h * out.shear_rate[j];
-    out.porosity[j] = porosity(c.law.dilatancy, inertial_number_of(out.shear_rate[j], c.normal_stress));
+    if (porosity)
+      out.porosity[j] = continuum::porosity(c.law.dilatancy, inertial_number_of(out.shear_rate[j], c.normal_stress));
   }
   out.wall_velocity = face;
   out.inertial_number = units::inertial_number(face, c.thickness, c.normal_stress);
 }
 
-struct Newton {
-  KinsolMemory mem;
-  Matrix matrix;
-  LinearSolver solver;
-  double tolerance = 0.0;  ///< the scaled residual norm asked for
-};
+/// The workspace slots of thread_newton_workspace, one per residual function.
+enum WorkspaceSlot { stress_slot, rate_bordered_slot, rate_band_slot };
 
-Newton make_newton(SUNContext ctx, const Vector& u, int band, const ModelSpec& spec, KINSysFn fn, KINLsJacFn jacobian,
-                   void* user, const Vector* constraints) {
-  Newton k;
-  k.mem.reset(KINCreate(ctx));
-  if (!k.mem) throw SolverError("KINCreate", -1);
-  check(KINInit(k.mem.get(), fn, u.get()), "KINInit");
-  check(KINSetUserData(k.mem.get(), user), "KINSetUserData");
-  if (constraints) check(KINSetConstraints(k.mem.get(), constraints->get()), "KINSetConstraints");
-  k.matrix.reset(SUNBandMatrix(N_VGetLength(u.get()), band, band, ctx));
-  k.solver.reset(SUNLinSol_Band(u.get(), k.matrix.get(), ctx));
-  check(KINSetLinearSolver(k.mem.get(), k.solver.get(), k.matrix.get()), "KINSetLinearSolver");
-  if (spec.exact_jacobian) check(KINSetJacFn(k.mem.get(), jacobian), "KINSetJacFn");
-  check(KINSetFuncNormTol(k.mem.get(), spec.residual_tolerance), "KINSetFuncNormTol");
-  k.tolerance = spec.residual_tolerance;
-  check(KINSetScaledStepTol(k.mem.get(), 1e-14), "KINSetScaledStepTol");
-  check(KINSetNumMaxIters(k.mem.get(), spec.max_iterations), "KINSetNumMaxIters");
-  check(KINSetMaxSetupCalls(k.mem.get(), 1), "KINSetMaxSetupCalls");  // exact Newton: fresh Jacobian each step
-  check(KINSetErrHandlerFn(
-            k.mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
-        "KINSetErrHandlerFn");
-  return k;
-}
-
-/// Run KINSol; record flag, iterations and the residual norm.
-bool newton_solve(Newton& k, const Vector& u, const Vector& uscale, const Vector& fscale, SteadyProfile& out,
-                  const char* what) {
-  const int flag = KINSol(k.mem.get(), u.get(), KIN_LINESEARCH, uscale.get(), fscale.get());
-  long iterations = 0;
-  KINGetNumNonlinSolvIters(k.mem.get(), &iterations);
-  KINGetFuncNorm(k.mem.get(), &out.residual_norm);
-  out.iterations += iterations;
-  out.flag = flag;
-  // KIN_SUCCESS only, or a start or stalled step (KIN_INITIAL_GUESS_OK, KIN_STEP_LT_STPTOL:
-  // flags >= 0 too) whose residual does meet the tolerance: a Newton that stalled above it has
-  // not converged.
-  if (flag == KIN_SUCCESS) return true;
-  if ((flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) && out.residual_norm <= k.tolerance) return true;
-  if (flag >= 0) {
-    out.message = std::string(what) + ": Newton stalled (SUNDIALS flag " + std::to_string(flag) + ") after " +
-                  std::to_string(iterations) + " Newton iterations at scaled residual " +
-                  std::to_string(out.residual_norm) + ", above model.residual_tolerance";
-    return false;
-  }
-  out.message = std::string(what) + ": KINSol returned SUNDIALS flag " + std::to_string(flag) + " after " +
-                std::to_string(iterations) + " Newton iterations (scaled residual " +
-                std::to_string(out.residual_norm) + ")";
-  return false;
+/// Records a Newton's outcome in the profile (iterations add up over attempts).
+bool record(const NewtonOutcome& o, SteadyProfile& out) {
+  out.iterations += o.iterations;
+  out.flag = o.flag;
+  out.residual_norm = o.residual_norm;
+  if (!o.converged) out.message = o.message;
+  return o.converged;
 }
 
 bool finite(const double* x, long n) {
@@ -312,31 +391,35 @@ std::vector<double> steady_stress_jacobian(const Column& c, double mu, const dou
   return J;
 }
 
-SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& spec,
-                                  const std::vector<double>* initial) {
+SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& spec, const std::vector<double>* initial,
+                                  const SteadyOutputs& outputs) {
   SteadyProfile out;
   const int n = c.cells;
   if (c.kind == ModelKind::local) {  // g = g_loc everywhere: uniform shear
-    fill_profile(out, c, mu, std::vector<double>(n, local_fluidity(c.law, mu, c.normal_stress)));
+    fill_profile(out, c, mu, std::vector<double>(n, local_fluidity(c.law, mu, c.normal_stress)), outputs.porosity);
     out.status = SolveStatus::converged;
     return out;
   }
-  Context ctx;
   StressProblem problem = stress_problem(c, mu);
   const double g_ref = fluidity_scale(c, mu);
   const double h = c.cell_width();
-  Vector u = make_vector(n, ctx), uscale = make_vector(n, ctx), fscale = make_vector(n, ctx),
-         constraints = make_vector(n, ctx);
+  // Exact Jacobian: gouge's tridiagonal solver; difference quotients need SUNDIALS's band.
+  const NewtonAlgebra algebra = spec.exact_jacobian ? NewtonAlgebra::tridiagonal : NewtonAlgebra::band;
+  NewtonWorkspace& w =
+      thread_newton_workspace(stress_slot, n, algebra, 1, spec.exact_jacobian, stress_callback,
+                              spec.exact_jacobian ? stress_tridiagonal_callback : stress_jacobian_callback);
+  double *u = data(w.u), *uscale = data(w.uscale), *fscale = data(w.fscale), *constraints = data(w.constraints);
   const double g_loc = local_fluidity(c.law, mu, c.normal_stress);
+  const double row_scale =
+      1.0 / (g_ref * (c.diffusivity() / (h * h) + cooperativity(mu, c.law.friction.mu_qs, 0.5) + 1e-3));
   for (int j = 0; j < n; ++j) {
-    data(u)[j] = initial ? (*initial)[j] : std::max(g_loc, 1e-3 * g_ref);
-    data(uscale)[j] = 1.0 / g_ref;
-    data(fscale)[j] = 1.0 / (g_ref * (c.diffusivity() / (h * h) + cooperativity(mu, c.law.friction.mu_qs, 0.5) + 1e-3));
-    data(constraints)[j] = 1.0;  // g >= 0
+    u[j] = initial ? (*initial)[j] : std::max(g_loc, 1e-3 * g_ref);
+    uscale[j] = 1.0 / g_ref;
+    fscale[j] = row_scale;
+    constraints[j] = 1.0;  // g >= 0
   }
-  Newton k = make_newton(ctx, u, 1, spec, stress_callback, stress_jacobian_callback, &problem, &constraints);
-  if (newton_solve(k, u, uscale, fscale, out, "steady SBC") && finite(data(u), n)) {
-    fill_profile(out, c, mu, std::vector<double>(data(u), data(u) + n));
+  if (record(newton_solve(w, spec, &problem, "steady SBC"), out) && finite(u, n)) {
+    fill_profile(out, c, mu, std::vector<double>(u, u + n), outputs.porosity);
     out.status = SolveStatus::converged;
   }
   return out;
@@ -344,55 +427,87 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
 
 namespace {
 
-SteadyProfile rate_attempt(const Column& c, double V, const ModelSpec& spec, const std::vector<double>& g0,
-                           double mu0) {
+/// One Newton on the interleaved (g_j, mu_j, w_j) form with SUNDIALS's band solver (any
+/// Jacobian: the difference-quotient reference, and the fallback of the bordered form).
+SteadyProfile rate_attempt_band(const Column& c, double V, const ModelSpec& spec, const std::vector<double>& g0,
+                                double mu0, bool porosity) {
   SteadyProfile out;
   const int n = c.cells;
   const long size = 3L * n;
-  Context ctx;
   RateProblem problem{&c, V};
   const double h = c.cell_width();
-  Vector u = make_vector(size, ctx), uscale = make_vector(size, ctx), fscale = make_vector(size, ctx),
-         constraints = make_vector(size, ctx);
+  NewtonWorkspace& ws = thread_newton_workspace(rate_band_slot, size, NewtonAlgebra::band, 3, spec.exact_jacobian,
+                                                rate_callback, rate_jacobian_callback);
+  double *u = data(ws.u), *uscale = data(ws.uscale), *fscale = data(ws.fscale), *constraints = data(ws.constraints);
   const double g_ref = std::max(fluidity_scale(c, mu0), V / (mu0 * c.thickness));
   double w = 0.0;
   for (int j = 0; j < n; ++j) {
     w += h * mu0 * g0[j];
-    data(u)[3 * j] = g0[j];
-    data(u)[3 * j + 1] = mu0;
-    data(u)[3 * j + 2] = w;
-    data(uscale)[3 * j] = 1.0 / g_ref;
-    data(uscale)[3 * j + 1] = 1.0 / mu0;
-    data(uscale)[3 * j + 2] = 1.0;  // w is already divided by V in its residual rows
-    data(fscale)[3 * j] = 1.0 / (g_ref * (c.diffusivity() / (h * h) + 0.1));
-    data(fscale)[3 * j + 1] = 1.0;
-    data(fscale)[3 * j + 2] = 1.0;
-    data(constraints)[3 * j] = 1.0;      // g >= 0
-    data(constraints)[3 * j + 1] = 2.0;  // mu > 0
-    data(constraints)[3 * j + 2] = 0.0;
+    u[3 * j] = g0[j];
+    u[3 * j + 1] = mu0;
+    u[3 * j + 2] = w;
+    uscale[3 * j] = 1.0 / g_ref;
+    uscale[3 * j + 1] = 1.0 / mu0;
+    uscale[3 * j + 2] = 1.0 / V;  // w is O(V): its rows are divided by V
+    fscale[3 * j] = 1.0 / (g_ref * (c.diffusivity() / (h * h) + 0.1));
+    fscale[3 * j + 1] = 1.0;
+    fscale[3 * j + 2] = 1.0;
+    constraints[3 * j] = 1.0;      // g >= 0
+    constraints[3 * j + 1] = 2.0;  // mu > 0
+    constraints[3 * j + 2] = 0.0;
   }
-  // Rescale w by V so the velocity chain is O(1).
-  for (int j = 0; j < n; ++j) data(uscale)[3 * j + 2] = 1.0 / V;
-  Newton k = make_newton(ctx, u, 3, spec, rate_callback, rate_jacobian_callback, &problem, &constraints);
-  if (newton_solve(k, u, uscale, fscale, out, "steady RBC") && finite(data(u), size)) {
+  if (record(newton_solve(ws, spec, &problem, "steady RBC"), out) && finite(u, size)) {
     std::vector<double> g(n);
-    for (int j = 0; j < n; ++j) g[j] = data(u)[3 * j];
-    fill_profile(out, c, data(u)[1], g);
+    for (int j = 0; j < n; ++j) g[j] = u[3 * j];
+    fill_profile(out, c, u[1], g, porosity);
     out.status = SolveStatus::converged;
   }
   return out;
 }
 
+/// One Newton on the bordered (g_0 .. g_{n-1}, mu) form with gouge's bordered tridiagonal
+/// solver; where it fails (a singular fluidity block), the band form from the same start.
+SteadyProfile rate_attempt(const Column& c, double V, const ModelSpec& spec, const std::vector<double>& g0, double mu0,
+                           bool porosity) {
+  if (!spec.exact_jacobian) return rate_attempt_band(c, V, spec, g0, mu0, porosity);
+  SteadyProfile out;
+  const int n = c.cells;
+  RateProblem problem{&c, V};
+  const double h = c.cell_width();
+  NewtonWorkspace& ws = thread_newton_workspace(rate_bordered_slot, n + 1L, NewtonAlgebra::bordered_tridiagonal, 0,
+                                                true, bordered_rate_callback, bordered_rate_jacobian_callback);
+  double *u = data(ws.u), *uscale = data(ws.uscale), *fscale = data(ws.fscale), *constraints = data(ws.constraints);
+  const double g_ref = std::max(fluidity_scale(c, mu0), V / (mu0 * c.thickness));
+  for (int j = 0; j < n; ++j) {
+    u[j] = g0[j];
+    uscale[j] = 1.0 / g_ref;
+    fscale[j] = 1.0 / (g_ref * (c.diffusivity() / (h * h) + 0.1));
+    constraints[j] = 1.0;  // g >= 0
+  }
+  u[n] = mu0;
+  uscale[n] = 1.0 / mu0;
+  fscale[n] = 1.0;
+  constraints[n] = 2.0;  // mu > 0
+  if (record(newton_solve(ws, spec, &problem, "steady RBC"), out) && finite(u, n + 1L)) {
+    fill_profile(out, c, u[n], std::vector<double>(u, u + n), porosity);
+    out.status = SolveStatus::converged;
+    return out;
+  }
+  SteadyProfile band = rate_attempt_band(c, V, spec, g0, mu0, porosity);
+  band.iterations += out.iterations;
+  return band;
+}
+
 }  // namespace
 
-SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec) {
+SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec, const SteadyOutputs& outputs) {
   const int n = c.cells;
   const double shear_rate = V / c.thickness;
   const double mu_local = local_friction(c.law, inertial_number_of(shear_rate, c.normal_stress));
   if (c.kind == ModelKind::local) {
     SteadyProfile out;
     const double mu = friction(c.law.friction, inertial_number_of(shear_rate, c.normal_stress));
-    fill_profile(out, c, mu, std::vector<double>(n, shear_rate / mu));
+    fill_profile(out, c, mu, std::vector<double>(n, shear_rate / mu), outputs.porosity);
     out.status = SolveStatus::converged;
     out.roots = 1;
     return out;
@@ -414,7 +529,7 @@ SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec
     }
     for (auto& g : g0) g *= V / total;
   }
-  SteadyProfile out = rate_attempt(c, V, spec, g0, mu_local);
+  SteadyProfile out = rate_attempt(c, V, spec, g0, mu_local, outputs.porosity);
   long iterations = out.iterations;
   if (out.status != SolveStatus::converged) {
     // Continuation from a faster, well-behaved state down to V by halving.
@@ -422,7 +537,7 @@ SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec
     double mu = local_friction(c.law, inertial_number_of(v / c.thickness, c.normal_stress));
     std::vector<double> g(n, v / (c.thickness * mu));
     for (;; v = std::max(V, 0.5 * v)) {
-      out = rate_attempt(c, v, spec, g, mu);
+      out = rate_attempt(c, v, spec, g, mu, outputs.porosity);
       iterations += out.iterations;
       if (out.status != SolveStatus::converged) break;
       g = out.fluidity;
@@ -435,7 +550,8 @@ SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec
                            c.top.kind == WallKind::dirichlet && c.bottom.fluidity == c.top.fluidity &&
                            !c.bottom.wall_friction && !c.top.wall_friction && !c.bottom.fluidity_ratio &&
                            !c.top.fluidity_ratio && c.law.barrier == 0.0 && c.law.sbc_shift == 0.0;
-  if (closed_form) {
+  const bool flowing = out.status == SolveStatus::converged;
+  if (closed_form && (outputs.branches || !flowing)) {
     out.branches = analytic_branches(c, V, friction(c.law.friction, 1.0));
     out.roots = static_cast<int>(out.branches.size());
   }
@@ -453,7 +569,7 @@ SteadyProfile solve_steady_rate(const Column& c, double V, const ModelSpec& spec
       total += c.cell_width() * mu0 * g[j];
     }
     for (auto& gj : g) gj *= V / total;
-    SteadyProfile creeping = rate_attempt(c, V, spec, g, mu0);
+    SteadyProfile creeping = rate_attempt(c, V, spec, g, mu0, outputs.porosity);
     creeping.iterations += iterations;
     if (creeping.status == SolveStatus::converged) {
       creeping.branches = out.branches;

@@ -37,11 +37,20 @@ struct SteadyProfile {
   std::vector<double> y, fluidity, shear_rate, velocity, porosity;  ///< cell centres
 };
 
+/// What a steady solve computes besides the fluidity, shear-rate and velocity profiles (the
+/// rest costs more than the solve on fine grids: leave it out where it is not used).
+struct SteadyOutputs {
+  bool porosity = true;  ///< the porosity profile, Eq. 8 in every cell
+  bool branches = true;  ///< RBC: every friction giving V (`branches`, `roots`), a closed-form scan
+};
+
 /// Steady SBC at friction mu (may be below yield). `initial` seeds Newton when given.
 SteadyProfile solve_steady_stress(const Column& column, double mu, const ModelSpec& spec,
-                                  const std::vector<double>* initial = nullptr);
-/// Steady RBC at wall velocity V.
-SteadyProfile solve_steady_rate(const Column& column, double wall_velocity, const ModelSpec& spec);
+                                  const std::vector<double>* initial = nullptr, const SteadyOutputs& outputs = {});
+/// Steady RBC at wall velocity V. The branch scan also runs, whatever `outputs` says, when no
+/// flowing root is found (the creeping branch starts from it).
+SteadyProfile solve_steady_rate(const Column& column, double wall_velocity, const ModelSpec& spec,
+                                const SteadyOutputs& outputs = {});
 
 /// The residual the steady RBC solve drives to zero, unknowns (g_j, mu_j, w_j) interleaved per
 /// cell (3 n values); exposed so that tests can check that its Jacobian lies in bandwidth 3.

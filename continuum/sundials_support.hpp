@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "continuum/serial_vector.hpp"
+
 namespace gouge::continuum {
 
 /// A SUNDIALS call that failed, with its flag.
@@ -41,7 +43,7 @@ struct VectorDeleter {
 };
 using Vector = std::unique_ptr<_generic_N_Vector, VectorDeleter>;
 inline Vector make_vector(long length, SUNContext ctx) {
-  N_Vector v = N_VNew_Serial(length, ctx);
+  N_Vector v = new_serial_vector(length, ctx);
   if (!v) throw SolverError("N_VNew_Serial", -1);
   return Vector(v);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -29,11 +30,22 @@ using namespace continuum;
 
 template <class F>
 double median_seconds(F&& f, int repeat) {
+  // CPU time of this thread, as SciPy's side takes process_time(); each sample times a batch
+  // of calls long enough (>= 1 ms) that the clock's own cost does not count.
+  auto cpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const double probe0 = cpu();
+  f();
+  const double once = std::max(cpu() - probe0, 1e-7);
+  const int batch = std::max(1, static_cast<int>(1e-3 / once));
   std::vector<double> t;
   for (int k = 0; k < repeat; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double t0 = cpu();
+    for (int b = 0; b < batch; ++b) f();
+    t.push_back((cpu() - t0) / batch);
   }
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
@@ -140,14 +152,22 @@ int run_continuum_bench(const BenchOptions& o) {
 
   // Steady SBC at mu = 0.30 against the closed form V(mu).
   const double V_exact = analytic_wall_velocity(bench_column(16), 0.30);
-  std::printf("steady SBC, mu = 0.30: error of V against the closed form\n");
-  std::printf("%8s %12s %12s %12s %12s %10s\n", "cells", "gouge err", "gouge s", "SciPy err", "SciPy s", "ratio");
+  // 'gouge s' computes what SciPy's side does (fluidity, shear rate, velocity); '+outputs' adds
+  // the porosity profile (and for RBC the closed-form branch scan), as the command line does.
+  SteadyOutputs core;
+  core.porosity = core.branches = false;
+  std::printf("steady SBC, mu = 0.30: error of V against the closed form (CPU seconds per solve)\n");
+  std::printf("%8s %12s %12s %9s %12s %12s %12s %10s\n", "cells", "gouge err", "gouge s", "ns/cell", "+outputs s",
+              "SciPy err", "SciPy s", "ratio");
   for (int cells : grids) {
     const Column c = bench_column(cells);
     SteadyProfile p;
-    const double t = median_seconds([&] { p = solve_steady_stress(c, 0.30, ModelSpec{}); }, o.quick ? 21 : 201);
+    const double t =
+        median_seconds([&] { p = solve_steady_stress(c, 0.30, ModelSpec{}, nullptr, core); }, o.quick ? 5 : 21);
+    const double t_all = median_seconds([&] { check += solve_steady_stress(c, 0.30, ModelSpec{}).friction; }, 5);
     check += p.wall_velocity;
-    std::printf("%8d %12.3e %12.3e", cells, std::abs(p.wall_velocity - V_exact) / V_exact, t);
+    std::printf("%8d %12.3e %12.3e %9.1f %12.3e", cells, std::abs(p.wall_velocity - V_exact) / V_exact, t,
+                1e9 * t / cells, t_all);
     const ScipyRow* r = find_row(scipy, "sbc", cells);
     if (r && !r->answers.empty()) {
       std::printf(" %12.3e %12.3e", std::abs(r->answers[0] - V_exact) / V_exact, r->seconds);
@@ -160,18 +180,21 @@ int run_continuum_bench(const BenchOptions& o) {
   // Steady RBC at V = 1e-2 (mu unknown) against the closed-form root.
   const std::vector<double> roots = analytic_branches(bench_column(16), 1e-2, 1.0);
   const double mu_exact = roots.empty() ? NAN : roots.back();
-  std::printf("\nsteady RBC, V = 1e-2 (mu unknown): error of mu against the closed-form root %.12f\n", mu_exact);
-  std::printf("%8s %12s %12s %12s %12s %10s %14s\n", "cells", "gouge err", "gouge s", "SciPy err", "SciPy s", "ratio",
-              "gouge DQ-Jac s");
+  std::printf("\nsteady RBC, V = 1e-2 (mu unknown): error of mu against the closed-form root %.12f (CPU s)\n",
+              mu_exact);
+  std::printf("%8s %12s %12s %9s %12s %12s %12s %10s %14s\n", "cells", "gouge err", "gouge s", "ns/cell", "+outputs s",
+              "SciPy err", "SciPy s", "ratio", "band+DQ-Jac s");
   for (int cells : grids) {
     const Column c = bench_column(cells);
     SteadyProfile p;
     ModelSpec dq;
-    dq.exact_jacobian = false;
-    const double t = median_seconds([&] { p = solve_steady_rate(c, 1e-2, ModelSpec{}); }, o.quick ? 5 : 51);
-    const double t_dq = median_seconds([&] { check += solve_steady_rate(c, 1e-2, dq).friction; }, o.quick ? 5 : 51);
+    dq.exact_jacobian = false;  // SUNDIALS's band solver on the interleaved form, difference quotients
+    const double t = median_seconds([&] { p = solve_steady_rate(c, 1e-2, ModelSpec{}, core); }, o.quick ? 5 : 21);
+    const double t_all = median_seconds([&] { check += solve_steady_rate(c, 1e-2, ModelSpec{}).friction; }, 5);
+    const double t_dq = median_seconds([&] { check += solve_steady_rate(c, 1e-2, dq, core).friction; }, 5);
     check += p.friction;
-    std::printf("%8d %12.3e %12.3e", cells, std::abs(p.friction - mu_exact) / mu_exact, t);
+    std::printf("%8d %12.3e %12.3e %9.1f %12.3e", cells, std::abs(p.friction - mu_exact) / mu_exact, t, 1e9 * t / cells,
+                t_all);
     const ScipyRow* r = find_row(scipy, "rbc", cells);
     if (r && !r->answers.empty()) {
       std::printf(" %12.3e %12.3e", std::abs(r->answers[0] - mu_exact) / mu_exact, r->seconds);

@@ -1,0 +1,60 @@
+#pragma once
+// The linear systems of gouge's steady Newton solves, as a SUNDIALS matrix and linear solver
+// of gouge's own (SUNDIALS's extension points: a SUNMATRIX_CUSTOM and a DIRECT SUNLinearSolver
+// that KINSOL drives like its band solver):
+//   SBC   tridiagonal T (the fluidity rows at fixed mu);
+//   RBC   T bordered by the friction: unknowns (g_0 .. g_{n-1}, mu), a last column dF_j/dmu
+//         and a last row (the wall velocity constraint), solved by block elimination
+//         (T z = b once per factorisation, the Schur complement e - c.z a scalar).
+// T is factorised with partial pivoting (row interchanges, as LAPACK's dgttrf), O(n) in time
+// and memory: against SUNDIALS's band LU on the interleaved 3n form this is 3x fewer unknowns
+// and no bandwidth. A zero pivot or a vanishing Schur complement is reported as a recoverable
+// failure (SUNLS_LUFACT_FAIL), so that the caller can fall back to the band solver.
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+#include <vector>
+
+namespace gouge::continuum {
+
+/// Rows r = 0 .. n-1 of T: lower[r] x_{r-1} + diagonal[r] x_r + upper[r] x_{r+1} (+ column[r] y);
+/// when bordered, row n: sum_r row[r] x_r + corner y.
+struct BorderedTridiagonal {
+  long n = 0;
+  bool bordered = false;
+  std::vector<double> lower, diagonal, upper, column, row;
+  double corner = 0.0;
+
+  BorderedTridiagonal(long size, bool with_border);
+  void zero();
+  /// The matrix's size: n, or n + 1 with the border.
+  long size() const { return bordered ? n + 1 : n; }
+  /// y = A x, for tests.
+  void multiply(const double* x, double* y) const;
+};
+
+/// The factorisation of a BorderedTridiagonal and its solves.
+class BorderedTridiagonalLU {
+ public:
+  /// False (and the factors unusable) at a zero pivot or a zero Schur complement.
+  bool factor(const BorderedTridiagonal& a);
+  /// Solves A x = b in place.
+  void solve(double* b) const;
+
+ private:
+  void solve_tridiagonal(double* b) const;
+  long n_ = 0;
+  bool bordered_ = false;
+  std::vector<double> l_, d_, inverse_d_, u_, u2_, row_, z_;
+  std::vector<unsigned char> swapped_;
+  double schur_ = 0.0;
+};
+
+/// A SUNMatrix holding a BorderedTridiagonal (SUNMatZero and SUNMatDestroy work on it).
+SUNMatrix new_bordered_tridiagonal_matrix(long n, bool bordered, SUNContext ctx);
+BorderedTridiagonal& bordered_tridiagonal(SUNMatrix a);
+/// The DIRECT linear solver for it.
+SUNLinearSolver new_bordered_tridiagonal_solver(SUNContext ctx);
+
+}  // namespace gouge::continuum
