@@ -51,7 +51,11 @@ struct ModelSpec {
   double dilatancy_strain = 0.05;  ///< porosity relaxes toward phi(I) over this local strain
   double end_strain = 20.0;        ///< transient: stop after this wall strain (or at steady state)
   double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-9;   ///< IDA, relative to each variable's scale
+  /// IDA, relative to each variable's scale: 0.1 x the default relative_tolerance. The
+  /// start-up's local error is the fluidity's at a front moving down from the wall, where g is
+  /// far below its scale, and 1e-9 (1e-3 x rtol) spent IDA's steps there without improving the
+  /// top friction (docs/continuum.md, "Speed").
+  double absolute_tolerance = 1e-7;
   double residual_tolerance = 1e-10;  ///< KINSOL scaled residual norm
   int max_iterations = 200;
   /// Newton's and IDA's band Jacobians: exact (dual-number derivatives of the residual code,

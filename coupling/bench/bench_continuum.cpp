@@ -227,7 +227,7 @@ int run_continuum_bench(const BenchOptions& o) {
   for (double rtol : tolerances) {
     ModelSpec spec, dq;
     spec.relative_tolerance = dq.relative_tolerance = rtol;
-    spec.absolute_tolerance = dq.absolute_tolerance = 1e-3 * rtol;
+    spec.absolute_tolerance = dq.absolute_tolerance = 0.1 * rtol;  // as the defaults (1e-6, 1e-7)
     dq.exact_jacobian = false;
     TransientResult r;
     const double t = median_seconds([&] { r = solve_transient(c, spec, startup); }, o.quick ? 1 : 3);
