@@ -28,7 +28,8 @@ struct NewtonWorkspace {
   double tolerance = 0.0;  ///< the scaled residual norm asked for
 };
 
-/// A workspace for `size` unknowns: `band` the half bandwidth for NewtonAlgebra::band.
+/// A workspace for `size` unknowns: `band` the half bandwidth for NewtonAlgebra::band;
+/// `jacobian` is set only with exact_jacobian (it may be null otherwise).
 /// Throws SolverError when SUNDIALS cannot create an object.
 std::unique_ptr<NewtonWorkspace> make_newton_workspace(long size, NewtonAlgebra algebra, int band, bool exact_jacobian,
                                                        KINSysFn residual, KINLsJacFn jacobian);

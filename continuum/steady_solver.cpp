@@ -76,13 +76,6 @@ int stress_callback(N_Vector u, N_Vector f, void* user) {
   return 0;
 }
 
-int stress_jacobian_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
-  SUNMatZero(J);
-  stress_jacobian(*static_cast<const StressProblem*>(user), N_VGetArrayPointer(u),
-                  [J](long row, long col, double v) { SM_ELEMENT_B(J, row, col) = v; });
-  return 0;
-}
-
 [[gnu::flatten]] int stress_tridiagonal_callback(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
   using D = Dual<3>;
   const auto& p = *static_cast<const StressProblem*>(user);
@@ -403,11 +396,11 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
   StressProblem problem = stress_problem(c, mu);
   const double g_ref = fluidity_scale(c, mu);
   const double h = c.cell_width();
-  // Exact Jacobian: gouge's tridiagonal solver; difference quotients need SUNDIALS's band.
+  // Exact Jacobian: gouge's tridiagonal solver; difference quotients need SUNDIALS's band
+  // (and no Jacobian function).
   const NewtonAlgebra algebra = spec.exact_jacobian ? NewtonAlgebra::tridiagonal : NewtonAlgebra::band;
-  NewtonWorkspace& w =
-      thread_newton_workspace(stress_slot, n, algebra, 1, spec.exact_jacobian, stress_callback,
-                              spec.exact_jacobian ? stress_tridiagonal_callback : stress_jacobian_callback);
+  NewtonWorkspace& w = thread_newton_workspace(stress_slot, n, algebra, 1, spec.exact_jacobian, stress_callback,
+                                               spec.exact_jacobian ? stress_tridiagonal_callback : nullptr);
   double *u = data(w.u), *uscale = data(w.uscale), *fscale = data(w.fscale), *constraints = data(w.constraints);
   const double g_loc = local_fluidity(c.law, mu, c.normal_stress);
   const double row_scale =
