@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numeric>
 #include <random>
+#include <string>
 
 #include "common/units.hpp"
 #include "dem/integrator.hpp"
@@ -30,11 +31,27 @@ void zero_motion(System& s) {
   s.top.vx = s.top.vy = 0.0;
 }
 
+/// Throws StopRequested when `stop` says so; `during` names the stage.
+void stop_if_asked(const StopCheck& stop, const char* during) {
+  if (stop && stop()) throw StopRequested(std::string("stopped during ") + during);
+}
+
+/// advance() in pieces of at most 1000 steps, asking `stop` between them (the same steps: a
+/// run split into pieces steps exactly as in one call).
+void advance_checked(System& s, std::uint64_t steps, const StopCheck& stop, const char* during) {
+  for (std::uint64_t done = 0; done < steps;) {
+    const std::uint64_t piece = std::min<std::uint64_t>(1000, steps - done);
+    advance(s, piece);
+    done += piece;
+    stop_if_asked(stop, during);
+  }
+}
+
 /// 6. The slow pre-shear: from the pre-shear's I down to preshear_slow_inertial_number,
 ///    geometrically over the first 60% of preshear_slow_strain (the wall velocity set anew
 ///    every 0.005 strain), then at that I for the rest. The porosity follows Eq. 8 down to its
 ///    quasistatic value; a strain of ~0.1 per decade of I suffices for it to relax.
-void slow_preshear(System& s, const SampleSpec& spec, double thickness) {
+void slow_preshear(System& s, const SampleSpec& spec, double thickness, const StopCheck& stop) {
   if (spec.preshear_slow_inertial_number <= 0 || spec.preshear_slow_strain <= 0) return;
   const double total = spec.preshear_slow_strain, falling = 0.6 * total, piece = 0.005;
   const double ratio = spec.preshear_slow_inertial_number / spec.preshear_inertial_number;
@@ -43,13 +60,13 @@ void slow_preshear(System& s, const SampleSpec& spec, double thickness) {
     const double I = spec.preshear_inertial_number * std::pow(ratio, progress);
     s.loading.wall_velocity = units::wall_velocity_for(I, thickness, spec.preparation_stress);
     const auto steps = static_cast<std::uint64_t>(std::ceil(piece * thickness / (s.loading.wall_velocity * s.dt)));
-    advance(s, steps);
+    advance_checked(s, steps, stop, "the slow pre-shear");
   }
 }
 
 }  // namespace
 
-std::uint64_t settle(System& s, double normal_stress, double damping, std::uint64_t max_steps) {
+std::uint64_t settle(System& s, double normal_stress, double damping, std::uint64_t max_steps, const StopCheck& stop) {
   s.loading.normal_stress = normal_stress;
   const double saved = s.background_damping;
   s.background_damping = damping;
@@ -62,6 +79,10 @@ std::uint64_t settle(System& s, double normal_stress, double damping, std::uint6
     const std::uint64_t chunk = std::min<std::uint64_t>(500 - k % 500, max_steps - k);
     advance(s, chunk);
     k += chunk;
+    if (stop && stop()) {
+      s.background_damping = saved;
+      throw StopRequested("stopped while settling");
+    }
     if (k % 500 == 0 && std::abs(s.top.vy) < still_speed && kinetic_energy(s) < still_energy) {
       --k;
       break;
@@ -80,7 +101,10 @@ void relax(System& s, double damping, std::uint64_t steps) {
 
 double prepared_porosity(const System& s) { return global_porosity(s, std::min(6.0, 0.25 * s.thickness())); }
 
-System prepare_sample(const SampleSpec& spec, const PreparationOptions& options) {
+namespace {
+
+/// 1. Grains on a jittered lattice between two wall lines, frictionless, at rest.
+System initial_lattice(const SampleSpec& spec, const PreparationOptions& options) {
   std::mt19937_64 rng(spec.seed);
   const double length = spec.layer.length;
   const WallLine bottom = make_wall_line(spec.walls, spec.sizes, length, rng);
@@ -142,7 +166,11 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
   s.dt = default_time_step(spec.law, units::disk_mass(spec.sizes.smallest()));
   s.law.mu_g = 0.0;
   initialise_forces(s);
+  return s;
+}
 
+void compact(System& s, const SampleSpec& spec, const PreparationOptions& options) {
+  const double length = spec.layer.length;
   // 2. Compaction at constant wall speed until the packing jams: the wall force, averaged
   //    over windows of 250 steps, carries ten times the preparation stress in `jam_windows`
   //    windows in a row. The first impact of the wall on the loose lattice's top row also
@@ -172,35 +200,45 @@ System prepare_sample(const SampleSpec& spec, const PreparationOptions& options)
       jammed_windows = force > jam_force && (dense || force > 100.0 * jam_force) ? jammed_windows + 1 : 0;
       if (jammed_windows == jam_windows) break;
       window_force = 0.0;
+      if (k % 1000 == 999) stop_if_asked(options.stop_requested, "the compaction");
     }
   }
-  s.background_damping = 0.0;  // settle() applies its own drag; the pre-shear must have none
-  // 3. Frictionless relaxation under ten times the preparation stress (a shorter inertial
-  //    time), until the wall and the grains are still.
-  settle(s, 10.0 * spec.preparation_stress, 0.05, 400000);
-  // 4. Friction back on, settle under the preparation stress.
-  s.law.mu_g = spec.law.mu_g;
-  settle(s, spec.preparation_stress, 0.05, 100000);
+}
+
+void preshear(System& s, const SampleSpec& spec, const StopCheck& stop) {
   // 5. Pre-shear into the critical state (RBC at I = preshear_inertial_number) over
   //    preshear_strain, then hold the wall and settle: this brings the random close packing
   //    of step 3 to the porosity of quasistatic shear, as the paper's slow pre-shear does.
-  if (spec.preshear_strain > 0) {
-    const double thickness = s.thickness();
-    s.loading.normal_stress = spec.preparation_stress;
-    s.loading.wall_velocity =
-        units::wall_velocity_for(spec.preshear_inertial_number, thickness, spec.preparation_stress);
-    // Start from the linear velocity profile, or the shear stays near the top wall for many
-    // strains while momentum diffuses down.
-    for (std::size_t i = 0; i < s.grains.free_count; ++i)
-      s.grains.vx[i] = s.loading.wall_velocity * std::clamp((s.grains.y[i] - s.bottom_y) / thickness, 0.0, 1.0);
-    s.top.vx = s.loading.wall_velocity;
-    const auto steps = static_cast<std::uint64_t>(spec.preshear_strain * thickness / (s.loading.wall_velocity * s.dt));
-    advance(s, steps);
-    slow_preshear(s, spec, thickness);
-    s.loading.wall_velocity = 0.0;
-    s.top.vx = 0.0;
-    settle(s, spec.preparation_stress, 0.05, 200000);
-  }
+  if (spec.preshear_strain <= 0) return;
+  const double thickness = s.thickness();
+  s.loading.normal_stress = spec.preparation_stress;
+  s.loading.wall_velocity = units::wall_velocity_for(spec.preshear_inertial_number, thickness, spec.preparation_stress);
+  // Start from the linear velocity profile, or the shear stays near the top wall for many
+  // strains while momentum diffuses down.
+  for (std::size_t i = 0; i < s.grains.free_count; ++i)
+    s.grains.vx[i] = s.loading.wall_velocity * std::clamp((s.grains.y[i] - s.bottom_y) / thickness, 0.0, 1.0);
+  s.top.vx = s.loading.wall_velocity;
+  const auto steps = static_cast<std::uint64_t>(spec.preshear_strain * thickness / (s.loading.wall_velocity * s.dt));
+  advance_checked(s, steps, stop, "the pre-shear");
+  slow_preshear(s, spec, thickness, stop);
+  s.loading.wall_velocity = 0.0;
+  s.top.vx = 0.0;
+  settle(s, spec.preparation_stress, 0.05, 200000, stop);
+}
+
+}  // namespace
+
+System prepare_sample(const SampleSpec& spec, const PreparationOptions& options) {
+  System s = initial_lattice(spec, options);
+  compact(s, spec, options);
+  s.background_damping = 0.0;  // settle() applies its own drag; the pre-shear must have none
+  // 3. Frictionless relaxation under ten times the preparation stress (a shorter inertial
+  //    time), until the wall and the grains are still.
+  settle(s, 10.0 * spec.preparation_stress, 0.05, 400000, options.stop_requested);
+  // 4. Friction back on, settle under the preparation stress.
+  s.law.mu_g = spec.law.mu_g;
+  settle(s, spec.preparation_stress, 0.05, 100000, options.stop_requested);
+  preshear(s, spec, options.stop_requested);
   s.background_damping = 0.0;
   zero_motion(s);
   rebase_top_wall(s);

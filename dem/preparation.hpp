@@ -39,10 +39,21 @@ namespace gouge::dem {
 /// change here would give another sample for the same scene and seed.
 inline constexpr std::uint32_t preparation_version = 3;
 
+/// Asked between pieces of a long relaxation or preparation: true to stop it (a signal to the
+/// process, say). Empty: never stop.
+using StopCheck = std::function<bool()>;
+
+/// Thrown when a StopCheck asked a preparation or a settling to stop (nothing it did is kept).
+struct StopRequested : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct PreparationOptions {
   double packing_fraction = 0.83;  ///< target solid fraction used to count grains for H
   double compaction_speed = 0.02;  ///< d/t0
   int threads = 1;
+  /// Looked at every <= 1000 steps; when it says stop, prepare_sample throws StopRequested.
+  StopCheck stop_requested;
   /// The dense state a prepared sample must reach: its porosity (prepared_porosity) no looser
   /// than `dense_porosity` + tolerance_for(L, H) and no denser than `dense_porosity` -
   /// `denser_allowance` - the same statistical term. `dense_porosity` is gouge's own phi_qs (Eq. 8
@@ -92,8 +103,10 @@ double prepared_porosity(const System& s);
 System prepare_sample(const SampleSpec& spec, const PreparationOptions& options = {});
 
 /// Relax under normal stress N with background drag until the top wall and the grains are
-/// still (or max_steps); returns the steps taken.
-std::uint64_t settle(System& s, double normal_stress, double damping, std::uint64_t max_steps);
+/// still (or max_steps); returns the steps taken. `stop` is asked every 500 steps (throws
+/// StopRequested when it says stop).
+std::uint64_t settle(System& s, double normal_stress, double damping, std::uint64_t max_steps,
+                     const StopCheck& stop = {});
 
 /// Relax a system at rest under its current loading with background drag for `steps` steps.
 void relax(System& s, double damping, std::uint64_t steps);

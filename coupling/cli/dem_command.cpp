@@ -215,7 +215,17 @@ int run_dem(const DemOptions& o) {
       // (the cache key holds no thread count).
       dem::PreparationOptions prep;
       prep.threads = 1;
-      sample = dem::prepare_sample(scene.dem.sample, prep);
+      if (o.stop_on_signals) prep.stop_requested = [] { return StopSignals::requested(); };
+      try {
+        sample = dem::prepare_sample(scene.dem.sample, prep);
+      } catch (const dem::StopRequested& e) {
+        // Nothing to checkpoint yet: the sample is prepared anew by the next run (or --resume).
+        std::fprintf(stderr,
+                     "gouge dem: stopped by %s while preparing the sample (seed %llu, %s); no run had started, "
+                     "nothing is kept: run it again (or --resume) to start afresh\n",
+                     StopSignals::signal_name(), static_cast<unsigned long long>(scene.dem.sample.seed), e.what());
+        return stopped_exit_status;
+      }
       if (!o.quiet)
         std::fprintf(stderr, "prepared sample: H = %.3f, porosity %.4f (dense-state band [%.4f, %.4f], phi_qs %.4f)\n",
                      sample.thickness(), dem::prepared_porosity(sample),

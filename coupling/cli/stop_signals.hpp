@@ -2,7 +2,8 @@
 // SIGTERM and SIGINT as a request to stop cleanly: batch schedulers send SIGTERM some time
 // before they kill, and Ctrl-C sends SIGINT. While a StopSignals guard lives, either signal only
 // sets a flag; a DEM run checks it every 100 steps, writes a checkpoint at that step and its
-// result file, and exits with stopped_exit_status; `--resume` continues it bit for bit. A repeated
+// result file, and exits with stopped_exit_status (a sample's preparation checks it every 1000
+// steps at most and stops with nothing kept); `--resume` continues it bit for bit. A repeated
 // signal is the same request (a sweep forwards the one it got to its runs, which may have had
 // it already); SIGKILL still kills. The guard restores the previous handlers when it goes.
 #include <csignal>

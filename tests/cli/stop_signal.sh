@@ -42,4 +42,22 @@ grep -q "rerun the sweep to resume" "$dir/sweep_err" || fail "no sweep stop mess
 [[ -f "$dir/sw/scene0.done" ]] && fail "a stopped scene was marked done"
 "$gouge" sweep "$dir/sw.toml" --quiet > /dev/null 2>&1 || fail "sweep rerun"
 [[ -f "$dir/sw/scene0.done" ]] || fail "the resumed scene is not done"
+# SIGTERM during the sample's preparation (a 24 x 24 layer, ~4.5e5 preparation steps, several
+# seconds): the run stops within a second or two (the preparation asks every <= 1000 steps),
+# exits 3 saying so, and leaves no half-made sample in the cache.
+printf '[layer]\nlength = 24\nthickness = 24\n[loading]\ninertial_number = 1e-2\n[run]\nstrain = 0.1\n' > "$dir/p.toml"
+export GOUGE_CACHE_DIR="$dir/cache_prep"
+"$gouge" dem "$dir/p.toml" -o "$dir/prep.h5" > /dev/null 2> "$dir/prep_err" &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+start=$(date +%s%N)
+wait "$pid"
+rc=$?
+took_ms=$((($(date +%s%N) - start) / 1000000))
+[[ $rc -eq 3 ]] || fail "exit status $rc after SIGTERM during preparation (want 3): $(cat "$dir/prep_err")"
+grep -q "while preparing the sample" "$dir/prep_err" || fail "no preparation stop message: $(cat "$dir/prep_err")"
+((took_ms < 3000)) || fail "the preparation took $took_ms ms to stop after SIGTERM"
+[[ -z "$(ls -A "$dir/cache_prep" 2>/dev/null)" ]] || fail "a sample was cached after a stopped preparation"
+[[ -e "$dir/prep.h5" ]] && fail "a result was written after a stopped preparation"
 echo "stop_signal: ok"
