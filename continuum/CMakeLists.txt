@@ -3,6 +3,7 @@ add_library(gouge_continuum
   model_choice.cpp
   model_spec.cpp
   serial_vector.cpp
+  band_solver.cpp
   bordered_tridiagonal.cpp
   newton.cpp
   steady_solver.cpp

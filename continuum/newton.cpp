@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include "continuum/band_solver.hpp"
 #include "continuum/bordered_tridiagonal.hpp"
 
 namespace gouge::continuum {
@@ -27,7 +28,7 @@ std::unique_ptr<NewtonWorkspace> make_newton_workspace(long size, NewtonAlgebra 
   check(KINInit(mem, residual, w->u.get()), "KINInit");
   if (algebra == NewtonAlgebra::band) {
     w->matrix.reset(SUNBandMatrix(size, band, band, w->ctx));
-    w->solver.reset(SUNLinSol_Band(w->u.get(), w->matrix.get(), w->ctx));
+    w->solver.reset(new_band_solver(size, w->ctx));
   } else {
     w->matrix.reset(new_bordered_tridiagonal_matrix(algebra == NewtonAlgebra::bordered_tridiagonal ? size - 1 : size,
                                                     algebra == NewtonAlgebra::bordered_tridiagonal, w->ctx));

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "continuum/band_solver.hpp"
 #include "continuum/dual.hpp"
 #include "continuum/sundials_support.hpp"
 
@@ -341,7 +342,7 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   check(IDASetConstraints(mem.get(), constraints.get()), "IDASetConstraints");
   check(IDASetMaxNumSteps(mem.get(), 200000), "IDASetMaxNumSteps");
   Matrix matrix(SUNBandMatrix(size, band_above, band_below, ctx));
-  LinearSolver solver(SUNLinSol_Band(y.get(), matrix.get(), ctx));
+  LinearSolver solver(new_band_solver(size, ctx));
   check(IDASetLinearSolver(mem.get(), solver.get(), matrix.get()), "IDASetLinearSolver");
   if (spec.exact_jacobian) check(IDASetJacFn(mem.get(), jacobian_callback), "IDASetJacFn");
 
@@ -434,15 +435,10 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   long steps = 0;
   IDAGetNumSteps(mem.get(), &steps);
   out.steps = steps;
-  if (std::getenv("GOUGE_IDA_STATS")) {
-    long res = 0, jac = 0, etf = 0, ncf = 0;
-    IDAGetNumResEvals(mem.get(), &res);
-    IDAGetNumJacEvals(mem.get(), &jac);
-    IDAGetNumErrTestFails(mem.get(), &etf);
-    IDAGetNumNonlinSolvConvFails(mem.get(), &ncf);
-    std::fprintf(stderr, "IDA: steps %ld residuals %ld jacobians %ld error-test fails %ld convergence fails %ld\n",
-                 steps, res, jac, etf, ncf);
-  }
+  IDAGetNumResEvals(mem.get(), &out.residuals);
+  IDAGetNumJacEvals(mem.get(), &out.jacobians);
+  IDAGetNumErrTestFails(mem.get(), &out.error_test_failures);
+  IDAGetNumNonlinSolvConvFails(mem.get(), &out.convergence_failures);
   // Final profile on the material cells.
   const double* u = data(y);
   SteadyProfile& f = out.final_profile;

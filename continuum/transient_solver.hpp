@@ -49,6 +49,9 @@ struct TransientResult {
   std::string message;
   int flag = 0;
   long steps = 0;
+  /// IDA's counters over the run: residual and Jacobian evaluations, error-test and nonlinear
+  /// convergence failures (with `steps`, what a tolerance or step-size choice is judged by).
+  long residuals = 0, jacobians = 0, error_test_failures = 0, convergence_failures = 0;
   // Series at output times.
   std::vector<double> time, strain, top_velocity_x, thickness, friction_boundary, porosity, com_velocity_x;
   // Final profile (cell centres) and summary.

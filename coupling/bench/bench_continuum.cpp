@@ -98,6 +98,46 @@ Column bench_column(int cells) {
   return c;
 }
 
+/// The reference the steady SBC rows are measured against: the plain loop one writes by hand
+/// for this problem (kamrin_koval, equal dirichlet walls, fixed mu): Newton on F(g) = A^2 lap g
+/// - |mu - mu_s| (g - g_loc) with the ghost g_w, the tridiagonal Jacobian and a Thomas
+/// elimination, to the same scaled residual (1e-10). Returns V = mu h sum g.
+double plain_newton_thomas_sbc(const Column& c, double mu, std::vector<double>& g, std::vector<double>& work) {
+  const int n = c.cells;
+  const double h = c.cell_width(), d = c.diffusivity() / (h * h);
+  const double coop = std::abs(mu - c.law.friction.mu_qs), g_loc = local_fluidity(c.law, mu, c.normal_stress);
+  const double g_w = c.bottom.fluidity, g_ref = fluidity_scale(c, mu);
+  const double fscale = 1.0 / (g_ref * (d + coop + 1e-3));
+  g.assign(n, std::max(g_loc, 1e-3 * g_ref));
+  work.resize(2 * static_cast<std::size_t>(n));
+  double* f = work.data();
+  double* c_prime = f + n;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    double worst = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double below = j > 0 ? g[j - 1] : 2.0 * g_w - g[j], above = j + 1 < n ? g[j + 1] : 2.0 * g_w - g[j];
+      f[j] = d * (below - 2.0 * g[j] + above) - coop * (g[j] - g_loc);
+      worst = std::max(worst, std::abs(f[j] * fscale));
+    }
+    if (worst <= 1e-10) break;
+    // Thomas on J dg = f: off-diagonals d, diagonal -2d - coop (-3d - coop at the walls).
+    auto diagonal = [&](int j) { return -2.0 * d - coop - (j == 0 || j + 1 == n ? d : 0.0); };
+    double denominator = diagonal(0);
+    c_prime[0] = d / denominator;
+    f[0] /= denominator;
+    for (int j = 1; j < n; ++j) {
+      denominator = diagonal(j) - d * c_prime[j - 1];
+      c_prime[j] = d / denominator;
+      f[j] = (f[j] - d * f[j - 1]) / denominator;
+    }
+    for (int j = n - 2; j >= 0; --j) f[j] -= c_prime[j] * f[j + 1];
+    for (int j = 0; j < n; ++j) g[j] -= f[j];
+  }
+  double total = 0.0;
+  for (double x : g) total += x;
+  return mu * h * total;
+}
+
 /// The top friction at t = 1, 10, 100, 1000 inertial times (outputs fall on them exactly).
 std::vector<double> startup_frictions(const TransientResult& r, double t_inertial) {
   std::vector<double> out;
@@ -156,18 +196,24 @@ int run_continuum_bench(const BenchOptions& o) {
   // the porosity profile (and for RBC the closed-form branch scan), as the command line does.
   SteadyOutputs core;
   core.porosity = core.branches = false;
-  std::printf("steady SBC, mu = 0.30: error of V against the closed form (CPU seconds per solve)\n");
-  std::printf("%8s %12s %12s %9s %12s %12s %12s %10s\n", "cells", "gouge err", "gouge s", "ns/cell", "+outputs s",
-              "SciPy err", "SciPy s", "ratio");
+  std::printf(
+      "steady SBC, mu = 0.30: error of V against the closed form (CPU seconds per solve; 'plain': a\n"
+      "hand-written Newton with a Thomas elimination on the same rows, in this binary)\n");
+  std::printf("%8s %12s %12s %9s %12s %9s %12s %12s %12s %10s\n", "cells", "gouge err", "gouge s", "ns/cell",
+              "+outputs s", "plain ns", "plain err", "SciPy err", "SciPy s", "ratio");
+  std::vector<double> plain_g, plain_work;
   for (int cells : grids) {
     const Column c = bench_column(cells);
     SteadyProfile p;
     const double t =
         median_seconds([&] { p = solve_steady_stress(c, 0.30, ModelSpec{}, nullptr, core); }, o.quick ? 5 : 21);
     const double t_all = median_seconds([&] { check += solve_steady_stress(c, 0.30, ModelSpec{}).friction; }, 5);
-    check += p.wall_velocity;
-    std::printf("%8d %12.3e %12.3e %9.1f %12.3e", cells, std::abs(p.wall_velocity - V_exact) / V_exact, t,
-                1e9 * t / cells, t_all);
+    double V_plain = 0.0;
+    const double t_plain =
+        median_seconds([&] { V_plain = plain_newton_thomas_sbc(c, 0.30, plain_g, plain_work); }, o.quick ? 5 : 21);
+    check += p.wall_velocity + V_plain;
+    std::printf("%8d %12.3e %12.3e %9.1f %12.3e %9.1f %12.3e", cells, std::abs(p.wall_velocity - V_exact) / V_exact, t,
+                1e9 * t / cells, t_all, 1e9 * t_plain / cells, std::abs(V_plain - V_exact) / V_exact);
     const ScipyRow* r = find_row(scipy, "sbc", cells);
     if (r && !r->answers.empty()) {
       std::printf(" %12.3e %12.3e", std::abs(r->answers[0] - V_exact) / V_exact, r->seconds);

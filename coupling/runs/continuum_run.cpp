@@ -131,6 +131,11 @@ ResultFile continuum_result(const std::string& toml, const ContinuumRun& run) {
                 {"stress_yy", std::vector<double>(p.y.size(), p.normal_stress)}};
   if (run.transient) {
     const auto& t = *run.transient;
+    // IDA's counters (steps is already there).
+    r.summary.insert({{"ida_residuals", static_cast<double>(t.residuals)},
+                      {"ida_jacobians", static_cast<double>(t.jacobians)},
+                      {"ida_error_test_failures", static_cast<double>(t.error_test_failures)},
+                      {"ida_convergence_failures", static_cast<double>(t.convergence_failures)}});
     r.series = {{"time", t.time},
                 {"strain", t.strain},
                 {"top_velocity_x", t.top_velocity_x},

@@ -107,6 +107,23 @@ TEST(TransientSolver, StressBelowYieldComesToRest) {
   EXPECT_LT(std::abs(r.top_velocity_x.back()), 1e-9 * std::sqrt(c.normal_stress / units::grain_density));
 }
 
+TEST(TransientSolver, ReportsIdaCounters) {
+  // IDA evaluates the residual at least once per step (a Newton iteration each) and the
+  // Jacobian at least once; failures are counted, not negative. Exact counts depend on the
+  // step-size history, so only these bounds are asserted.
+  const Column c = column(48);
+  TransientOptions o;
+  o.wall_velocity = 1e-2;
+  const TransientResult r = solve_transient(c, ModelSpec{}, o);
+  ASSERT_NE(r.state, TransientState::failed) << r.message;
+  EXPECT_GT(r.steps, 10);
+  EXPECT_GE(r.residuals, r.steps);
+  EXPECT_GE(r.jacobians, 1);
+  EXPECT_LE(r.jacobians, r.steps);
+  EXPECT_GE(r.error_test_failures, 0);
+  EXPECT_GE(r.convergence_failures, 0);
+}
+
 // Width of the narrowest window holding 80% of the velocity jump.
 double band_width(const SteadyProfile& p, double h) { return narrowest_window(p.y, p.shear_rate, h).width; }
 
