@@ -41,7 +41,8 @@ add_executable(continuum_tests
   continuum/steady_reference_test.cpp
   continuum/linear_algebra_test.cpp
 )
-target_link_libraries(continuum_tests PRIVATE gouge_continuum SUNDIALS::nvecserial_shared GTest::gtest_main)
+target_link_libraries(continuum_tests PRIVATE gouge_continuum SUNDIALS::nvecserial_shared
+  SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared GTest::gtest_main)
 gtest_discover_tests(continuum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 add_test(NAME cli_resume_extends COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_stop_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stop_signal.sh $<TARGET_FILE:gouge>)

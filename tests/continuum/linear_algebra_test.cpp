@@ -3,11 +3,14 @@
 // against the matrix it factors (residual of the solve).
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
 
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "continuum/band_solver.hpp"
 #include "continuum/bordered_tridiagonal.hpp"
 #include "continuum/serial_vector.hpp"
 #include "continuum/sundials_support.hpp"
@@ -137,6 +140,34 @@ TEST(BorderedTridiagonal, RefusesASingularBlock) {
   a.corner = 1.0;
   BorderedTridiagonalLU lu;
   EXPECT_FALSE(lu.factor(a));
+}
+
+TEST(BandSolver, GivesSunLinSolBandsNumbersBitForBit) {
+  // The same elimination in the same order: the solution equals SUNDIALS's to the last bit,
+  // for the transient's band (6 above, 3 below: the fixed-length path) and another (2, 1),
+  // with weak diagonals so that rows are interchanged.
+  Context ctx;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto [upper, lower] : {std::pair<long, long>{6, 3}, {2, 1}})
+    for (long n : {1L, 4L, 40L}) {
+      SUNMatrix a = SUNBandMatrix(n, upper, lower, ctx), b = SUNBandMatrix(n, upper, lower, ctx);
+      for (long j = 0; j < n; ++j)
+        for (long i = std::max(0L, j - upper); i <= std::min(n - 1, j + lower); ++i)
+          SM_ELEMENT_B(a, i, j) = SM_ELEMENT_B(b, i, j) = i == j ? 0.1 * u(rng) : u(rng);
+      N_Vector rhs = N_VNew_Serial(n, ctx), x_ours = N_VNew_Serial(n, ctx), x_theirs = N_VNew_Serial(n, ctx);
+      for (long i = 0; i < n; ++i) NV_Ith_S(rhs, i) = u(rng);
+      SUNLinearSolver ours = new_band_solver(n, ctx), theirs = SUNLinSol_Band(rhs, b, ctx);
+      ASSERT_EQ(SUNLinSolSetup(ours, a), 0);
+      ASSERT_EQ(SUNLinSolSetup(theirs, b), 0);
+      SUNLinSolSolve(ours, a, x_ours, rhs, 0.0);
+      SUNLinSolSolve(theirs, b, x_theirs, rhs, 0.0);
+      for (long i = 0; i < n; ++i) EXPECT_EQ(NV_Ith_S(x_ours, i), NV_Ith_S(x_theirs, i)) << n << " " << i;
+      SUNLinSolFree(ours);
+      SUNLinSolFree(theirs);
+      N_VDestroy(rhs), N_VDestroy(x_ours), N_VDestroy(x_theirs);
+      SUNMatDestroy(a), SUNMatDestroy(b);
+    }
 }
 
 }  // namespace
