@@ -1,11 +1,20 @@
 #!/usr/bin/env bash
 # Installs gouge's build and test dependencies from Debian's packages when they are missing.
-# Usage: scripts/setup.sh [--bench]   (--bench also installs SciPy for the continuum comparison)
+# Usage: scripts/setup.sh [--bench] [--viewer]
+#   --bench   also SciPy, for the continuum comparison of `gouge bench continuum`
+#   --viewer  also ParaView (pvpython) and a virtual X server, to render trajectories headless
+#             (scripts/render_trajectory.py; ~175 packages, ~450 MB)
 set -euo pipefail
 packages=(build-essential cmake pkg-config libsundials-dev libeigen3-dev libgsl-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-h5py python3-numpy clang-format
   clang libclang-rt-14-dev libomp-14-dev pybind11-dev python3-dev python3-pytest python3-nbconvert python3-ipykernel python3-mdanalysis lammps)
-if [[ "${1:-}" == "--bench" ]]; then packages+=(python3-scipy); fi
+for flag in "$@"; do
+  case "$flag" in
+    --bench) packages+=(python3-scipy) ;;
+    --viewer) packages+=(paraview python3-paraview xvfb xauth) ;;
+    *) echo "setup: unknown option $flag (allowed: --bench, --viewer)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
