@@ -14,6 +14,7 @@ add_library(gouge_coupling
   io/version.cpp
   analysis/band_porosity.cpp
   analysis/fitting.cpp
+  analysis/ngf_fit.cpp
   analysis/localization.cpp
   runs/continuum_run.cpp
   runs/continuum_sweep.cpp
@@ -24,6 +25,7 @@ add_library(gouge_coupling
   cli/compare_command.cpp
   cli/dem_command.cpp
   cli/fit_command.cpp
+  cli/fit_ngf_command.cpp
   cli/judge_command.cpp
   cli/progress.cpp
   cli/stop_signals.cpp

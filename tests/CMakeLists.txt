@@ -16,6 +16,7 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABEL
 
 add_executable(coupling_tests
   coupling/io/checkpoint_test.cpp
+  coupling/analysis/ngf_fit_test.cpp
   coupling/io/engine_version_test.cpp
   coupling/cli/compare_test.cpp
   coupling/analysis/band_porosity_test.cpp
@@ -93,6 +94,7 @@ set_tests_properties(cli_disk_full PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_paraview_render
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_render.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_paraview_render PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli_fit_ngf COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_ngf.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths.sh $<TARGET_FILE:gouge> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_read_while_running COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_while_running.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_lammps_engine COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_engine.sh $<TARGET_FILE:gouge>)

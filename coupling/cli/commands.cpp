@@ -86,6 +86,11 @@ int run_command_line(int argc, char** argv) {
   fit_cmd->add_option("runs", fit.inputs, "DEM result files (HDF5)")->required();
   fit_cmd->add_option("-o,--output", fit.output, "fit file (TOML)")->capture_default_str();
   fit_cmd
+      ->add_option("--model", fit.model,
+                   "laws: Eq. 5, 8, c_N and the tails; ngf: the nonlocal model (A, each wall's fluidity ratio) "
+                   "fitted to the runs' velocity and shear-rate profiles and mu or I")
+      ->capture_default_str();
+  fit_cmd
       ->add_option("--bootstrap", fit.bootstrap,
                    "bootstrap resamples over replicate groups, beside the covariance intervals (0: none)")
       ->capture_default_str();

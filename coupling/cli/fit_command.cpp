@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coupling/cli/fit_ngf_command.hpp"
 #include "coupling/io/checkpoint.hpp"
 #include "coupling/io/result_reader.hpp"
 
@@ -319,6 +320,8 @@ std::string fit_file_text(const FitReport& r) {
 }
 
 int run_fit(const FitOptions& o) {
+  if (o.model == "ngf") return run_fit_ngf(o);
+  if (o.model != "laws") throw std::invalid_argument("--model = " + o.model + ": allowed laws or ngf");
   const FitReport r = fit_runs(o);
   io::write_file_atomically(o.output, fit_file_text(r));
   std::printf("fit %s: runs=%zu (%zu RBC, %zu SBC; %zu not steady, skipped) mu: %s", o.output.c_str(), r.runs,

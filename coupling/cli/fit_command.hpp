@@ -23,6 +23,9 @@ struct FitOptions {
   int bootstrap = 400;  ///< resamples over replicate groups; 0: none
   /// Runs below this I give phi_c - phi_qs: the paper's quasistatic, banded runs, I < 1e-3.
   double band_inertial_limit = 1e-3;
+  /// laws: Eq. 5, 8, 6, 12 and the tails (this file); ngf: the nonlocal model fitted to the
+  /// profiles (fit_ngf_command.hpp).
+  std::string model = "laws";
 };
 
 struct FitReport {

@@ -528,6 +528,12 @@ void apply_fit_file(Scene& scene, const std::string& fit_path) {
     std::optional<double> ratio;
     read_optional(model, "model.", "wall_fluidity_ratio", ratio);
     if (ratio) scene.model.bottom.fluidity_ratio = scene.model.top.fluidity_ratio = ratio;
+    // Each wall's own ratio (gouge fit --model ngf), as a Dirichlet g_w = ratio x g_loc(mu).
+    std::optional<double> bottom, top;
+    read_optional(model, "model.", "wall_fluidity_ratio_bottom", bottom);
+    read_optional(model, "model.", "wall_fluidity_ratio_top", top);
+    if (bottom) scene.model.bottom = {continuum::WallKind::dirichlet, scene.model.bottom.fluidity, {}, bottom, 1.0};
+    if (top) scene.model.top = {continuum::WallKind::dirichlet, scene.model.top.fluidity, {}, top, 1.0};
   }
   continuum::validate(scene.model, scene.laws);
 }
