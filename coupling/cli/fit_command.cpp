@@ -80,18 +80,30 @@ void add_band(FitPoints& p, const ResultFile& r) {
   }
 }
 
-FitPoints collect(const FitOptions& o, FitReport& report) {
-  FitPoints p;
-  std::map<std::string, std::size_t> groups;
-  for (const auto& path : o.inputs) {
-    const ResultFile r = read_result(path);
+}  // namespace
+
+std::vector<ResultFile> read_steady_dem_runs(const std::vector<std::string>& inputs, std::size_t& skipped) {
+  std::vector<ResultFile> out;
+  for (const auto& path : inputs) {
+    ResultFile r = read_result(path);
     if (r.engine != "dem")
       throw std::invalid_argument(path + ": a " + r.engine + " result; gouge fit takes DEM results");
     if (r.state != "steady") {
       std::fprintf(stderr, "gouge fit: skipping %s (state %s)\n", path.c_str(), r.state.c_str());
-      ++report.skipped;
+      ++skipped;
       continue;
     }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+namespace {
+
+FitPoints collect(const FitOptions& o, FitReport& report) {
+  FitPoints p;
+  std::map<std::string, std::size_t> groups;
+  for (const ResultFile& r : read_steady_dem_runs(o.inputs, report.skipped)) {
     ++report.runs;
     (r.scene.dem.loading.mode == dem::LoadingMode::rate ? report.runs_rbc : report.runs_sbc)++;
     const std::size_t group = groups.emplace(physical_scene(r.scene), groups.size()).first->second;

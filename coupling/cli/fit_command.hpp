@@ -14,6 +14,7 @@
 
 #include "coupling/analysis/band_porosity.hpp"
 #include "coupling/analysis/fitting.hpp"
+#include "coupling/io/result_reader.hpp"
 
 namespace gouge {
 
@@ -44,6 +45,10 @@ struct FitReport {
   fit::SampleScatter friction_scatter, porosity_scatter;  ///< from replicate runs (seeds)
   double inertial_min = 0, inertial_max = 0;
 };
+
+/// The steady DEM runs among `inputs` (others are named on stderr and counted in `skipped`);
+/// throws std::invalid_argument for a file that is not a DEM result.
+std::vector<ResultFile> read_steady_dem_runs(const std::vector<std::string>& inputs, std::size_t& skipped);
 
 FitReport fit_runs(const FitOptions& options);
 std::string fit_file_text(const FitReport& report);

@@ -75,14 +75,8 @@ int run_fit_ngf(const FitOptions& o) {
   std::vector<fit::ProfileRun> runs;
   continuum::Laws laws;
   continuum::ModelSpec base;
-  for (const auto& path : o.inputs) {
-    const ResultFile r = read_result(path);
-    if (r.engine != "dem")
-      throw std::invalid_argument(path + ": a " + r.engine + " result; gouge fit takes DEM results");
-    if (r.state != "steady") {
-      std::fprintf(stderr, "gouge fit: skipping %s (state %s)\n", path.c_str(), r.state.c_str());
-      continue;
-    }
+  std::size_t skipped = 0;
+  for (const ResultFile& r : read_steady_dem_runs(o.inputs, skipped)) {
     if (runs.empty()) laws = r.scene.laws, base = r.scene.model;
     runs.push_back(profile_run(r));
   }
