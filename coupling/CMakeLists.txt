@@ -17,6 +17,7 @@ add_library(gouge_coupling
   analysis/ngf_fit.cpp
   analysis/localization.cpp
   runs/continuum_run.cpp
+  runs/model_evidence.cpp
   runs/continuum_sweep.cpp
   runs/dem_result.cpp
   runs/lammps_run.cpp
@@ -64,7 +65,8 @@ endif()
 # P/share/gouge, coupling/io/data_files.hpp) and the Python module where Debian's
 # /usr/bin/python3 looks for P = /usr/local (P/lib/python3.X/dist-packages).
 install(TARGETS gouge RUNTIME DESTINATION bin)
-install(FILES plot/gouge_plot.py ${CMAKE_SOURCE_DIR}/bench/continuum_scipy.py DESTINATION share/gouge)
+install(FILES plot/gouge_plot.py ${CMAKE_SOURCE_DIR}/bench/continuum_scipy.py ${CMAKE_SOURCE_DIR}/data/model_accuracy.toml
+              ${CMAKE_SOURCE_DIR}/data/calibration/ngf_fit.toml DESTINATION share/gouge)
 if(pybind11_FOUND)
   set(GOUGE_PYTHON_INSTALL_DIR "lib/python3.${Python_VERSION_MINOR}/dist-packages"
       CACHE STRING "where `cmake --install` puts the Python module, relative to the prefix")

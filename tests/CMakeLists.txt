@@ -26,6 +26,7 @@ add_executable(coupling_tests
   coupling/io/lammps_output_test.cpp
   coupling/runs/lammps_engine_test.cpp
   coupling/runs/run_verdict_test.cpp
+  coupling/runs/model_evidence_test.cpp
 )
 target_include_directories(coupling_tests PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(coupling_tests PRIVATE GOUGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

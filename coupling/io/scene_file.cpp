@@ -504,6 +504,10 @@ std::string to_toml(const Scene& s) {
   return out.str();
 }
 
+namespace {
+void apply_fit_model_table(Scene& scene, const toml::table& root);
+}  // namespace
+
 void apply_fit_file(Scene& scene, const std::string& fit_path) {
   toml::table root;
   try {
@@ -521,7 +525,26 @@ void apply_fit_file(Scene& scene, const std::string& fit_path) {
   read_number(laws, "laws.", "phi_b", scene.laws.dilatancy.b);
   read_number(laws, "laws.", "c_N", scene.laws.c_N);
   read_number(laws, "laws.", "critical_porosity_excess", scene.laws.critical_porosity_excess);
-  // NGF parameters from the DEM's tails, when the fit wrote them.
+  apply_fit_model_table(scene, root);
+  continuum::validate(scene.model, scene.laws);
+}
+
+void apply_fit_model(Scene& scene, const std::string& fit_path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(fit_path);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(fit_path + ": not a readable fit file (" + std::string(e.description()) + ")");
+  }
+  if (!subtable(root, "model")) throw std::invalid_argument(fit_path + ": no [model] table");
+  apply_fit_model_table(scene, root);
+  continuum::validate(scene.model, scene.laws);
+}
+
+namespace {
+
+void apply_fit_model_table(Scene& scene, const toml::table& root) {
+  // NGF parameters from the DEM's tails or profiles, when the fit wrote them.
   if (const toml::table* model = subtable(root, "model")) {
     read_number(model, "model.", "nonlocal_amplitude", scene.model.nonlocal_amplitude);
     read_number(model, "model.", "nonlocal_exponent", scene.model.nonlocal_exponent);
@@ -535,7 +558,8 @@ void apply_fit_file(Scene& scene, const std::string& fit_path) {
     if (bottom) scene.model.bottom = {continuum::WallKind::dirichlet, scene.model.bottom.fluidity, {}, bottom, 1.0};
     if (top) scene.model.top = {continuum::WallKind::dirichlet, scene.model.top.fluidity, {}, top, 1.0};
   }
-  continuum::validate(scene.model, scene.laws);
 }
+
+}  // namespace
 
 }  // namespace gouge

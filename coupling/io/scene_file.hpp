@@ -40,5 +40,7 @@ std::string to_toml(const Scene& scene);
 
 /// Replace the [laws] of a scene by those of a fit file (its [laws] table; *_ci95 keys ignored).
 void apply_fit_file(Scene& scene, const std::string& fit_path);
+/// Only the fit file's [model] (A, alpha, wall fluidity ratios), the scene's laws kept.
+void apply_fit_model(Scene& scene, const std::string& fit_path);
 
 }  // namespace gouge

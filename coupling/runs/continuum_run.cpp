@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 
+#include "coupling/io/data_files.hpp"
 #include "coupling/io/hdf5_io.hpp"
 #include "coupling/io/result_layout.hpp"
 #include "coupling/io/version.hpp"
+#include "coupling/runs/model_evidence.hpp"
 
 namespace gouge {
 
@@ -18,6 +21,13 @@ namespace gouge {
 constexpr double stopped_inertial_number = 1e-5;
 
 namespace {
+
+/// The cross-validated accuracy table, read once per process (installed copy or source tree's).
+const std::vector<ModelEvidence>& model_evidence() {
+  static const std::vector<ModelEvidence> table =
+      load_model_evidence(io::data_file("model_accuracy.toml", "data/model_accuracy.toml"));
+  return table;
+}
 
 /// CPU time of the calling thread (a solve runs on one thread; sweeps run several at once).
 double thread_cpu_seconds() {
@@ -54,12 +64,39 @@ ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKin
   const double mu_applied = rate ? 0.0 : scene.dem.loading.stress_ratio.value_or(0.0);
   out.reason = "requested";
   if (spec.kind == ModelKind::automatic) {
-    const Column probe = make_column(scene.laws, spec, N, H);
     const double inertial = rate ? inertial_number_of(V / H, N) : inertial_number_for(scene.laws.friction, mu_applied);
-    const double mu = rate ? friction(scene.laws.friction, inertial) : mu_applied;
-    const ModelChoice choice = choose_model(probe, scene.laws, rate, mu, inertial, spec.auto_accuracy, spec, V);
-    spec.kind = choice.kind;
-    out.reason = choice.reason;
+    const std::optional<EvidenceChoice> evidence =
+        choose_by_evidence(model_evidence(), rate, inertial, H, spec.auto_accuracy);
+    if (evidence) {
+      out.reason = evidence->reason;
+      if (evidence->model == "local") {
+        spec.kind = ModelKind::local;
+      } else if (evidence->model == "localizing") {
+        spec.kind = ModelKind::localizing;
+      } else if (evidence->model == "ngf_fitted") {
+        Scene fitted = scene;
+        const std::string fit_path = io::data_file("ngf_fit.toml", "data/calibration/ngf_fit.toml");
+        apply_fit_model(fitted, fit_path);
+        spec = fitted.model;
+        spec.kind = ModelKind::ngf;
+        char text[200];
+        std::snprintf(text, sizeof text, " (A = %.4g, wall fluidity ratios %.4g / %.4g from %s)",
+                      spec.nonlocal_amplitude, spec.bottom.fluidity_ratio.value_or(0.0),
+                      spec.top.fluidity_ratio.value_or(0.0), fit_path.c_str());
+        out.reason += text;
+      } else {
+        spec.kind = ModelKind::ngf;
+      }
+    } else {
+      const Column probe = make_column(scene.laws, spec, N, H);
+      const double mu = rate ? friction(scene.laws.friction, inertial) : mu_applied;
+      const ModelChoice choice = choose_model(probe, scene.laws, rate, mu, inertial, spec.auto_accuracy, spec, V);
+      spec.kind = choice.kind;
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "no cross-validated evidence for H = %g, I = %.3g (data/model_accuracy.toml): ", H, inertial);
+      out.reason = text + choice.reason;
+    }
   }
   if (spec.kind == ModelKind::localizing) spec.form = FluidityForm::henann_kamrin;
   out.model = spec.kind;
