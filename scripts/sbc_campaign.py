@@ -168,7 +168,7 @@ def sbc_h96(fit_law):
     return "\n".join(rows), runs
 
 
-def figure_fig3(sbc_runs, rbc_runs, fit_law):
+def figure_fig3(sbc_runs, rbc_runs, fit_law, fitted=True):
     law = (fit_law["mu_qs"], fit_law["mu_a"], fit_law["mu_b"])
     c_n = fit_law.get("c_N")
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
@@ -178,7 +178,8 @@ def figure_fig3(sbc_runs, rbc_runs, fit_law):
     ax.errorbar([r["I"] for r in rbc], [r["mu"] for r in rbc], yerr=[r["mu_err"] for r in rbc], fmt="o", ms=4,
                 color="0.4", mfc="none", label="RBC, H = 96 (data/rbc_H96)", zorder=2)
     grid = np.logspace(-4, -0.7, 200)
-    ax.plot(grid, eq5(grid, law), "k-", lw=1, label="Eq. 5 fitted to the RBC runs")
+    ax.plot(grid, eq5(grid, law), "k-", lw=1,
+            label="Eq. 5 fitted to the RBC runs" if fitted else "Eq. 5, reference law (the RBC runs do not resolve it)")
     mus = np.linspace(law[0] + 1e-3, 0.42, 200)
     for N in Ns:
         for state, face in (("steady", None), ("transient", "none")):
@@ -387,7 +388,13 @@ def figure_tails(runs, mu_qs):
     return len(pts)
 
 
+# gouge's default laws (the paper's Eq. 5 and Eq. 8, continuum/laws.hpp)
+DEFAULT_LAWS = {"mu_qs": 0.258, "mu_a": 0.85, "mu_b": 0.81, "phi_qs": 0.1858, "phi_a": 0.224, "phi_b": 0.85}
+
+
 # ---------------------------------------------------------------- the loop
+CALIBRATION = "data/calibration/ngf_fit.toml"
+
 def loop(runs, fit_path):
     rows = ["| scene | BC | N | I (DEM) | model | mu or I error | profile RMS(v/V) | tails DEM b/t (d) | "
             "tails model b/t (d) | regime: DEM / I vs I_c / localizing | CPU s DEM / model |",
@@ -398,9 +405,13 @@ def loop(runs, fit_path):
             if r["state"] not in ("steady",):
                 continue
             name = os.path.relpath(r["path"], "data")
-            for model in ("local", "ngf", "auto"):
+            for model in ("local", "ngf", "ngf_fitted", "auto"):
                 out = f"{tmp}/c.h5"
-                run = subprocess.run([GOUGE, "compare", r["path"], "--laws", fit_path, "--model", model, "-o", out,
+                # ngf_fitted: NGF with the parameters the repository ships (data/calibration/ngf_fit.toml:
+                # A and each wall's ratio fitted to the 24 campaign-3 RBC runs, the reference laws).
+                laws = CALIBRATION if model == "ngf_fitted" else fit_path
+                kind = "ngf" if model == "ngf_fitted" else model
+                run = subprocess.run([GOUGE, "compare", r["path"], "--laws", laws, "--model", kind, "-o", out,
                                       "--quiet"], capture_output=True, text=True)
                 if run.returncode != 0:
                     rows.append(f"| {name} | {r['mode']} | {r['N']:g} | {r['I']:.3g} | {model} | failed: "
@@ -416,7 +427,7 @@ def loop(runs, fit_path):
                 else:
                     err = get("inertial_model") / get("inertial_reference") - 1
                     err_text = f"I {100 * err:+.0f}%"
-                used = text.get("model", model)
+                used = "ngf fitted" if model == "ngf_fitted" else text.get("model", model)
                 if model == "auto":
                     used = f"auto: {used}"
                 regimes = (text.get("regime_reference"), text.get("regime_criterion"), text.get("regime_localizing"))
@@ -449,9 +460,14 @@ def main():
     # c_N at H = 96 (the RBC runs and the H = 96 SBC runs); the tails over every thickness too.
     fit = gouge_fit(rbc48 + steady_sbc, "data/sbc_H96/fit.toml")
     fit_tails = gouge_fit(rbc48 + steady_sbc + thick_paths, "data/sbc_thickness/fit.toml")
+    # A law the runs do not resolve is not in the fit file's [laws] (gouge fit writes it as a
+    # comment): the reference law (gouge's defaults, the paper's Eq. 5 and 8) stands in, and the
+    # text says so.
     law = dict(fit["laws"])
+    defaulted = [k for k in DEFAULT_LAWS if k not in law]
+    law = {**DEFAULT_LAWS, **law}
     sbc_table, _ = sbc_h96(law)
-    figure_fig3(sbc_runs, rbc_runs, law)
+    figure_fig3(sbc_runs, rbc_runs, law, fitted="mu_qs" not in defaulted)
     yield_runs = load("data/sbc_yield/runs/scene*.h5")
     plateau, slope, pairs, n_rbc, n_sbc = fluctuations(rbc_runs, sbc_runs, yield_runs)
     thick_table, loc_table, thick_runs = thickness(sbc_runs, law)
@@ -482,7 +498,8 @@ def main():
     if cn is not None:
         ci = law.get("c_N_ci95", [float("nan")] * 2)
         overlap = ci[0] <= PAPER_CN[0] + PAPER_CN[1] and ci[1] >= PAPER_CN[0] - PAPER_CN[1]
-        out.append(f"`gouge fit` on the {sum(r['state'] == 'steady' for r in rbc_runs if r['L'] == 48)} steady RBC runs of data/rbc_H96 (L = 48; Eq. 5: mu_qs "
+        eq5_source = "not resolved by them, the reference law" if "mu_qs" in defaulted else "fitted"
+        out.append(f"`gouge fit` on the {sum(r['state'] == 'steady' for r in rbc_runs if r['L'] == 48)} steady RBC runs of data/rbc_H96 (L = 48; Eq. 5 {eq5_source}: mu_qs "
                    f"{law['mu_qs']:.4f}, a {law['mu_a']:.3f}, b {law['mu_b']:.3f}) and the {len(steady_sbc)} steady "
                    f"SBC runs: c_N = {cn:.3f} [{ci[0]:.3f}, {ci[1]:.3f}] (95%), paper {PAPER_CN[0]} ± {PAPER_CN[1]}: "
                    f"{'overlaps' if overlap else 'does not overlap'} (data/sbc_H96/fit.toml).")
@@ -588,8 +605,10 @@ def main():
             "Figure: docs/figures/sbc/fig8_thickness.png.", ""]
     out.append("### The loop: `gouge fit` -> `gouge compare --laws` on every steady campaign scene")
     out.append("")
-    out.append("Laws: data/sbc_H96/fit.toml (above). Models: the local law, NGF, and `--model auto` (the cheapest "
-               "that meets its accuracy target). Errors: RBC mu (model - DEM), SBC I (model / DEM - 1); RMS of the "
+    out.append("Laws: data/sbc_H96/fit.toml (above; a law it does not resolve is left at the reference's). Models: "
+               "the local law, NGF with its defaults, NGF fitted (data/calibration/ngf_fit.toml: A and each wall's "
+               "fluidity ratio fitted to the 24 campaign-3 RBC runs, with the reference laws; those runs are not in "
+               "this loop), and `--model auto` (the cheapest that meets its accuracy target). Errors: RBC mu (model - DEM), SBC I (model / DEM - 1); RMS of the "
                "velocity profile over V. Medians over the scenes:")
     out.append("")
     out.append("| BC | model | scenes | median abs. mu or I error | within 0.005 in mu / 10% in I | median "

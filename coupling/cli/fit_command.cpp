@@ -177,9 +177,28 @@ void put_parameter(std::ostream& t, const char* key, double value, fit::Interval
   if (has_bootstrap) t << key << "_ci95_bootstrap = " << interval_text(bootstrap) << "\n";
 }
 
+/// A converged fit whose 95% interval (misfit-scaled) is wider than twice a parameter's value
+/// does not determine the law: it is written as a comment, not as [laws] keys, so that
+/// `--laws` keeps the scene's law instead of an unresolved one (a porosity law fitted to a few
+/// steady runs came out as phi_qs = -0.035, interval [-4.1, 4.0]).
+bool resolved(const fit::PowerLawFit& f) {
+  const std::pair<double, fit::Interval> p[] = {
+      {f.offset, f.offset_ci}, {f.amplitude, f.amplitude_ci}, {f.exponent, f.exponent_ci}};
+  for (const auto& [value, ci] : p)
+    if (!(ci.high - ci.low < 2.0 * std::abs(value))) return false;
+  return true;
+}
+
 void put_power_law(std::ostream& t, const fit::PowerLawFit& f, const char* offset, const char* amplitude,
                    const char* exponent) {
   if (f.status != fit::FitStatus::converged) return;
+  if (!resolved(f)) {
+    t << "# not resolved (a 95% interval wider than twice its value), the scene's law kept: " << offset << " = "
+      << f.offset << " " << interval_text(f.offset_ci) << ", " << amplitude << " = " << f.amplitude << " "
+      << interval_text(f.amplitude_ci) << ", " << exponent << " = " << f.exponent << " "
+      << interval_text(f.exponent_ci) << "\n";
+    return;
+  }
   const bool boot = f.bootstrap_resamples >= 20;
   put_parameter(t, offset, f.offset, f.offset_ci, f.offset_ci_stated, f.offset_ci_bootstrap, boot);
   put_parameter(t, amplitude, f.amplitude, f.amplitude_ci, f.amplitude_ci_stated, f.amplitude_ci_bootstrap, boot);
