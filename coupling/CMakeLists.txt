@@ -32,6 +32,7 @@ add_library(gouge_coupling
   cli/stop_signals.cpp
   cli/sweep_command.cpp
   cli/sweep_plan.cpp
+  bench/bench_fit.cpp
   bench/bench_continuum.cpp
   bench/bench_dem.cpp
   bench/plain_loop.cpp

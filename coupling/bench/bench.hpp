@@ -19,5 +19,7 @@ int run_precision_bench(const BenchOptions& options);
 int run_stability_map(const BenchOptions& options);
 /// 1e4 steady SBC points of one scene through the in-process sweep (what gouge.sweep calls).
 int run_sweep_bench(const BenchOptions& options);
+/// The NGF fit of `gouge fit --model ngf` over 50 synthetic runs.
+int run_fit_bench(const BenchOptions& options);
 
 }  // namespace gouge

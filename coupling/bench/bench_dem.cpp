@@ -300,6 +300,7 @@ int run_bench(const BenchOptions& o) {
   if (o.what == "precision") return run_precision_bench(o);
   if (o.what == "stability") return run_stability_map(o);
   if (o.what == "sweep") return run_sweep_bench(o);
+  if (o.what == "fit") return run_fit_bench(o);
   return run_dem_bench(o);
 }
 

@@ -137,8 +137,8 @@ int run_command_line(int argc, char** argv) {
 
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "performance figures");
-  bench_cmd->add_option("what", bench.what, "dem | continuum | precision | stability | sweep")
-      ->check(CLI::IsMember({"dem", "continuum", "precision", "stability", "sweep"}));
+  bench_cmd->add_option("what", bench.what, "dem | continuum | precision | stability | sweep | fit")
+      ->check(CLI::IsMember({"dem", "continuum", "precision", "stability", "sweep", "fit"}));
   bench_cmd->add_option("-o,--output", bench.output, "precision, stability: write the table as CSV");
   bench_cmd->add_flag("--quick", bench.quick, "fewer steps (a smoke run)");
   bench_cmd->add_flag("--no-reference", bench.skip_reference, "skip the LAMMPS / SciPy side-by-side run");
