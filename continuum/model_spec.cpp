@@ -81,6 +81,8 @@ void validate(const ModelSpec& m, const Laws& laws) {
           "(0, 1e-6]");
   require(m.max_iterations >= 1, "model.max_iterations", m.max_iterations, ">= 1");
   require(m.auto_accuracy > 0 && m.auto_accuracy < 1, "model.auto_accuracy", m.auto_accuracy, "(0, 1)");
+  require(m.auto_profile_accuracy > 0 && m.auto_profile_accuracy <= 1, "model.auto_profile_accuracy",
+          m.auto_profile_accuracy, "(0, 1]");
   if (m.local_law == LocalRheology::eq6 && (m.form != FluidityForm::kamrin_koval || m.kind == ModelKind::localizing))
     throw std::invalid_argument(
         "model.local_law = \"eq6\": allowed only with fluidity_form = \"kamrin_koval\" and kind local, ngf or auto "

@@ -63,6 +63,9 @@ struct ModelSpec {
   bool exact_jacobian = true;
   /// Accuracy `auto` must reach on the quantity asked (relative), see docs/continuum.md.
   double auto_accuracy = 0.02;
+  /// Where `auto` has cross-validated evidence (data/model_accuracy.toml): the largest RMS of
+  /// v/V against the DEM's profile a model may have to be chosen, beside auto_accuracy.
+  double auto_profile_accuracy = 0.02;
 };
 
 /// Throws std::invalid_argument naming the scene key for the first bad value.

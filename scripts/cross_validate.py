@@ -8,7 +8,7 @@ I = 0.02, 0.04, 0.075, two seeds each; plus the other steady runs in data/):
   fit_N1e-3      fit on N = 1e-3, predict N = 1e-4, 1e-5, 1e-6
   leave_N_out    four folds: fit on three N, predict the fourth
   rbc_to_other   fit on all 24, predict the other steady runs in data/ (rbc_H96, sbc_H96)
-Metrics per predicted run: the profile RMS of v/V (compare's), the relative error of mu (RBC)
+Runs are placed by their scenes' nominal H and I (what `--model auto` sees). Metrics per predicted run: the profile RMS of v/V (compare's), the relative error of mu (RBC)
 or I (SBC). Writes data/calibration/cross_validation.csv (one row per split, run and model),
 data/model_accuracy.toml (per regime and model: median errors and their run counts, what
 `--model auto` reads), data/calibration/ngf_fit.toml (the fit on all 24, the one the repository
@@ -43,8 +43,9 @@ def steady_runs(pattern):
     for p in sorted(glob.glob(pattern)):
         s = summary(p)
         if s.get("state") == "steady":
-            runs.append({"path": p, "N": float(s["normal_stress"]), "I": float(s["inertial_number"]),
-                         "H": nominal_thickness(p)})
+            measured_I, measured_H = float(s["inertial_number"]), float(s["thickness"])
+            runs.append({"path": p, "N": float(s["normal_stress"]), "I": nominal_inertial(p, measured_I),
+                         "H": nominal_thickness(p), "I_measured": measured_I, "H_measured": measured_H})
     return runs
 
 
@@ -57,6 +58,27 @@ def scene_text(path):
 def loading_mode(path):
     text = scene_text(path).replace("'", '"')
     return "stress" if 'mode = "stress"' in text else "rate"
+
+
+def scene_value(path, table, key):
+    section = ""
+    for line in scene_text(path).splitlines():
+        line = line.strip()
+        if line.startswith("["):
+            section = line.strip("[] ")
+        elif section == table and line.split("=")[0].strip() == key:
+            return float(line.split("=")[1])
+    return None
+
+
+def nominal_inertial(path, measured):
+    """The I a continuum scene of this run states, as `--model auto` estimates it: RBC the
+    scene's loading.inertial_number; SBC Eq. 5 inverted at its stress ratio (the reference law)."""
+    if loading_mode(path) == "stress":
+        mu = scene_value(path, "loading", "stress_ratio")
+        return ((mu - 0.258) / 0.85) ** (1 / 0.81) if mu and mu > 0.258 else measured
+    value = scene_value(path, "loading", "inertial_number")
+    return value if value else measured
 
 
 def nominal_thickness(path):
@@ -106,7 +128,7 @@ def predict(split, runs, laws, tmp, rows):
                 continue
             c = compare(run["path"], model, laws, tmp)
             row = {"split": split, "run": run["path"], "mode": mode, "N": run["N"], "I": run["I"], "H": run["H"],
-                   "model": model}
+                   "I_measured": run["I_measured"], "H_measured": run["H_measured"], "model": model}
             if c is None:
                 row.update(profile_rms="failed", quantity_error="failed")
             else:
@@ -144,8 +166,8 @@ def main():
         predict("rbc_to_other", others, shipped, tmp, rows)
     os.makedirs("data/calibration", exist_ok=True)
     with open("data/calibration/cross_validation.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["split", "run", "mode", "N", "I", "H", "model", "profile_rms",
-                                          "quantity_error"])
+        w = csv.DictWriter(f, fieldnames=["split", "run", "mode", "N", "I", "H", "I_measured", "H_measured", "model",
+                                          "profile_rms", "quantity_error"])
         w.writeheader()
         w.writerows(rows)
     with open("data/calibration/fits.txt", "w") as f:
@@ -166,8 +188,9 @@ def write_accuracy(rows):
     lines = ["# Cross-validated accuracy of the continuum models against the DEM (scripts/cross_validate.py;",
              "# data/calibration/cross_validation.csv): per regime and model, the median over predicted runs of",
              "# the relative error of mu (RBC) or I (SBC) and of the profile RMS(v/V), and how many predictions.",
-             "# `--model auto` reads it, for scenes inside an entry's measured thickness and I range",
-             "# (thickness: the scenes' layer.thickness; ngf_fitted: the parameters of",
+             "# `--model auto` reads it, for scenes inside an entry's thickness and I range",
+             "# (spanning the runs' nominal H and I, RBC loading.inertial_number, SBC Eq. 5 at the stress",
+             "# ratio, and their measured ones, at which `gouge compare` drives the continuum; ngf_fitted: the parameters of",
              "# data/calibration/ngf_fit.toml). Cost rank: local < ngf_default = ngf_fitted < localizing.",
              "# Regimes: rbc_slow (RBC, I < 0.03), rbc_fast (RBC, I >= 0.03), sbc."]
     for reg in ["rbc_slow", "rbc_fast", "sbc"]:
@@ -177,7 +200,10 @@ def write_accuracy(rows):
                 continue
             q, n = median(r["quantity_error"] for r in sel)
             p, _ = median(r["profile_rms"] for r in sel)
-            hs, inertial = [float(r["H"]) for r in sel], [float(r["I"]) for r in sel]
+            # Both the nominal values (what a scene states) and the measured ones (what a comparison
+            # with a DEM run drives the continuum at: its dilated H and measured V).
+            hs = [float(r[k]) for r in sel for k in ("H", "H_measured")]
+            inertial = [float(r[k]) for r in sel for k in ("I", "I_measured")]
             lines += ["", f"[{reg}.{model}]", f"quantity_error = {q:.5f}", f"profile_rms = {p:.5f}",
                       f"predictions = {n}", f"runs = {len({r['run'] for r in sel})}",
                       f"thickness = [{min(hs):.4g}, {max(hs):.4g}]",

@@ -195,8 +195,8 @@ void put_power_law(std::ostream& t, const fit::PowerLawFit& f, const char* offse
   if (!resolved(f)) {
     t << "# not resolved (a 95% interval wider than twice its value), the scene's law kept: " << offset << " = "
       << f.offset << " " << interval_text(f.offset_ci) << ", " << amplitude << " = " << f.amplitude << " "
-      << interval_text(f.amplitude_ci) << ", " << exponent << " = " << f.exponent << " "
-      << interval_text(f.exponent_ci) << "\n";
+      << interval_text(f.amplitude_ci) << ", " << exponent << " = " << f.exponent << " " << interval_text(f.exponent_ci)
+      << "\n";
     return;
   }
   const bool boot = f.bootstrap_resamples >= 20;

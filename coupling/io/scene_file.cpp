@@ -293,6 +293,7 @@ Scene scene_from_table(const toml::table& root) {
                     "residual_tolerance",
                     "max_iterations",
                     "auto_accuracy",
+                    "auto_profile_accuracy",
                     "jacobian",
                     "top",
                     "bottom"};
@@ -341,6 +342,7 @@ Scene scene_from_table(const toml::table& root) {
     read_count(model, "model.", "max_iterations", iterations);
     m.max_iterations = static_cast<int>(std::max(-1.0, std::min(iterations, 1e9)));
     read_number(model, "model.", "auto_accuracy", m.auto_accuracy);
+    read_number(model, "model.", "auto_profile_accuracy", m.auto_profile_accuracy);
     read_wall(model, "model.", m.bottom);
     m.top = m.bottom;
     for (const char* side : {"bottom", "top"}) {
@@ -494,6 +496,7 @@ std::string to_toml(const Scene& s) {
       {"residual_tolerance", m.residual_tolerance},
       {"max_iterations", m.max_iterations},
       {"auto_accuracy", m.auto_accuracy},
+      {"auto_profile_accuracy", m.auto_profile_accuracy},
       {"jacobian", m.exact_jacobian ? "exact" : "difference_quotient"},
       {"bottom", wall_table(m.bottom)},
       {"top", wall_table(m.top)}};

@@ -66,7 +66,7 @@ ContinuumRun run_continuum(const Scene& scene, std::optional<continuum::ModelKin
   if (spec.kind == ModelKind::automatic) {
     const double inertial = rate ? inertial_number_of(V / H, N) : inertial_number_for(scene.laws.friction, mu_applied);
     const std::optional<EvidenceChoice> evidence =
-        choose_by_evidence(model_evidence(), rate, inertial, H, spec.auto_accuracy);
+        choose_by_evidence(model_evidence(), rate, inertial, H, spec.auto_accuracy, spec.auto_profile_accuracy);
     if (evidence) {
       out.reason = evidence->reason;
       if (evidence->model == "local") {

@@ -71,7 +71,8 @@ std::string evidence_regime(bool rate_controlled, double inertial_number) {
 }
 
 std::optional<EvidenceChoice> choose_by_evidence(const std::vector<ModelEvidence>& table, bool rate_controlled,
-                                                 double inertial_number, double thickness, double accuracy) {
+                                                 double inertial_number, double thickness, double accuracy,
+                                                 double profile_accuracy) {
   const std::string regime = evidence_regime(rate_controlled, inertial_number);
   std::vector<const ModelEvidence*> usable;
   for (const ModelEvidence& e : table)
@@ -84,31 +85,35 @@ std::optional<EvidenceChoice> choose_by_evidence(const std::vector<ModelEvidence
   EvidenceChoice c;
   const ModelEvidence* pick = nullptr;
   for (const ModelEvidence* e : usable)
-    if (e->quantity_error <= accuracy) {
+    if (e->quantity_error <= accuracy && e->profile_rms <= profile_accuracy) {
       pick = e;
       c.meets = true;
       break;
     }
+  // None meets both: the one whose worse miss, relative to its target, is smallest.
+  const auto miss = [&](const ModelEvidence* e) {
+    return std::max(e->quantity_error / accuracy, e->profile_rms / profile_accuracy);
+  };
   if (!pick)
-    pick = *std::min_element(usable.begin(), usable.end(), [](const ModelEvidence* a, const ModelEvidence* b) {
-      return a->quantity_error < b->quantity_error;
-    });
+    pick = *std::min_element(usable.begin(), usable.end(),
+                             [&](const ModelEvidence* a, const ModelEvidence* b) { return miss(a) < miss(b); });
   c.model = pick->model;
   const char* quantity = rate_controlled ? "mu" : "I";
   std::string evidence;
   for (const ModelEvidence* e : usable) {
-    char item[160];
-    std::snprintf(item, sizeof item, "%s%s %.2g%% (%d predictions of %d runs)", evidence.empty() ? "" : ", ",
-                  e->model.c_str(), 100 * e->quantity_error, e->predictions, e->runs);
+    char item[200];
+    std::snprintf(item, sizeof item, "%s%s %.2g%%, profile %.3g (%d predictions of %d runs)",
+                  evidence.empty() ? "" : ", ", e->model.c_str(), 100 * e->quantity_error, e->profile_rms,
+                  e->predictions, e->runs);
     evidence += item;
   }
-  char text[512];
+  char text[1024];
   std::snprintf(text, sizeof text,
-                "cross-validated %s error in %s (H %g..%g, I %.3g..%.3g; data/model_accuracy.toml): %s; %s: %s",
+                "cross-validated %s error and profile RMS(v/V) in %s (H %g..%g, I %.3g..%.3g; "
+                "data/model_accuracy.toml): %s; targets %.2g%% and %.3g: %s: %s",
                 quantity, regime.c_str(), pick->thickness_min, pick->thickness_max, pick->inertial_min,
-                pick->inertial_max, evidence.c_str(),
-                c.meets ? "the cheapest within the accuracy" : "none within the accuracy, the most accurate",
-                pick->model.c_str());
+                pick->inertial_max, evidence.c_str(), 100 * accuracy, profile_accuracy,
+                c.meets ? "the cheapest within both" : "none within both, the nearest", pick->model.c_str());
   c.reason = text;
   return c;
 }

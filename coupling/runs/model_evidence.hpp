@@ -2,10 +2,10 @@
 // `--model auto` by evidence: data/model_accuracy.toml (scripts/cross_validate.py) holds, per
 // regime (rbc_slow: RBC at I < 0.03, rbc_fast: RBC at I >= 0.03, sbc) and model (local, ngf_default, ngf_fitted,
 // localizing), the median cross-validated error of mu (RBC) or I (SBC) over DEM runs the model
-// did not see, with the thickness and I range those runs span. A scene inside an entry's
-// range gets the cheapest model whose error is within model.auto_accuracy; where none is, the
-// most accurate one, saying so; outside every range, no evidence (the rule-based choice of
-// continuum/model_choice.hpp stands, and says why).
+// did not see, and their profile RMS(v/V), with the thickness and nominal I range those runs
+// span. A scene inside an entry's range gets the cheapest model within model.auto_accuracy and
+// model.auto_profile_accuracy; where none is, the one nearest its targets, saying so; outside every range, no evidence
+// (the rule-based choice of continuum/model_choice.hpp stands, and says why).
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,8 +35,10 @@ struct EvidenceChoice {
 };
 
 /// The choice for a scene (regime from rate and I, thickness H), or none when no entry's
-/// measured range holds the scene.
+/// measured range holds the scene: the cheapest model within both `accuracy` (mu or I,
+/// relative) and `profile_accuracy` (RMS of v/V); where none is, the one nearest its targets.
 std::optional<EvidenceChoice> choose_by_evidence(const std::vector<ModelEvidence>& table, bool rate_controlled,
-                                                 double inertial_number, double thickness, double accuracy);
+                                                 double inertial_number, double thickness, double accuracy,
+                                                 double profile_accuracy);
 
 }  // namespace gouge

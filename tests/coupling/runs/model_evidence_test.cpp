@@ -21,26 +21,38 @@ std::vector<ModelEvidence> table() {
 }
 
 TEST(ModelEvidence, CheapestWithinTheAccuracyElseTheMostAccurate) {
-  const auto loose = choose_by_evidence(table(), true, 0.05, 100, 0.02);
+  const auto loose = choose_by_evidence(table(), true, 0.05, 100, 0.02, 1.0);
   ASSERT_TRUE(loose);
   EXPECT_EQ(loose->model, "local");  // the cheapest, 1.4% <= 2%
   EXPECT_TRUE(loose->meets);
   EXPECT_NE(loose->reason.find("ngf_fitted 1.1%"), std::string::npos) << loose->reason;
-  const auto tight = choose_by_evidence(table(), true, 0.05, 100, 0.012);
+  const auto tight = choose_by_evidence(table(), true, 0.05, 100, 0.012, 1.0);
   ASSERT_TRUE(tight);
   EXPECT_EQ(tight->model, "ngf_fitted");  // the only one within 1.2%
-  const auto none = choose_by_evidence(table(), true, 0.05, 100, 0.005);
+  const auto none = choose_by_evidence(table(), true, 0.05, 100, 0.005, 1.0);
   ASSERT_TRUE(none);
   EXPECT_EQ(none->model, "ngf_fitted");  // the most accurate, said so
   EXPECT_FALSE(none->meets);
-  EXPECT_NE(none->reason.find("none within the accuracy"), std::string::npos) << none->reason;
+  EXPECT_NE(none->reason.find("none within both"), std::string::npos) << none->reason;
+}
+
+TEST(ModelEvidence, TheProfileTargetRulesOutACheaperModel) {
+  // Profile RMS: local 0.03, ngf_default 0.025, ngf_fitted 0.008 (all within 2% in mu): with a
+  // 0.01 profile target only the fitted NGF qualifies.
+  std::vector<ModelEvidence> t = table();
+  for (ModelEvidence& e : t) e.profile_rms = e.model == "local" ? 0.03 : e.model == "ngf_fitted" ? 0.008 : 0.025;
+  const auto c = choose_by_evidence(t, true, 0.05, 100, 0.02, 0.01);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->model, "ngf_fitted");
+  EXPECT_TRUE(c->meets);
+  EXPECT_EQ(choose_by_evidence(t, true, 0.05, 100, 0.02, 0.05)->model, "local");
 }
 
 TEST(ModelEvidence, NoChoiceOutsideTheMeasuredRange) {
-  EXPECT_FALSE(choose_by_evidence(table(), true, 0.05, 200, 0.02));   // thicker than measured
-  EXPECT_FALSE(choose_by_evidence(table(), true, 0.1, 100, 0.02));    // faster than measured
-  EXPECT_FALSE(choose_by_evidence(table(), true, 0.01, 100, 0.02));   // another regime
-  EXPECT_FALSE(choose_by_evidence(table(), false, 0.05, 100, 0.02));  // SBC: no entry
+  EXPECT_FALSE(choose_by_evidence(table(), true, 0.05, 200, 0.02, 1.0));   // thicker than measured
+  EXPECT_FALSE(choose_by_evidence(table(), true, 0.1, 100, 0.02, 1.0));    // faster than measured
+  EXPECT_FALSE(choose_by_evidence(table(), true, 0.01, 100, 0.02, 1.0));   // another regime
+  EXPECT_FALSE(choose_by_evidence(table(), false, 0.05, 100, 0.02, 1.0));  // SBC: no entry
 }
 
 TEST(ModelEvidence, AutoReadsTheCommittedTableInsideItsRange) {
@@ -50,7 +62,7 @@ TEST(ModelEvidence, AutoReadsTheCommittedTableInsideItsRange) {
   const Scene inside = parse_scene(
       "[layer]\nthickness = 96\n[loading]\nnormal_stress = 1e-4\ninertial_number = 0.05\n[model]\nkind = \"auto\"\n");
   const ContinuumRun a = run_continuum(inside, std::nullopt, false);
-  EXPECT_NE(a.reason.find("cross-validated mu error"), std::string::npos) << a.reason;
+  EXPECT_NE(a.reason.find("cross-validated mu error and profile"), std::string::npos) << a.reason;
   EXPECT_EQ(a.state, "steady");
   // H = 300: outside it, the rule-based choice, saying why.
   const Scene outside = parse_scene(
