@@ -70,8 +70,19 @@ struct Problem {
 
 std::size_t residual_count(const Problem& p) {
   std::size_t m = 0;
-  for (std::size_t k : p.picked) m += 2 * (*p.runs)[k].y.size() + 1;
+  for (std::size_t k : p.picked) m += (*p.runs)[k].y.size() + 1;
   return m;
+}
+
+/// The DEM's shear rate from slab velocities: central differences, one-sided at the ends
+/// (dem/run_summary.cpp).
+std::vector<double> differenced(const std::vector<double>& y, const std::vector<double>& v) {
+  std::vector<double> out(y.size(), 0.0);
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == y.size() ? k : k + 1;
+    if (hi > lo) out[k] = (v[hi] - v[lo]) / (y[hi] - y[lo]);
+  }
+  return out;
 }
 
 int residuals(const gsl_vector* q, void* user, gsl_vector* f) {
@@ -85,11 +96,8 @@ int residuals(const gsl_vector* q, void* user, gsl_vector* f) {
     const std::size_t n = r.y.size();
     for (std::size_t i = 0; i < n; ++i) {
       const double v_err = std::max(r.velocity_err[i], 1e-3 * std::abs(r.wall_velocity));
-      const double rate_scale = std::abs(r.wall_velocity) / r.thickness;
-      const double g_err = std::max(r.shear_rate_err[i], 1e-3 * rate_scale);
       // A failed solve: residuals far above any fitted state's, so the trust region steps back.
       gsl_vector_set(f, at + i, pr.ok ? (pr.velocity[i] - r.velocity[i]) / v_err : 1e3);
-      gsl_vector_set(f, at + n + i, pr.ok ? (pr.shear_rate[i] - r.shear_rate[i]) / g_err : 1e3);
     }
     double scalar = 1e3;
     if (pr.ok && r.rate_controlled)
@@ -97,8 +105,8 @@ int residuals(const gsl_vector* q, void* user, gsl_vector* f) {
     else if (pr.ok)
       scalar = (pr.inertial_number - r.inertial_number) /
                std::max(r.inertial_number_err, 5e-3 * std::abs(r.inertial_number));
-    gsl_vector_set(f, at + 2 * n, scalar);
-    at += 2 * n + 1;
+    gsl_vector_set(f, at + n, scalar);
+    at += n + 1;
   }
   return GSL_SUCCESS;
 }
@@ -171,11 +179,8 @@ NgfPrediction predict_ngf(const ProfileRun& run, const continuum::Laws& laws, co
   if (p.status != continuum::SolveStatus::converged) return out;
   out.friction = p.friction;
   out.inertial_number = p.inertial_number;
-  const double rate_bottom = p.shear_rate.front(), rate_top = p.shear_rate.back();
-  for (double y : run.y) {
-    out.velocity.push_back(interpolate(p.y, p.velocity, y, 0.0, p.thickness, p.wall_velocity));
-    out.shear_rate.push_back(interpolate(p.y, p.shear_rate, y, rate_bottom, p.thickness, rate_top));
-  }
+  for (double y : run.y) out.velocity.push_back(interpolate(p.y, p.velocity, y, 0.0, p.thickness, p.wall_velocity));
+  out.shear_rate = differenced(run.y, out.velocity);
   out.ok = true;
   return out;
 }
@@ -241,6 +246,22 @@ NgfFit fit_ngf(const std::vector<ProfileRun>& runs, const continuum::Laws& laws,
       out.cpu_seconds = thread_cpu() - cpu0;
       return out;
     }
+  }
+  {  // the shear-rate profile at the fit: compared, not fitted
+    const ModelSpec model = model_at(base, best.q.data(), options.fit_exponent, options.cells);
+    double chi2 = 0.0;
+    std::size_t count = 0;
+    for (const ProfileRun& r : runs) {
+      const NgfPrediction pr = predict_ngf(r, laws, model);
+      ++p.solves;
+      if (!pr.ok) continue;
+      const double floor = 1e-3 * std::abs(r.wall_velocity) / r.thickness;
+      for (std::size_t i = 0; i < r.y.size(); ++i, ++count) {
+        const double z = (pr.shear_rate[i] - r.shear_rate[i]) / std::max(r.shear_rate_err[i], floor);
+        chi2 += z * z;
+      }
+    }
+    out.shear_rate_chi2_dof = count ? chi2 / static_cast<double>(count) : 0.0;
   }
   if (options.bootstrap > 0 && runs.size() > 1) {
     std::mt19937_64 rng(options.seed);

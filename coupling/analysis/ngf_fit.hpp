@@ -5,11 +5,13 @@
 // continuum already has: model.bottom/top.fluidity_ratio), by weighted least squares of the
 // continuum against every given run at once:
 //   - the velocity profile at the DEM's slab centres, weighted by the slabs' errors;
-//   - the shear-rate profile (its errors from the velocity's, fit::shear_rate_errors);
 //   - mu (RBC: the continuum runs at the run's measured wall velocity) or I (SBC: at its
 //     measured friction), weighted by its error.
-// The velocity and its differences are not independent data: the two profiles weight the
-// profile's shape twice, which the misfit-scaled intervals absorb (chi2/dof > 1 scales them).
+// The DEM's shear-rate profile is the central difference of its slab velocities (dem/
+// run_summary.cpp): it carries nothing the velocity profile does not, and weighting both would
+// count the profile's shape twice and make the intervals too narrow (measured: a synthetic
+// run's truth fell outside them). So the shear rate is compared, not fitted: the model's
+// velocities at the slab centres differenced the same way, its chi2/dof reported.
 // The continuum runs on each run's measured thickness and normal stress, Kamrin-Koval form, with
 // the laws given (the fit's [laws], or the scene's). Parameters are fitted as logarithms (A and r
 // positive); GSL's trust-region least squares with finite-difference Jacobians. Intervals: the
@@ -56,6 +58,7 @@ struct NgfFit {
   std::string message;  ///< why not
   std::vector<NgfParameter> parameters;
   double chi2_dof = 0;
+  double shear_rate_chi2_dof = 0;  ///< the shear-rate profile at the fit (the DEM's differences), not fitted
   std::size_t runs = 0, points = 0;
   long solves = 0;  ///< continuum solves, bootstrap included
   double cpu_seconds = 0;
@@ -68,7 +71,8 @@ NgfFit fit_ngf(const std::vector<ProfileRun>& runs, const continuum::Laws& laws,
                const NgfFitOptions& options);
 
 /// The continuum's answer for one run at given parameters (what the fit compares with the run):
-/// velocity and shear rate at the run's y, and mu (RBC) or I (SBC). Empty when the solve failed.
+/// the velocity at the run's y, its shear rate differenced from it as the DEM's is, and mu (RBC)
+/// or I (SBC). ok = false when the solve failed.
 struct NgfPrediction {
   std::vector<double> velocity, shear_rate;
   double friction = 0, inertial_number = 0;

@@ -88,7 +88,7 @@ int run_command_line(int argc, char** argv) {
   fit_cmd
       ->add_option("--model", fit.model,
                    "laws: Eq. 5, 8, c_N and the tails; ngf: the nonlocal model (A, each wall's fluidity ratio) "
-                   "fitted to the runs' velocity and shear-rate profiles and mu or I")
+                   "fitted to the runs' velocity profiles and mu or I (the shear rate compared)")
       ->capture_default_str();
   fit_cmd
       ->add_option("--bootstrap", fit.bootstrap,

@@ -59,8 +59,9 @@ std::string fit_file(const fit::NgfFit& f, const continuum::Laws& laws, const Fi
       t << a.key << "_ci95_bootstrap = " << interval(a.low_bootstrap, a.high_bootstrap) << "\n";
   }
   t << "\n[fit]\nruns = " << f.runs << "\npoints = " << f.points << "\nchi2_dof = " << f.chi2_dof
-    << "\nsolves = " << f.solves << "\ncpu_seconds = " << f.cpu_seconds
-    << "\nbootstrap_resamples = " << f.bootstrap_resamples << "\ninputs = [";
+    << "\n# the shear-rate profile (the DEM's differences of the velocity), compared at the fit, not fitted\n"
+    << "shear_rate_chi2_dof = " << f.shear_rate_chi2_dof << "\nsolves = " << f.solves
+    << "\ncpu_seconds = " << f.cpu_seconds << "\nbootstrap_resamples = " << f.bootstrap_resamples << "\ninputs = [";
   for (std::size_t k = 0; k < o.inputs.size(); ++k) t << (k ? ", " : "") << "\"" << o.inputs[k] << "\"";
   t << "]\n";
   return t.str();
@@ -95,8 +96,9 @@ int run_fit_ngf(const FitOptions& o) {
   }
   for (const fit::NgfParameter& a : f.parameters)
     std::printf("%s = %.4g [%.4g, %.4g]  ", a.key.c_str(), a.value, a.low, a.high);
-  std::printf("chi2/dof = %.3g; cost %ld continuum solves, %.3g CPU s (%d bootstrap refits)\n", f.chi2_dof, f.solves,
-              f.cpu_seconds, f.bootstrap_resamples);
+  std::printf(
+      "chi2/dof = %.3g (shear rate %.3g, not fitted); cost %ld continuum solves, %.3g CPU s (%d bootstrap refits)\n",
+      f.chi2_dof, f.shear_rate_chi2_dof, f.solves, f.cpu_seconds, f.bootstrap_resamples);
   io::write_file_atomically(o.output, fit_file(f, laws, o));
   std::printf("fit file: %s\n", o.output.c_str());
   return 0;

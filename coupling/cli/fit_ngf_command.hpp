@@ -1,6 +1,6 @@
 #pragma once
 // `gouge fit RUN.h5... --model ngf`: the nonlocal fluidity model fitted to the runs' velocity
-// and shear-rate profiles and their mu (RBC) or I (SBC) (coupling/analysis/ngf_fit.hpp); the
+// profiles and their mu (RBC) or I (SBC), the shear-rate profile compared (coupling/analysis/ngf_fit.hpp); the
 // fit file's [model] holds A and the walls' fluidity ratios with their intervals (`_ci95`
 // misfit-scaled, `_ci95_stated`, `_ci95_bootstrap` over runs), read by `solve --laws` and
 // `compare --laws`; [laws] the laws the continuum ran with (the first run's scene).
