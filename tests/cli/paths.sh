@@ -54,12 +54,15 @@ grep -Eq "state=(steady|transient)" "$dir/t.txt" || fail "solve --transient: $(c
 import h5py, sys; f = h5py.File(sys.argv[1]); n = f['series/time'].size
 assert n > 10 and f['series/friction_boundary'].size == n, n" "$dir/t.h5" || fail "solve --transient: no series"
 
-# fit --bootstrap over the reference RBC runs (the steady ones enter): the three intervals of
-# each parameter, the quoted one never narrower than the stated-error one.
-"$gouge" fit "$source_dir"/data/rbc_H96/runs_*/*.h5 --bootstrap 50 -o "$dir/fit.toml" > /dev/null 2>&1 || fail "fit --bootstrap"
+# fit --bootstrap over the reference RBC runs (campaign 3: 24 steady runs, I = 0.02..0.075): the
+# three intervals of each parameter of the law they resolve (Eq. 8; Eq. 5's amplitude is not
+# resolved over so short a range of I, and is then kept out of [laws]), the quoted interval never
+# narrower than the stated-error one.
+"$gouge" fit "$source_dir"/data/campaign3/rbc_equal_N/*.h5 --bootstrap 50 -o "$dir/fit.toml" > /dev/null 2>&1 || fail "fit --bootstrap"
 /usr/bin/python3 -c "
 import tomllib, sys; laws = tomllib.load(open(sys.argv[1], 'rb'))['laws']
-for k in ('mu_qs', 'mu_a', 'mu_b'):
+assert 'mu_a' not in laws, 'an unresolved Eq. 5 was written into [laws]'
+for k in ('phi_qs', 'phi_a', 'phi_b'):
     lo, hi = laws[k + '_ci95']; assert lo <= laws[k] <= hi, (k, lo, laws[k], hi)
     slo, shi = laws[k + '_ci95_stated']; assert hi - lo >= shi - slo, (k, lo, hi, slo, shi)
     blo, bhi = laws[k + '_ci95_bootstrap']; assert blo < bhi, (k, blo, bhi)" "$dir/fit.toml" || fail "fit --bootstrap intervals"
