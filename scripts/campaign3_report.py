@@ -1,0 +1,457 @@
+#!/usr/bin/python3
+"""Campaign 3 (data/campaign3): Eq. 5 at equal N, c_N per N against the same-N RBC law, and
+Fig. 4's fraction of samples that stop at H = 96 from dense samples. All from the committed
+result files; a planned scene without a finished result is listed as "not run".
+
+Usage (from the repository root, after a build):
+  PYTHONPATH=build/python /usr/bin/python3 scripts/campaign3_report.py
+Writes data/campaign3/report.md, docs/figures/campaign3/*.png and the text between the
+campaign3 markers of docs/validation.md.
+
+Statistics (the conventions of `gouge fit`, coupling/analysis/fitting.hpp): each run's error is
+its own standard error (integrated autocorrelation time) plus, in quadrature, the pooled
+sample-to-sample scatter of the replicate runs (same scene, another seed) beyond what those
+errors explain; intervals are 95%, from the covariance scaled by max(1, chi2/dof)."""
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from doc_section import replace_section  # noqa: E402
+from sbc_campaign import PAPER_CN, PAPER_EQ5, fit_c_n, load, planned, scene_number  # noqa: E402
+
+FIGURES = "docs/figures/campaign3"
+PART1 = "data/campaign3/rbc_equal_N"
+PART2 = "data/campaign3/sbc_small_N"
+PART2B = "data/campaign3/sbc_high_N"
+PART3 = "data/campaign3/yield_H96"
+PART3B = "data/campaign3/yield_H96_fast"
+REFERENCE_N = 1e-3
+Z95 = 1.959964
+SBC_EXPONENT = 0.3  # k of Eq. 6 (the scenes' laws.sbc_exponent)
+rng = np.random.default_rng(20261217)
+
+
+def finished(r):
+    return r["state"] in ("steady", "transient", "stopped")
+
+
+def load_part(directory):
+    """Runs of a sweep with the scene each one is (by index in the sweep's plan)."""
+    plan = planned_grid(f"{directory}.toml")
+    runs = {scene_number(r["path"]): r for r in load(f"{directory}/scene*.h5")} if os.path.isdir(directory) else {}
+    return plan, runs
+
+
+def planned_grid(sweep):
+    """Scenes of a [grid] sweep file in gouge sweep's order."""
+    import itertools
+    import tomllib
+
+    with open(sweep, "rb") as f:
+        plan = tomllib.load(f)
+    if "zip" in plan:
+        return planned(sweep)
+    grid = plan["grid"]
+    keys = sorted(grid)  # gouge sweep's order: keys alphabetical, the last one fastest
+    return [dict(zip(keys, values)) for values in itertools.product(*(grid[k] for k in keys))]
+
+
+# ---------------------------------------------------------------- part 1: Eq. 5 at equal N
+def replicate_scatter(groups):
+    """Pooled sample-to-sample scatter beyond the runs' own errors, as gouge fit computes it:
+    the pooled variance of replicates about their group mean minus the mean squared error."""
+    ss = dof = err2 = 0.0
+    n = 0
+    for runs in groups.values():
+        if len(runs) < 2:
+            continue
+        mu = np.array([r["mu"] for r in runs])
+        ss += float(np.sum((mu - mu.mean()) ** 2))
+        dof += len(runs) - 1
+        err2 += float(np.sum([r["mu_err"] ** 2 for r in runs]))
+        n += len(runs)
+    if dof == 0:
+        return 0.0, 0
+    return math.sqrt(max(ss / dof - err2 / n, 0.0)), int(dof)
+
+
+def eq5_offsets_fit(I, mu, sigma, n_index, n_levels):
+    """Weighted least squares of mu = mu_qs + delta_N + a I^b (Eq. 5 with one offset per N,
+    delta = 0 at the reference N): linear in (mu_qs, a, delta) for fixed b, b by golden section.
+    Returns (parameters [mu_qs, a, b, delta_1..], covariance, chi2, dof)."""
+    w = 1.0 / sigma
+
+    def design(b):
+        cols = [np.ones_like(I), I ** b] + [(n_index == k).astype(float) for k in range(1, n_levels)]
+        return np.column_stack(cols)
+
+    def solve(b):
+        A = design(b) * w[:, None]
+        coef, *_ = np.linalg.lstsq(A, mu * w, rcond=None)
+        return coef, float(np.sum((A @ coef - mu * w) ** 2))
+
+    lo, hi = 0.05, 3.0
+    g = (math.sqrt(5) - 1) / 2
+    c, d = hi - g * (hi - lo), lo + g * (hi - lo)
+    for _ in range(80):
+        if solve(c)[1] < solve(d)[1]:
+            hi, d = d, c
+            c = hi - g * (hi - lo)
+        else:
+            lo, c = c, d
+            d = lo + g * (hi - lo)
+    b = 0.5 * (lo + hi)
+    coef, chi2 = solve(b)
+    params = np.concatenate([[coef[0], coef[1], b], coef[2:]])
+    # Jacobian of the model in (mu_qs, a, b, delta...) for the covariance.
+    J = np.column_stack([np.ones_like(I), I ** b, coef[1] * I ** b * np.log(I)]
+                        + [(n_index == k).astype(float) for k in range(1, n_levels)]) * w[:, None]
+    dof = len(mu) - len(params)
+    cov = np.linalg.inv(J.T @ J) * max(1.0, chi2 / dof)
+    return params, cov, chi2, dof
+
+
+def eq5_at(I, params, level):
+    delta = params[2 + level] if level > 0 else 0.0
+    return params[0] + delta + params[1] * np.power(I, params[2])
+
+
+def part1(runs, plan):
+    steady = [r for r in runs.values() if r["state"] == "steady"]
+    Ns = sorted({p["loading.normal_stress"] for p in plan}, reverse=True)  # reference N first
+    Is = sorted({p["loading.inertial_number"] for p in plan})
+    groups = {}
+    for r in steady:
+        groups.setdefault((r["N"], r["scene"]["loading"]["inertial_number"]), []).append(r)
+    scatter, scatter_dof = replicate_scatter(groups)
+    for r in steady:
+        r["sigma"] = math.hypot(r["mu_err"], scatter)
+    level = {N: k for k, N in enumerate(Ns)}
+    I = np.array([r["I"] for r in steady])
+    mu = np.array([r["mu"] for r in steady])
+    sigma = np.array([r["sigma"] for r in steady])
+    n_index = np.array([level[r["N"]] for r in steady])
+    params, cov, chi2, dof = eq5_offsets_fit(I, mu, sigma, n_index, len(Ns))
+    half = Z95 * np.sqrt(np.diag(cov))
+    return dict(Ns=Ns, Is=Is, groups=groups, scatter=scatter, scatter_dof=scatter_dof, steady=steady,
+                params=params, cov=cov, half=half, chi2=chi2, dof=dof, level=level, planned=len(plan),
+                finished=sum(finished(r) for r in runs.values()))
+
+
+def matched_differences(p1):
+    """mu(N, I) - mu(reference N, I) at the designed I, from the group means (model-free)."""
+    rows = []
+    for I_nominal in p1["Is"]:
+        ref = p1["groups"].get((REFERENCE_N, I_nominal), [])
+        if not ref:
+            continue
+        ref_mean = np.mean([r["mu"] for r in ref])
+        ref_se = math.sqrt(sum(r["sigma"] ** 2 for r in ref)) / len(ref)
+        for N in p1["Ns"][1:]:
+            g = p1["groups"].get((N, I_nominal), [])
+            if not g:
+                continue
+            mean = np.mean([r["mu"] for r in g])
+            se = math.sqrt(sum(r["sigma"] ** 2 for r in g)) / len(g)
+            rows.append((I_nominal, N, mean - ref_mean, Z95 * math.hypot(se, ref_se), len(g), len(ref)))
+    return rows
+
+
+def figure_eq5(p1):
+    fig, (ax, axr) = plt.subplots(1, 2, figsize=(10.5, 4.2))
+    colours = dict(zip(p1["Ns"], plt.cm.viridis(np.linspace(0, 0.85, len(p1["Ns"])))))
+    grid = np.logspace(math.log10(0.015), math.log10(0.1), 100)
+    for N in p1["Ns"]:
+        pts = [r for r in p1["steady"] if r["N"] == N]
+        ax.errorbar([r["I"] for r in pts], [r["mu"] for r in pts], yerr=[Z95 * r["sigma"] for r in pts], fmt="o",
+                    ms=4, color=colours[N], label=f"N = {N:g} ({len(pts)} runs)")
+        ax.plot(grid, eq5_at(grid, p1["params"], p1["level"][N]), "-", color=colours[N], lw=1)
+        axr.plot([r["I"] * (1 + 0.03 * p1["level"][N]) for r in pts],
+                 [(r["mu"] - eq5_at(r["I"], p1["params"], p1["level"][N])) / r["sigma"] for r in pts], "o",
+                 color=colours[N], label=f"N = {N:g}")
+    ax.plot(grid, PAPER_EQ5[0] + PAPER_EQ5[1] * grid ** PAPER_EQ5[2], "k--", lw=1, label="paper's Eq. 5")
+    ax.set_xscale("log")
+    ax.set_xlabel("I")
+    ax.set_ylabel("mu (RBC, measured)")
+    ax.set_title("RBC at equal N, H = 96, L = 48 (error bars 95%); lines: Eq. 5 + offset per N", fontsize=8)
+    ax.legend(fontsize=7)
+    for y in (-2, 0, 2):
+        axr.axhline(y, color="0.6", lw=0.8, ls="-" if y == 0 else ":")
+    axr.set_xscale("log")
+    axr.set_xlabel("I (points shifted slightly by N)")
+    axr.set_ylabel("(data - fit) / error")
+    axr.set_title(f"residuals of the joint fit, chi2/dof = {p1['chi2'] / p1['dof']:.2f}", fontsize=8)
+    axr.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/eq5_equal_N.png", dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- c_N per N
+def sbc_points():
+    """Steady SBC runs of parts 2 and 2b at mu = 0.29 .. 0.36 (the stress ratios whose I lie in the
+    part 1 RBC range), on the same dense samples as part 1."""
+    pts = []
+    for source, directory in (("part 2", PART2), ("part 2b", PART2B)):
+        for r in load(f"{directory}/scene*.h5"):
+            if r["state"] == "steady" and 0.285 <= r["mu"] <= 0.365:
+                r["source"] = source
+                pts.append(r)
+    return pts
+
+
+def c_n_per_N(p1, sbc, draws=4000):
+    """c_N of Eq. 6 at each N against the same-N RBC law (Eq. 5 + the N's offset). Interval:
+    percentiles over draws of the RBC law's parameters from their covariance and of every SBC I
+    from its error; beside it the interval with the law held fixed (the SBC errors alone)."""
+    out = []
+    p, cov = p1["params"], p1["cov"]
+    draws_p = rng.multivariate_normal(p, cov, size=draws)
+    for N in p1["Ns"]:
+        pts = [r for r in sbc if math.isclose(r["N"], N, rel_tol=1e-9)]
+        if len(pts) < 2:
+            out.append(dict(N=N, points=len(pts)))
+            continue
+        k = p1["level"][N]
+
+        def law(q):
+            return (q[0] + (q[2 + k] if k > 0 else 0.0), q[1], q[2])
+
+        data = [(r["mu"], N, r["I"], r["I_err"]) for r in pts]
+        best = fit_c_n(data, law(p), SBC_EXPONENT)
+        both, fixed = [], []
+        for q in draws_p:
+            noisy = [(m, n, i + e * rng.standard_normal(), e) for m, n, i, e in data]
+            c = fit_c_n(noisy, law(q), SBC_EXPONENT)
+            if c:
+                both.append(c[0])
+            c = fit_c_n(noisy, law(p), SBC_EXPONENT)
+            if c:
+                fixed.append(c[0])
+        out.append(dict(N=N, points=len(pts), c=best[0], chi2=best[1], used=best[2],
+                        ci=np.percentile(both, [2.5, 97.5]), ci_fixed=np.percentile(fixed, [2.5, 97.5]),
+                        sources=sorted({r["source"] for r in pts})))
+    return out
+
+
+def sign_text(row):
+    lo, hi = row["ci"]
+    if lo > 0:
+        return "positive (SBC flows faster than RBC at the same mu)"
+    if hi < 0:
+        return "negative (SBC flows slower than RBC at the same mu)"
+    return "not decided (the interval holds 0)"
+
+
+def figure_c_n(rows):
+    fig, ax = plt.subplots(figsize=(5.2, 3.8))
+    done = [r for r in rows if "c" in r]
+    if not done:
+        ax.text(0.5, 0.5, "no N with 2 or more steady SBC runs yet", transform=ax.transAxes, ha="center")
+    ax.errorbar([r["N"] for r in done], [r["c"] for r in done],
+                yerr=[[r["c"] - r["ci"][0] for r in done], [r["ci"][1] - r["c"] for r in done]], fmt="o", color="C0",
+                capsize=3, label="gouge: SBC against the same-N RBC law (95%)")
+    ax.errorbar([r["N"] * 1.15 for r in done], [r["c"] for r in done],
+                yerr=[[r["c"] - r["ci_fixed"][0] for r in done], [r["ci_fixed"][1] - r["c"] for r in done]], fmt="none",
+                color="C1", capsize=2, label="the same, RBC law held fixed")
+    ax.axhspan(PAPER_CN[0] - PAPER_CN[1], PAPER_CN[0] + PAPER_CN[1], color="0.85", label="paper, 0.17 ± 0.03")
+    ax.axhline(0, color="0.5", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlim(3e-7, 3e-3)
+    ax.set_xlabel("N")
+    ax.set_ylabel("c_N (Eq. 6)")
+    ax.set_title("c_N per N at equal N, H = 96", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/c_N_per_N.png", dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- part 3: Fig. 4 at H = 96
+def wilson(k, n):
+    """95% Wilson score interval of a binomial fraction k / n."""
+    if n == 0:
+        return float("nan"), float("nan")
+    p = k / n
+    z2 = Z95 ** 2
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = Z95 * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
+    return centre - half, centre + half
+
+
+def stop_fractions(runs):
+    by_mu = {}
+    for r in runs:
+        if finished(r):
+            by_mu.setdefault(r["mu"], []).append(r)
+    rows = []
+    for mu in sorted(by_mu):
+        g = by_mu[mu]
+        k = sum(r["state"] == "stopped" for r in g)
+        flowing = [r for r in g if r["state"] != "stopped"]
+        rows.append(dict(mu=mu, n=len(g), stopped=k, ci=wilson(k, len(g)),
+                         min_strain=min((r["strain"] for r in flowing), default=None),
+                         I=[r["I"] for r in flowing]))
+    return rows
+
+
+def figure_fig4(h96, h48):
+    fig, ax = plt.subplots(figsize=(5.2, 3.8))
+    for rows, label, colour, shift in ((h96, "H = 96, dense samples (campaign 3)", "C0", -0.0015),
+                                       (h48, "H = 48, earlier preparation (data/sbc_yield)", "C3", 0.0015)):
+        x = [r["mu"] + shift for r in rows]
+        y = [r["stopped"] / r["n"] for r in rows]
+        ax.errorbar(x, y, yerr=[[yy - r["ci"][0] for yy, r in zip(y, rows)], [r["ci"][1] - yy for yy, r in zip(y, rows)]],
+                    fmt="o-", color=colour, capsize=3, label=label + f", {rows[0]['n'] if rows else 0} seeds per mu")
+    ax.set_xlabel("mu = tau / N applied (SBC, N = 1e-3, from rest)")
+    ax.set_ylabel("fraction of samples that stop")
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_title("Fig. 4: sample-dependent yield (95% Wilson intervals)", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/fig4_fraction_stopped.png", dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- the report
+def run_rows(plan, runs, keys):
+    rows = ["| scene | " + " | ".join(k for k, _ in keys) + " | state | strain | I | mu | porosity | CPU s |",
+            "|---|" + "---|" * (len(keys) + 6)]
+    for i, p in enumerate(plan):
+        head = f"| scene{i} | " + " | ".join(f"{p[k]:g}" for k, _ in keys) + " | "
+        r = runs.get(i)
+        if r is None or not finished(r):
+            rows.append(head + ("not run" if r is None else "running") + " | | | | | |")
+            continue
+        rows.append(head + f"{r['state']} | {r['strain']:.2f} | {r['I']:.4g} | {r['mu']:.4f} ± {r['mu_err']:.4f} | "
+                    f"{r['phi']:.4f} | {r['cpu']:.0f} |")
+    return rows
+
+
+def cpu_hours(runs):
+    return sum(r["cpu"] for r in runs.values() if finished(r) and np.isfinite(r["cpu"])) / 3600
+
+
+def part1_text(p1, diffs):
+    p, h = p1["params"], p1["half"]
+    out = [f"{len(p1['steady'])} steady runs of {p1['planned']} planned ({p1['finished']} finished), "
+           f"{len(p1['groups'])} (N, I) groups of 2 seeds; replicate scatter beyond the runs' own errors: "
+           f"{p1['scatter']:.4f} in mu ({p1['scatter_dof']} degrees of freedom).", "",
+           f"Joint fit mu = mu_qs + delta_N + a I^b over all {len(p1['steady'])} runs (delta = 0 at N = "
+           f"{REFERENCE_N:g}; chi2/dof = {p1['chi2'] / p1['dof']:.2f}, {p1['dof']} dof): mu_qs = {p[0]:.4f} ± {h[0]:.4f}, "
+           f"a = {p[1]:.3f} ± {h[1]:.3f}, b = {p[2]:.3f} ± {h[2]:.3f} (a and b are correlated and the I range "
+           f"{min(p1['Is']):g} .. {max(p1['Is']):g} is narrow: the law is not meant beyond it).", "",
+           "| N | delta_N (mu offset from N = 1e-3) | 95% interval | verdict |", "|---|---|---|---|"]
+    for N in p1["Ns"][1:]:
+        k = p1["level"][N]
+        d, e = p[2 + k], h[2 + k]
+        verdict = "differs from 0" if abs(d) > e else "consistent with 0"
+        out.append(f"| {N:g} | {d:+.4f} | [{d - e:+.4f}, {d + e:+.4f}] | {verdict} |")
+    if len(p1["Ns"]) > 2:
+        second = p1["Ns"][1]
+        k2 = 2 + p1["level"][second]
+        for N in p1["Ns"][2:]:
+            k = 2 + p1["level"][N]
+            d = p[k] - p[k2]
+            e = Z95 * math.sqrt(p1["cov"][k, k] + p1["cov"][k2, k2] - 2 * p1["cov"][k, k2])
+            verdict = "differs from 0" if abs(d) > e else "consistent with 0"
+            out.append(f"| {N:g} against {second:g} | {d:+.4f} | [{d - e:+.4f}, {d + e:+.4f}] | {verdict} |")
+    out += ["", "Model-free, the same: group means at matched I (2 seeds each):", "",
+            "| I | N | mu(N) - mu(1e-3) | 95% interval |", "|---|---|---|---|"]
+    for I_nominal, N, d, e, _, _ in diffs:
+        out.append(f"| {I_nominal:g} | {N:g} | {d:+.4f} | [{d - e:+.4f}, {d + e:+.4f}] |")
+    return out
+
+
+def main():
+    os.makedirs(FIGURES, exist_ok=True)
+    plan1, runs1 = load_part(PART1)
+    plan2, runs2 = load_part(PART2)
+    plan2b, runs2b = load_part(PART2B)
+    plan3, runs3 = load_part(PART3)
+    plan3b, runs3b = load_part(PART3B)
+    p1 = part1(runs1, plan1)
+    diffs = matched_differences(p1)
+    figure_eq5(p1)
+    sbc = sbc_points()
+    cn_rows = c_n_per_N(p1, sbc)
+    figure_c_n(cn_rows)
+    h96 = stop_fractions([r for r in runs3.values()])
+    h48 = stop_fractions(load("data/sbc_yield/runs/scene*.h5"))
+    figure_fig4(h96, h48)
+
+    out = ["<!-- campaign3:begin (generated by scripts/campaign3_report.py; do not edit) -->",
+           "## Campaign 3: Eq. 5 at equal N, c_N per N, Fig. 4 at H = 96 (data/campaign3)", "",
+           "H = 96, L = 48, N = 1e-3 unless stated, calibrated walls, the dense preparation, every run on until "
+           "steady by the steady-state test (up to 36 strains). Every run and its state: data/campaign3/report.md.",
+           "", "### Eq. 5 at equal N (part 1; figure docs/figures/campaign3/eq5_equal_N.png)", ""]
+    out += part1_text(p1, diffs)
+    out += ["", "### c_N per N against the same-N RBC law (figure docs/figures/campaign3/c_N_per_N.png)", "",
+            f"Eq. 6 as gouge fits it, I = I0(mu) (1 + c_N N^{SBC_EXPONENT} / (mu - mu_qs(N))), I0 the inverse of "
+            "the same-N law above, over the steady SBC runs at mu = 0.29 .. 0.36 (I within the RBC runs' range). "
+            "Interval: 95% of 4000 draws of the RBC law's parameters (covariance) and of each SBC I (its error); "
+            "beside it the interval with the RBC law fixed.", "",
+            "| N | SBC runs (source) | c_N | 95% interval | RBC law fixed | chi2/dof | sign |", "|---|---|---|---|---|---|---|"]
+    for row in cn_rows:
+        if "c" not in row:
+            out.append(f"| {row['N']:g} | {row['points']} | not fitted (fewer than 2 steady SBC runs) | | | | |")
+            continue
+        out.append(f"| {row['N']:g} | {row['used']} ({', '.join(row['sources'])}) | {row['c']:+.3f} | "
+                   f"[{row['ci'][0]:+.3f}, {row['ci'][1]:+.3f}] | [{row['ci_fixed'][0]:+.3f}, {row['ci_fixed'][1]:+.3f}] "
+                   f"| {row['chi2']:.2f} | {sign_text(row)} |")
+    out += ["", f"Paper: c_N = {PAPER_CN[0]} ± {PAPER_CN[1]}, one value for every N. The earlier SBC runs at "
+            "H = 96 (data/sbc_H96, one seed each, the earlier preparation) are not used: 19 of their 20 are "
+            "transient by the steady-state test.", "",
+            "### Fig. 4 at H = 96 from dense samples (part 3; figure docs/figures/campaign3/fig4_fraction_stopped.png)",
+            "", "SBC from rest, N = 1e-3; a run stops when I stays below 1e-5 for the stop window, else it runs "
+            "36 strains. Fraction stopped with its 95% Wilson interval:", "",
+            "| mu | H = 96 dense: stopped / samples | 95% interval | I of the flowing runs | "
+            "H = 48, earlier preparation: stopped / samples |", "|---|---|---|---|---|"]
+    h48_by_mu = {r["mu"]: r for r in h48}
+    for r in h96:
+        other = h48_by_mu.get(r["mu"])
+        flowing = ", ".join(f"{i:.3g}" for i in r["I"]) or "-"
+        out.append(f"| {r['mu']:.2f} | {r['stopped']} / {r['n']} | [{r['ci'][0]:.2f}, {r['ci'][1]:.2f}] | {flowing} | "
+                   + (f"{other['stopped']} / {other['n']} |" if other else "not run |"))
+    flowing = [r for r in runs3.values() if finished(r) and r["state"] != "stopped"]
+    if flowing:
+        reasons = sorted({r["result"].summary.get("state_reason", "").split(" (")[0] for r in flowing
+                          if r["state"] == "transient"})
+        out += ["", f"The {len(flowing)} runs that did not stop ran {min(r['strain'] for r in flowing):.1f} to "
+                f"{max(r['strain'] for r in flowing):.1f} strains; {sum(r['state'] == 'transient' for r in flowing)} "
+                "of them are transient by the steady-state test (" + "; ".join(reasons) + ")."]
+    out += ["", f"Part 3b (the same scenes from I = 1e-2, seeds 1 and 2): {sum(finished(r) for r in runs3b.values())} of "
+            f"{len(plan3b)} runs finished.", "",
+            "### Cost and what still runs", "",
+            "| part | runs finished / planned | CPU hours spent (finished runs) |", "|---|---|---|"]
+    for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("2. SBC at small N", plan2, runs2),
+                             ("2b. SBC at the larger N", plan2b, runs2b),
+                             ("3. Fig. 4 at H = 96", plan3, runs3), ("3b. Fig. 4 from a flowing start", plan3b, runs3b)):
+        out.append(f"| {name} | {sum(finished(r) for r in runs.values())} / {len(plan)} | {cpu_hours(runs):.2f} |")
+    out += ["", "<!-- campaign3:end -->", ""]
+    replace_section("docs/validation.md", "campaign3", "\n".join(out), anchor="## Cross-validation")
+
+    report = ["# Campaign 3, every run (generated by scripts/campaign3_report.py)", ""]
+    for title, plan, runs, keys in (
+            ("Part 1, RBC at equal N", plan1, runs1, [("loading.normal_stress", ""), ("loading.inertial_number", ""),
+                                                       ("run.seed", "")]),
+            ("Part 2, SBC at small N", plan2, runs2, [("loading.normal_stress", ""), ("loading.stress_ratio", ""),
+                                                       ("run.seed", "")]),
+            ("Part 2b, SBC at the larger N", plan2b, runs2b, [("loading.normal_stress", ""),
+                                                               ("loading.stress_ratio", ""), ("run.seed", "")]),
+            ("Part 3, Fig. 4 at H = 96 from rest", plan3, runs3, [("loading.stress_ratio", ""), ("run.seed", "")]),
+            ("Part 3b, Fig. 4 from I = 1e-2", plan3b, runs3b, [("loading.stress_ratio", ""), ("run.seed", "")])):
+        report += [f"## {title}", ""] + run_rows(plan, runs, keys) + [""]
+    with open("data/campaign3/report.md", "w") as f:
+        f.write("\n".join(report))
+
+
+if __name__ == "__main__":
+    main()
