@@ -7,6 +7,7 @@
 // Units: non-dimensional (common/units.hpp). Solvers take these structs as parameters.
 #include <cmath>
 #include <type_traits>
+#include <vector>
 
 namespace gouge::continuum {
 
@@ -70,6 +71,9 @@ Real<T> porosity(const DilatancyLaw& law, const T& inertial_number) {
   using std::pow;
   return law.phi_qs + law.a * pow(Real<T>(inertial_number), law.b);
 }
+/// Eq. 8 of every value of `inertial`, in place (the porosity profile of a solution; the
+/// powers 8 at a time where the CPU allows, continuum/vector_pow.hpp).
+void porosity_profile(const DilatancyLaw& law, std::vector<double>& inertial);
 /// Inverse of Eq. 8; 0 at or below phi_qs.
 inline double inertial_number_for_porosity(const DilatancyLaw& law, double phi) {
   return phi > law.phi_qs ? std::pow((phi - law.phi_qs) / law.a, 1.0 / law.b) : 0.0;

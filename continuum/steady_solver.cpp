@@ -289,9 +289,9 @@ void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vec
     out.shear_rate[j] = mu * g[j];
     out.velocity[j] = face + 0.5 * h * out.shear_rate[j];
     face += h * out.shear_rate[j];
-    if (porosity)
-      out.porosity[j] = continuum::porosity(c.law.dilatancy, inertial_number_of(out.shear_rate[j], c.normal_stress));
+    if (porosity) out.porosity[j] = inertial_number_of(out.shear_rate[j], c.normal_stress);
   }
+  if (porosity) porosity_profile(c.law.dilatancy, out.porosity);  // Eq. 8 of every cell's I, in place
   out.wall_velocity = face;
   out.inertial_number = units::inertial_number(face, c.thickness, c.normal_stress);
 }

@@ -30,9 +30,11 @@ FIGURES = "docs/figures/campaign3"
 PART1 = "data/campaign3/rbc_equal_N"
 PART2 = "data/campaign3/sbc_small_N"
 PART2B = "data/campaign3/sbc_high_N"
+PART2_REST = "data/campaign3/sbc_small_N_rest"
 PART3 = "data/campaign3/yield_H96"
 PART3B = "data/campaign3/yield_H96_fast"
 REFERENCE_N = 1e-3
+PAPER_EQ8 = (0.1858, 0.224, 0.85)
 Z95 = 1.959964
 SBC_EXPONENT = 0.3  # k of Eq. 6 (the scenes' laws.sbc_exponent)
 rng = np.random.default_rng(20261217)
@@ -64,18 +66,18 @@ def planned_grid(sweep):
 
 
 # ---------------------------------------------------------------- part 1: Eq. 5 at equal N
-def replicate_scatter(groups):
-    """Pooled sample-to-sample scatter beyond the runs' own errors, as gouge fit computes it:
-    the pooled variance of replicates about their group mean minus the mean squared error."""
+def replicate_scatter(groups, key="mu"):
+    """Pooled sample-to-sample scatter of `key` beyond the runs' own errors, as gouge fit computes
+    it: the pooled variance of replicates about their group mean minus the mean squared error."""
     ss = dof = err2 = 0.0
     n = 0
     for runs in groups.values():
         if len(runs) < 2:
             continue
-        mu = np.array([r["mu"] for r in runs])
+        mu = np.array([r[key] for r in runs])
         ss += float(np.sum((mu - mu.mean()) ** 2))
         dof += len(runs) - 1
-        err2 += float(np.sum([r["mu_err"] ** 2 for r in runs]))
+        err2 += float(np.sum([r[key + "_err"] ** 2 for r in runs]))
         n += len(runs)
     if dof == 0:
         return 0.0, 0
@@ -123,64 +125,69 @@ def eq5_at(I, params, level):
     return params[0] + delta + params[1] * np.power(I, params[2])
 
 
-def part1(runs, plan):
+def part1(runs, plan, key="mu"):
+    """The joint fit of Eq. 5 (key mu) or Eq. 8 (key phi) with an offset per N over the steady
+    part 1 runs; each run's error (r[key + "_sigma"]) with the replicate scatter added."""
     steady = [r for r in runs.values() if r["state"] == "steady"]
     Ns = sorted({p["loading.normal_stress"] for p in plan}, reverse=True)  # reference N first
     Is = sorted({p["loading.inertial_number"] for p in plan})
     groups = {}
     for r in steady:
         groups.setdefault((r["N"], r["scene"]["loading"]["inertial_number"]), []).append(r)
-    scatter, scatter_dof = replicate_scatter(groups)
+    scatter, scatter_dof = replicate_scatter(groups, key)
     for r in steady:
-        r["sigma"] = math.hypot(r["mu_err"], scatter)
+        r[key + "_sigma"] = math.hypot(r[key + "_err"], scatter)
     level = {N: k for k, N in enumerate(Ns)}
     I = np.array([r["I"] for r in steady])
-    mu = np.array([r["mu"] for r in steady])
-    sigma = np.array([r["sigma"] for r in steady])
+    y = np.array([r[key] for r in steady])
+    sigma = np.array([r[key + "_sigma"] for r in steady])
     n_index = np.array([level[r["N"]] for r in steady])
-    params, cov, chi2, dof = eq5_offsets_fit(I, mu, sigma, n_index, len(Ns))
+    params, cov, chi2, dof = eq5_offsets_fit(I, y, sigma, n_index, len(Ns))
     half = Z95 * np.sqrt(np.diag(cov))
-    return dict(Ns=Ns, Is=Is, groups=groups, scatter=scatter, scatter_dof=scatter_dof, steady=steady,
+    return dict(key=key, Ns=Ns, Is=Is, groups=groups, scatter=scatter, scatter_dof=scatter_dof, steady=steady,
                 params=params, cov=cov, half=half, chi2=chi2, dof=dof, level=level, planned=len(plan),
                 finished=sum(finished(r) for r in runs.values()))
 
 
 def matched_differences(p1):
-    """mu(N, I) - mu(reference N, I) at the designed I, from the group means (model-free)."""
+    """q(N, I) - q(reference N, I) at the designed I, from the group means (model-free)."""
+    key = p1["key"]
     rows = []
     for I_nominal in p1["Is"]:
         ref = p1["groups"].get((REFERENCE_N, I_nominal), [])
         if not ref:
             continue
-        ref_mean = np.mean([r["mu"] for r in ref])
-        ref_se = math.sqrt(sum(r["sigma"] ** 2 for r in ref)) / len(ref)
+        ref_mean = np.mean([r[key] for r in ref])
+        ref_se = math.sqrt(sum(r[key + "_sigma"] ** 2 for r in ref)) / len(ref)
         for N in p1["Ns"][1:]:
             g = p1["groups"].get((N, I_nominal), [])
             if not g:
                 continue
-            mean = np.mean([r["mu"] for r in g])
-            se = math.sqrt(sum(r["sigma"] ** 2 for r in g)) / len(g)
+            mean = np.mean([r[key] for r in g])
+            se = math.sqrt(sum(r[key + "_sigma"] ** 2 for r in g)) / len(g)
             rows.append((I_nominal, N, mean - ref_mean, Z95 * math.hypot(se, ref_se), len(g), len(ref)))
     return rows
 
 
-def figure_eq5(p1):
+def figure_law(p1, paper, equation, label, fname):
+    """Data with the joint fit (left) and its residuals in units of the error (right), by N."""
+    key = p1["key"]
     fig, (ax, axr) = plt.subplots(1, 2, figsize=(10.5, 4.2))
     colours = dict(zip(p1["Ns"], plt.cm.viridis(np.linspace(0, 0.85, len(p1["Ns"])))))
     grid = np.logspace(math.log10(0.015), math.log10(0.1), 100)
     for N in p1["Ns"]:
         pts = [r for r in p1["steady"] if r["N"] == N]
-        ax.errorbar([r["I"] for r in pts], [r["mu"] for r in pts], yerr=[Z95 * r["sigma"] for r in pts], fmt="o",
-                    ms=4, color=colours[N], label=f"N = {N:g} ({len(pts)} runs)")
+        ax.errorbar([r["I"] for r in pts], [r[key] for r in pts], yerr=[Z95 * r[key + "_sigma"] for r in pts],
+                    fmt="o", ms=4, color=colours[N], label=f"N = {N:g} ({len(pts)} runs)")
         ax.plot(grid, eq5_at(grid, p1["params"], p1["level"][N]), "-", color=colours[N], lw=1)
         axr.plot([r["I"] * (1 + 0.03 * p1["level"][N]) for r in pts],
-                 [(r["mu"] - eq5_at(r["I"], p1["params"], p1["level"][N])) / r["sigma"] for r in pts], "o",
+                 [(r[key] - eq5_at(r["I"], p1["params"], p1["level"][N])) / r[key + "_sigma"] for r in pts], "o",
                  color=colours[N], label=f"N = {N:g}")
-    ax.plot(grid, PAPER_EQ5[0] + PAPER_EQ5[1] * grid ** PAPER_EQ5[2], "k--", lw=1, label="paper's Eq. 5")
+    ax.plot(grid, paper[0] + paper[1] * grid ** paper[2], "k--", lw=1, label=f"paper's {equation}")
     ax.set_xscale("log")
     ax.set_xlabel("I")
-    ax.set_ylabel("mu (RBC, measured)")
-    ax.set_title("RBC at equal N, H = 96, L = 48 (error bars 95%); lines: Eq. 5 + offset per N", fontsize=8)
+    ax.set_ylabel(label)
+    ax.set_title(f"RBC at equal N, H = 96, L = 48 (error bars 95%); lines: {equation} + offset per N", fontsize=8)
     ax.legend(fontsize=7)
     for y in (-2, 0, 2):
         axr.axhline(y, color="0.6", lw=0.8, ls="-" if y == 0 else ":")
@@ -190,7 +197,7 @@ def figure_eq5(p1):
     axr.set_title(f"residuals of the joint fit, chi2/dof = {p1['chi2'] / p1['dof']:.2f}", fontsize=8)
     axr.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(f"{FIGURES}/eq5_equal_N.png", dpi=120)
+    fig.savefig(f"{FIGURES}/{fname}", dpi=120)
     plt.close(fig)
 
 
@@ -207,38 +214,64 @@ def sbc_points():
     return pts
 
 
-def c_n_per_N(p1, sbc, draws=4000):
-    """c_N of Eq. 6 at each N against the same-N RBC law (Eq. 5 + the N's offset). Interval:
-    percentiles over draws of the RBC law's parameters from their covariance and of every SBC I
-    from its error; beside it the interval with the law held fixed (the SBC errors alone)."""
+def c_n_per_N(p1, sbc, draws=1000):
+    """c_N of Eq. 6 at each N against the same-N RBC law (Eq. 5 + the N's offset), and beside it
+    the model-free ratio I_SBC / I_RBC(mu) - 1 at each stress ratio. Interval: percentiles over
+    draws that refit the RBC law to the RBC runs' mu drawn from their errors and draw every SBC
+    I from its error, scaled by sqrt(chi2/dof) of the c_N fit where that exceeds 1 (the [stats]
+    misfit scaling); beside it the interval with the RBC law held fixed."""
     out = []
-    p, cov = p1["params"], p1["cov"]
-    draws_p = rng.multivariate_normal(p, cov, size=draws)
+    steady = p1["steady"]
+    I = np.array([r["I"] for r in steady])
+    mu = np.array([r["mu"] for r in steady])
+    sigma = np.array([r["mu_sigma"] for r in steady])
+    n_index = np.array([p1["level"][r["N"]] for r in steady])
+    refits = [eq5_offsets_fit(I, mu + sigma * rng.standard_normal(len(mu)), sigma, n_index, len(p1["Ns"]))[0]
+              for _ in range(draws)]
+    p = p1["params"]
     for N in p1["Ns"]:
         pts = [r for r in sbc if math.isclose(r["N"], N, rel_tol=1e-9)]
-        if len(pts) < 2:
-            out.append(dict(N=N, points=len(pts)))
-            continue
         k = p1["level"][N]
 
         def law(q):
             return (q[0] + (q[2 + k] if k > 0 else 0.0), q[1], q[2])
 
+        def ratios(q, data):
+            return [i / eq5_inverse(m, law(q)) - 1 for m, _, i, _ in data]
+
         data = [(r["mu"], N, r["I"], r["I_err"]) for r in pts]
+        row = dict(N=N, points=len(pts), per_mu=[])
+        if len(pts) < 2:
+            out.append(row)
+            continue
         best = fit_c_n(data, law(p), SBC_EXPONENT)
-        both, fixed = [], []
-        for q in draws_p:
-            noisy = [(m, n, i + e * rng.standard_normal(), e) for m, n, i, e in data]
+        inflate = math.sqrt(max(1.0, best[1]))
+        both, fixed, ratio_draws = [], [], []
+        for q in refits:
+            noisy = [(m, n, i + inflate * e * rng.standard_normal(), e) for m, n, i, e in data]
             c = fit_c_n(noisy, law(q), SBC_EXPONENT)
             if c:
                 both.append(c[0])
             c = fit_c_n(noisy, law(p), SBC_EXPONENT)
             if c:
                 fixed.append(c[0])
-        out.append(dict(N=N, points=len(pts), c=best[0], chi2=best[1], used=best[2],
-                        ci=np.percentile(both, [2.5, 97.5]), ci_fixed=np.percentile(fixed, [2.5, 97.5]),
-                        sources=sorted({r["source"] for r in pts})))
+            ratio_draws.append(ratios(q, noisy))
+        ratio_draws = np.array(ratio_draws)
+        best_ratios = ratios(p, data)
+        for j, (m, _, i, _) in enumerate(data):
+            lo, hi = np.nanpercentile(ratio_draws[:, j], [2.5, 97.5])
+            row["per_mu"].append((m, i, best_ratios[j], lo, hi, pts[j]["seed"]))
+        row.update(c=best[0], chi2=best[1], used=best[2], inflate=inflate, ci=np.percentile(both, [2.5, 97.5]),
+                   ci_fixed=np.percentile(fixed, [2.5, 97.5]), draws=len(both),
+                   sources=sorted({r["source"] for r in pts}))
+        out.append(row)
     return out
+
+
+def eq5_inverse(mu, law):
+    """I at which Eq. 5 (mu_qs, a, b) gives mu; NaN at or below mu_qs."""
+    mu_qs, a, b = law
+    return ((mu - mu_qs) / a) ** (1 / b) if mu > mu_qs and a > 0 else float("nan")
 
 
 def sign_text(row):
@@ -251,7 +284,7 @@ def sign_text(row):
 
 
 def figure_c_n(rows):
-    fig, ax = plt.subplots(figsize=(5.2, 3.8))
+    fig, (ax, axr) = plt.subplots(1, 2, figsize=(10.5, 3.9))
     done = [r for r in rows if "c" in r]
     if not done:
         ax.text(0.5, 0.5, "no N with 2 or more steady SBC runs yet", transform=ax.transAxes, ha="center")
@@ -269,6 +302,24 @@ def figure_c_n(rows):
     ax.set_ylabel("c_N (Eq. 6)")
     ax.set_title("c_N per N at equal N, H = 96", fontsize=9)
     ax.legend(fontsize=7)
+    colours = dict(zip(sorted({r["N"] for r in rows}, reverse=True), plt.cm.viridis(np.linspace(0, 0.85, len(rows)))))
+    for r in rows:
+        pts = r.get("per_mu", [])
+        if not pts:
+            continue
+        x = [m + 0.002 * (seed - 1.5) for m, _, _, _, _, seed in pts]
+        y = [q for _, _, q, _, _, _ in pts]
+        axr.errorbar(x, y, yerr=[[q - lo for _, _, q, lo, _, _ in pts], [hi - q for _, _, q, _, hi, _ in pts]], fmt="o",
+                     color=colours[r["N"]], capsize=2, label=f"N = {r['N']:g}")
+    grid = np.linspace(0.285, 0.365, 50)
+    for N in (1e-3, 1e-4):
+        axr.plot(grid, PAPER_CN[0] * N ** SBC_EXPONENT / (grid - PAPER_EQ5[0]), "--", color=colours.get(N, "k"), lw=1,
+                 label=f"paper's Eq. 6 at N = {N:g}")
+    axr.axhline(0, color="0.5", lw=0.8)
+    axr.set_xlabel("mu = tau / N (SBC)")
+    axr.set_ylabel("I_SBC / I_RBC(mu, N) - 1")
+    axr.set_title("SBC against the same-N RBC law, run by run (95%)", fontsize=9)
+    axr.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(f"{FIGURES}/c_N_per_N.png", dpi=120)
     plt.close(fig)
@@ -341,19 +392,20 @@ def cpu_hours(runs):
 
 def part1_text(p1, diffs):
     p, h = p1["params"], p1["half"]
+    q = p1["key"]  # mu (Eq. 5) or phi (Eq. 8)
     out = [f"{len(p1['steady'])} steady runs of {p1['planned']} planned ({p1['finished']} finished), "
            f"{len(p1['groups'])} (N, I) groups of 2 seeds; replicate scatter beyond the runs' own errors: "
-           f"{p1['scatter']:.4f} in mu ({p1['scatter_dof']} degrees of freedom).", "",
-           f"Joint fit mu = mu_qs + delta_N + a I^b over all {len(p1['steady'])} runs (delta = 0 at N = "
-           f"{REFERENCE_N:g}; chi2/dof = {p1['chi2'] / p1['dof']:.2f}, {p1['dof']} dof): mu_qs = {p[0]:.4f} ± {h[0]:.4f}, "
+           f"{p1['scatter']:.4f} in {q} ({p1['scatter_dof']} degrees of freedom).", "",
+           f"Joint fit {q} = {q}_qs + delta_N + a I^b over all {len(p1['steady'])} runs (delta = 0 at N = "
+           f"{REFERENCE_N:g}; chi2/dof = {p1['chi2'] / p1['dof']:.2f}, {p1['dof']} dof): {q}_qs = {p[0]:.4f} ± {h[0]:.4f}, "
            f"a = {p[1]:.3f} ± {h[1]:.3f}, b = {p[2]:.3f} ± {h[2]:.3f} (a and b are correlated and the I range "
            f"{min(p1['Is']):g} .. {max(p1['Is']):g} is narrow: the law is not meant beyond it).", "",
-           "| N | delta_N (mu offset from N = 1e-3) | 95% interval | verdict |", "|---|---|---|---|"]
+           f"| N | delta_N ({q} offset from N = 1e-3) | 95% interval | verdict |", "|---|---|---|---|"]
     for N in p1["Ns"][1:]:
         k = p1["level"][N]
         d, e = p[2 + k], h[2 + k]
         verdict = "differs from 0" if abs(d) > e else "consistent with 0"
-        out.append(f"| {N:g} | {d:+.4f} | [{d - e:+.4f}, {d + e:+.4f}] | {verdict} |")
+        out.append(f"| {N:g} | {d:+.5f} | [{d - e:+.5f}, {d + e:+.5f}] | {verdict} |")
     if len(p1["Ns"]) > 2:
         second = p1["Ns"][1]
         k2 = 2 + p1["level"][second]
@@ -362,11 +414,11 @@ def part1_text(p1, diffs):
             d = p[k] - p[k2]
             e = Z95 * math.sqrt(p1["cov"][k, k] + p1["cov"][k2, k2] - 2 * p1["cov"][k, k2])
             verdict = "differs from 0" if abs(d) > e else "consistent with 0"
-            out.append(f"| {N:g} against {second:g} | {d:+.4f} | [{d - e:+.4f}, {d + e:+.4f}] | {verdict} |")
+            out.append(f"| {N:g} against {second:g} | {d:+.5f} | [{d - e:+.5f}, {d + e:+.5f}] | {verdict} |")
     out += ["", "Model-free, the same: group means at matched I (2 seeds each):", "",
-            "| I | N | mu(N) - mu(1e-3) | 95% interval |", "|---|---|---|---|"]
+            f"| I | N | {q}(N) - {q}(1e-3) | 95% interval |", "|---|---|---|---|"]
     for I_nominal, N, d, e, _, _ in diffs:
-        out.append(f"| {I_nominal:g} | {N:g} | {d:+.4f} | [{d - e:+.4f}, {d + e:+.4f}] |")
+        out.append(f"| {I_nominal:g} | {N:g} | {d:+.5f} | [{d - e:+.5f}, {d + e:+.5f}] |")
     return out
 
 
@@ -375,11 +427,14 @@ def main():
     plan1, runs1 = load_part(PART1)
     plan2, runs2 = load_part(PART2)
     plan2b, runs2b = load_part(PART2B)
+    plan2r, runs2r = load_part(PART2_REST)
     plan3, runs3 = load_part(PART3)
     plan3b, runs3b = load_part(PART3B)
     p1 = part1(runs1, plan1)
     diffs = matched_differences(p1)
-    figure_eq5(p1)
+    figure_law(p1, PAPER_EQ5, "Eq. 5", "mu (RBC, measured)", "eq5_equal_N.png")
+    p8 = part1(runs1, plan1, "phi")
+    figure_law(p8, PAPER_EQ8, "Eq. 8", "porosity (RBC, measured)", "eq8_equal_N.png")
     sbc = sbc_points()
     cn_rows = c_n_per_N(p1, sbc)
     figure_c_n(cn_rows)
@@ -393,11 +448,15 @@ def main():
            "steady by the steady-state test (up to 36 strains). Every run and its state: data/campaign3/report.md.",
            "", "### Eq. 5 at equal N (part 1; figure docs/figures/campaign3/eq5_equal_N.png)", ""]
     out += part1_text(p1, diffs)
+    out += ["", "### Eq. 8 at equal N (part 1; figure docs/figures/campaign3/eq8_equal_N.png)", "",
+            "The porosity of the same runs (the layer's, walls excluded), fitted the same way:", ""]
+    out += part1_text(p8, matched_differences(p8))
     out += ["", "### c_N per N against the same-N RBC law (figure docs/figures/campaign3/c_N_per_N.png)", "",
             f"Eq. 6 as gouge fits it, I = I0(mu) (1 + c_N N^{SBC_EXPONENT} / (mu - mu_qs(N))), I0 the inverse of "
             "the same-N law above, over the steady SBC runs at mu = 0.29 .. 0.36 (I within the RBC runs' range). "
-            "Interval: 95% of 4000 draws of the RBC law's parameters (covariance) and of each SBC I (its error); "
-            "beside it the interval with the RBC law fixed.", "",
+            "Interval: 95% of 1000 draws, each refitting the RBC law to the RBC runs' mu drawn from their errors and "
+            "drawing each SBC I from its error (scaled by sqrt(chi2/dof) where that exceeds 1); beside it the interval "
+            "with the RBC law held fixed.", "",
             "| N | SBC runs (source) | c_N | 95% interval | RBC law fixed | chi2/dof | sign |", "|---|---|---|---|---|---|---|"]
     for row in cn_rows:
         if "c" not in row:
@@ -406,6 +465,12 @@ def main():
         out.append(f"| {row['N']:g} | {row['used']} ({', '.join(row['sources'])}) | {row['c']:+.3f} | "
                    f"[{row['ci'][0]:+.3f}, {row['ci'][1]:+.3f}] | [{row['ci_fixed'][0]:+.3f}, {row['ci_fixed'][1]:+.3f}] "
                    f"| {row['chi2']:.2f} | {sign_text(row)} |")
+    out += ["", "Model-free, point by point: I_SBC / I_RBC(mu, N) - 1, the SBC run's I over the same-N RBC law's I at "
+            "its stress ratio (> 0: SBC flows faster than RBC at equal mu and N), with the same draws' 95% interval:",
+            "", "| N | mu | seed | I (SBC) | I_SBC / I_RBC - 1 | 95% interval |", "|---|---|---|---|---|---|"]
+    for row in cn_rows:
+        for m, i, r, lo, hi, seed in row.get("per_mu", []):
+            out.append(f"| {row['N']:g} | {m:.2f} | {seed} | {i:.4g} | {r:+.3f} | [{lo:+.3f}, {hi:+.3f}] |")
     out += ["", f"Paper: c_N = {PAPER_CN[0]} ± {PAPER_CN[1]}, one value for every N. The earlier SBC runs at "
             "H = 96 (data/sbc_H96, one seed each, the earlier preparation) are not used: 19 of their 20 are "
             "transient by the steady-state test.", "",
@@ -432,7 +497,7 @@ def main():
             "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours spent (finished runs) |", "|---|---|---|"]
     for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("2. SBC at small N", plan2, runs2),
-                             ("2b. SBC at the larger N", plan2b, runs2b),
+                             ("2, from rest", plan2r, runs2r), ("2b. SBC at the larger N", plan2b, runs2b),
                              ("3. Fig. 4 at H = 96", plan3, runs3), ("3b. Fig. 4 from a flowing start", plan3b, runs3b)):
         out.append(f"| {name} | {sum(finished(r) for r in runs.values())} / {len(plan)} | {cpu_hours(runs):.2f} |")
     out += ["", "<!-- campaign3:end -->", ""]
@@ -444,6 +509,8 @@ def main():
                                                        ("run.seed", "")]),
             ("Part 2, SBC at small N", plan2, runs2, [("loading.normal_stress", ""), ("loading.stress_ratio", ""),
                                                        ("run.seed", "")]),
+            ("Part 2, from rest", plan2r, runs2r, [("loading.normal_stress", ""), ("loading.stress_ratio", ""),
+                                                    ("run.seed", "")]),
             ("Part 2b, SBC at the larger N", plan2b, runs2b, [("loading.normal_stress", ""),
                                                                ("loading.stress_ratio", ""), ("run.seed", "")]),
             ("Part 3, Fig. 4 at H = 96 from rest", plan3, runs3, [("loading.stress_ratio", ""), ("run.seed", "")]),

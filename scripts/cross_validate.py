@@ -7,7 +7,8 @@ Splits (data/campaign3/rbc_equal_N: 24 steady RBC runs, H = 96, L = 48, N = 1e-6
 I = 0.02, 0.04, 0.075, two seeds each; plus the other steady runs in data/):
   fit_N1e-3      fit on N = 1e-3, predict N = 1e-4, 1e-5, 1e-6
   leave_N_out    four folds: fit on three N, predict the fourth
-  rbc_to_other   fit on all 24, predict the other steady runs in data/ (rbc_H96, sbc_H96)
+  rbc_to_other   fit on all 24, predict the other steady runs in data/ (rbc_H96, sbc_H96, and
+                 campaign 3's SBC runs)
 Runs are placed by their scenes' nominal H and I (what `--model auto` sees). Metrics per predicted run: the profile RMS of v/V (compare's), the relative error of mu (RBC)
 or I (SBC). Writes data/calibration/cross_validation.csv (one row per split, run and model),
 data/model_accuracy.toml (per regime and model: median errors and their run counts, what
@@ -148,7 +149,8 @@ def median(values):
 def main():
     os.chdir(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
     base = steady_runs("data/campaign3/rbc_equal_N/*.h5")
-    others = steady_runs("data/rbc_H96/runs_*/*.h5") + steady_runs("data/sbc_H96/runs/*.h5")
+    others = (steady_runs("data/rbc_H96/runs_*/*.h5") + steady_runs("data/sbc_H96/runs/*.h5")
+              + steady_runs("data/campaign3/sbc_high_N/*.h5") + steady_runs("data/campaign3/sbc_small_N/*.h5"))
     rows, fits = [], []
     with tempfile.TemporaryDirectory() as tmp:
         laws = os.path.join(tmp, "fit.toml")
@@ -192,7 +194,8 @@ def write_accuracy(rows):
              "# (spanning the runs' nominal H and I, RBC loading.inertial_number, SBC Eq. 5 at the stress",
              "# ratio, and their measured ones, at which `gouge compare` drives the continuum; ngf_fitted: the parameters of",
              "# data/calibration/ngf_fit.toml). Cost rank: local < ngf_default = ngf_fitted < localizing.",
-             "# Regimes: rbc_slow (RBC, I < 0.03), rbc_fast (RBC, I >= 0.03), sbc."]
+             "# Regimes: rbc_slow (RBC, I < 0.03), rbc_fast (RBC, I >= 0.03), sbc; a scene gets the entries",
+             "# of its loading whose range holds it (its I's regime first, where two do)."]
     for reg in ["rbc_slow", "rbc_fast", "sbc"]:
         for model in MODELS:
             sel = [r for r in rows if regime(r) == reg and r["model"] == model]
@@ -206,8 +209,10 @@ def write_accuracy(rows):
             inertial = [float(r[k]) for r in sel for k in ("I", "I_measured")]
             lines += ["", f"[{reg}.{model}]", f"quantity_error = {q:.5f}", f"profile_rms = {p:.5f}",
                       f"predictions = {n}", f"runs = {len({r['run'] for r in sel})}",
-                      f"thickness = [{min(hs):.4g}, {max(hs):.4g}]",
-                      f"inertial_number = [{min(inertial):.4g}, {max(inertial):.4g}]"]
+                      # exact (repr), not rounded: a range's end is a run's own value, and a
+                      # comparison with that run must find itself inside
+                      f"thickness = [{min(hs)!r}, {max(hs)!r}]",
+                      f"inertial_number = [{min(inertial)!r}, {max(inertial)!r}]"]
     with open("data/model_accuracy.toml", "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -220,16 +225,19 @@ def write_doc(rows, fits):
            "every held-out run with each model. Median over the held-out runs (n: how many); mu error",
            "for RBC, I error for SBC; profile RMS of v/V. Rows per run: data/calibration/cross_validation.csv.",
            "", "| split | model | n | median mu or I error | median profile RMS |", "|---|---|---|---|---|"]
-    for split in ["fit_N1e-3", "leave_N_out", "rbc_to_other"]:
+    # rbc_to_other by loading: fitted on RBC only, predicting other RBC runs and SBC runs
+    for split, mode, label in [("fit_N1e-3", None, "fit_N1e-3"), ("leave_N_out", None, "leave_N_out"),
+                               ("rbc_to_other", "rate", "rbc_to_other, RBC"),
+                               ("rbc_to_other", "stress", "rbc_to_other, SBC")]:
         for model in MODELS:
-            sel = [r for r in rows if r["split"] == split and r["model"] == model]
+            sel = [r for r in rows if r["split"] == split and r["model"] == model and mode in (None, r["mode"])]
             if not sel:
                 continue
             q, n = median(r["quantity_error"] for r in sel)
             p, _ = median(r["profile_rms"] for r in sel)
             failed = sum(1 for r in sel if r["profile_rms"] == "failed")
             note = f" ({failed} failed)" if failed else ""
-            out.append(f"| {split} | {model} | {n}{note} | {q:.4f} | {p:.4f} |")
+            out.append(f"| {label} | {model} | {n}{note} | {q:.4f} | {p:.4f} |")
     out += ["", "The fits (parameters with their misfit-scaled 95% intervals, chi2/dof, cost):", ""]
     for name, n, text in fits:
         out.append(f"- {name}, {n} training runs: `{text}`")

@@ -42,6 +42,7 @@ add_executable(continuum_tests
   continuum/transient_solver_test.cpp
   continuum/steady_reference_test.cpp
   continuum/linear_algebra_test.cpp
+  continuum/vector_pow_test.cpp
 )
 target_link_libraries(continuum_tests PRIVATE gouge_continuum SUNDIALS::nvecserial_shared
   SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared GTest::gtest_main)

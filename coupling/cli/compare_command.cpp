@@ -48,6 +48,7 @@ Comparison compare(const CompareOptions& o) {
   const ContinuumRun model = run_continuum(scene, kind, false);
   if (model.state == "failed") throw std::runtime_error("continuum solve failed: " + model.profile.message);
   c.model = continuum::to_string(model.model);
+  c.model_reason = model.reason;
   const auto& p = model.profile;
   // Profiles in y/H and v/V.
   const double V_ref = ref.get("wall_velocity"), V_model = p.wall_velocity;
@@ -104,6 +105,7 @@ Comparison compare(const CompareOptions& o) {
 int run_compare(const CompareOptions& o) {
   const Comparison c = compare(o);
   std::printf("compare %s against %s:\n", o.input.c_str(), c.model.c_str());
+  if (c.model_reason != "requested") std::printf("  model chosen by auto: %s\n", c.model_reason.c_str());
   std::printf("  velocity profile: RMS(v/V) difference %.4f over %zu slabs, largest at y/H = %.3f\n", c.profile_rms,
               c.profile_points, c.profile_worst_y);
   const char* wall_name[2] = {"bottom", "top"};
@@ -132,6 +134,7 @@ int run_compare(const CompareOptions& o) {
       io::H5Handle g = io::create_group(file, "comparison");
       io::write_attribute(g, "reference", o.input);
       io::write_attribute(g, "model", c.model);
+      io::write_attribute(g, "model_reason", c.model_reason);
       io::write_attribute(g, "profile_rms", c.profile_rms);
       io::write_attribute(g, "profile_worst_y", c.profile_worst_y);
       io::write_attribute(g, "tail_reference_bottom", c.reference_tail[0].length);

@@ -30,6 +30,7 @@ struct Comparison {
   double reference_banded_fraction = -1;  ///< DEM snapshots (-1: none)
   double reference_cpu = 0, model_cpu = 0;
   std::string model;
+  std::string model_reason;  ///< why this model: "requested", or auto's evidence
 };
 
 Comparison compare(const CompareOptions& options);

@@ -73,13 +73,23 @@ std::string evidence_regime(bool rate_controlled, double inertial_number) {
 std::optional<EvidenceChoice> choose_by_evidence(const std::vector<ModelEvidence>& table, bool rate_controlled,
                                                  double inertial_number, double thickness, double accuracy,
                                                  double profile_accuracy) {
-  const std::string regime = evidence_regime(rate_controlled, inertial_number);
+  // Entries of the scene's loading (RBC: rbc_slow or rbc_fast; SBC: sbc) whose measured range
+  // holds it. The ranges are where the evidence is, so they decide: a scene at I = 0.0298 lies in
+  // rbc_fast's range when that regime's runs reached it, though 0.03 splits the regimes' names.
+  // Where ranges of two regimes hold it, the regime its I names is taken.
+  const std::string named = evidence_regime(rate_controlled, inertial_number);
   std::vector<const ModelEvidence*> usable;
   for (const ModelEvidence& e : table)
-    if (e.regime == regime && e.predictions > 0 && thickness >= e.thickness_min && thickness <= e.thickness_max &&
-        inertial_number >= e.inertial_min && inertial_number <= e.inertial_max)
+    if ((e.regime == "sbc") == !rate_controlled && e.predictions > 0 && thickness >= e.thickness_min &&
+        thickness <= e.thickness_max && inertial_number >= e.inertial_min && inertial_number <= e.inertial_max)
       usable.push_back(&e);
   if (usable.empty()) return std::nullopt;
+  const bool named_holds =
+      std::any_of(usable.begin(), usable.end(), [&](const ModelEvidence* e) { return e->regime == named; });
+  const std::string regime = named_holds ? named : usable.front()->regime;
+  usable.erase(
+      std::remove_if(usable.begin(), usable.end(), [&](const ModelEvidence* e) { return e->regime != regime; }),
+      usable.end());
   std::sort(usable.begin(), usable.end(),
             [](const ModelEvidence* a, const ModelEvidence* b) { return cost_rank(a->model) < cost_rank(b->model); });
   EvidenceChoice c;

@@ -34,9 +34,10 @@ struct EvidenceChoice {
   std::string reason;  ///< the evidence used, for the result's model_reason
 };
 
-/// The choice for a scene (regime from rate and I, thickness H), or none when no entry's
-/// measured range holds the scene: the cheapest model within both `accuracy` (mu or I,
-/// relative) and `profile_accuracy` (RMS of v/V); where none is, the one nearest its targets.
+/// The choice for a scene (RBC or SBC, I, thickness H), or none when no entry of its loading
+/// holds the scene in its measured range (the regime its I names first, where two do): the
+/// cheapest model within both `accuracy` (mu or I, relative) and `profile_accuracy` (RMS of
+/// v/V); where none is, the one nearest its targets.
 std::optional<EvidenceChoice> choose_by_evidence(const std::vector<ModelEvidence>& table, bool rate_controlled,
                                                  double inertial_number, double thickness, double accuracy,
                                                  double profile_accuracy);

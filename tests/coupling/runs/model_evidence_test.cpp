@@ -55,6 +55,25 @@ TEST(ModelEvidence, NoChoiceOutsideTheMeasuredRange) {
   EXPECT_FALSE(choose_by_evidence(table(), false, 0.05, 100, 0.02, 1.0));  // SBC: no entry
 }
 
+TEST(ModelEvidence, TheMeasuredRangeDecidesNotTheRegimeSplit) {
+  // rbc_fast's runs reached I = 0.0297 (a nominal 0.03 run, measured on its dilated layer): a
+  // scene at 0.0298, below the 0.03 that names the regimes, gets rbc_fast's evidence; at 0.0296
+  // none holds it. A regime whose range also holds it and whose name fits wins.
+  std::vector<ModelEvidence> t = table();
+  for (ModelEvidence& e : t) e.inertial_min = 0.0297;
+  const auto c = choose_by_evidence(t, true, 0.0298, 100, 0.02, 1.0);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->model, "local");
+  EXPECT_NE(c->reason.find("rbc_fast"), std::string::npos) << c->reason;
+  EXPECT_FALSE(choose_by_evidence(t, true, 0.0296, 100, 0.02, 1.0));
+  for (auto [model, error] : {std::pair<const char*, double>{"local", 0.03}, {"ngf_fitted", 0.012}})
+    t.push_back({"rbc_slow", model, error, 0.01, 20, 10, 90, 110, 0.001, 0.0299});
+  const auto slow = choose_by_evidence(t, true, 0.0298, 100, 0.02, 1.0);
+  ASSERT_TRUE(slow);
+  EXPECT_EQ(slow->model, "ngf_fitted");  // rbc_slow's evidence: local 3% misses 2%
+  EXPECT_NE(slow->reason.find("rbc_slow"), std::string::npos) << slow->reason;
+}
+
 TEST(ModelEvidence, AutoReadsTheCommittedTableInsideItsRange) {
   const std::vector<ModelEvidence> committed = load_model_evidence(GOUGE_SOURCE_DIR "/data/model_accuracy.toml");
   ASSERT_FALSE(committed.empty());
