@@ -229,11 +229,12 @@ void step(System& s, ContactRecord* record) {
 ThreadChoice fastest_thread_count(const System& s, int max_threads, std::uint64_t trial_steps) {
   ThreadChoice choice;
   const int top = std::max(1, std::min(max_threads, omp_get_num_procs()));
-  // ~5e6 particle-steps per trial and count (a fraction of a second), at least 50 steps.
+  // ~2e6 particle-steps per trial and count (0.05-0.1 s here, ~1% of a strain-1 run of 4.8k
+  // grains; the counts it separates differ by 1.4-1.9x), at least 50 steps.
   choice.trial_steps =
       trial_steps
           ? trial_steps
-          : std::max<std::uint64_t>(50, static_cast<std::uint64_t>(5e6 / std::max<std::size_t>(1, s.grains.size())));
+          : std::max<std::uint64_t>(50, static_cast<std::uint64_t>(2e6 / std::max<std::size_t>(1, s.grains.size())));
   double best = 0.0;
   for (int t = 1; t <= top; ++t) {
     System trial = s;

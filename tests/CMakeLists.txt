@@ -51,6 +51,7 @@ add_test(NAME cli_resume_extends COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/re
 add_test(NAME cli_stop_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stop_signal.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_resume_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_threads.sh $<TARGET_FILE:gouge>)
+add_test(NAME cli_threads_auto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads_auto.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_stability_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stability_quick.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_h5py_interop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/h5py_interop.sh $<TARGET_FILE:gouge>)
 add_test(NAME cli_dilating_profile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dilating_profile.sh $<TARGET_FILE:gouge>)

@@ -167,6 +167,7 @@ int run_dem(const DemOptions& o) {
   std::optional<StopSignals> signals;
   if (o.stop_on_signals && o.engine == "gouge") signals.emplace();
   dem::ShearRun run;
+  std::optional<dem::ThreadChoice> auto_threads;
   if (o.resume && std::filesystem::exists(checkpoint)) {
     std::string stored;
     run = io::load_checkpoint(checkpoint, stored);
@@ -234,13 +235,22 @@ int run_dem(const DemOptions& o) {
                      prep.dense_porosity);
       io::save_sample(sample_path, sample);
     }
-    run = dem::start_shear(scene.dem, std::move(sample), threads);
+    // --threads auto decides on the adopted sample, before the settling under N: the whole
+    // run then steps on the chosen count, settling included, and computes what a run given
+    // that count computes, bit for bit.
+    if (o.threads == 0 && o.engine == "gouge") {
+      dem::System probe = dem::adopt_sample(scene.dem, sample, 1);
+      probe.workspace.kernel = kernel;
+      auto_threads = dem::fastest_thread_count(probe);
+    }
+    run = dem::start_shear(scene.dem, std::move(sample), auto_threads ? auto_threads->threads : threads);
   }
   if (o.engine == "lammps") return run_with_lammps(o, toml, run);
   run.system.workspace.kernel = kernel;
   if (o.threads == 0) {
-    const dem::ThreadChoice choice = dem::fastest_thread_count(run.system);
-    dem::use_threads(run.system, choice.threads);
+    if (!auto_threads) auto_threads = dem::fastest_thread_count(run.system);  // a resumed run: its own state
+    const dem::ThreadChoice& choice = *auto_threads;
+    if (run.system.threads != choice.threads) dem::use_threads(run.system, choice.threads);
     std::fprintf(stderr, "threads auto: %d (trial of %llu steps on this run's state:", choice.threads,
                  static_cast<unsigned long long>(choice.trial_steps));
     for (std::size_t k = 0; k < choice.rates.size(); ++k)
