@@ -364,14 +364,13 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
     const double* u = data(y);
     double height = 0, mass = 0, momentum = 0, phi_sum = 0, phi_height = 0;
     std::vector<double> v_centre(n);
-    double v_below = 0, y_base = 0;
+    double v_below = 0;
     for (int j = 0; j < n; ++j) {
       const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
       v_centre[j] = 0.5 * (v_below + u[fields * j + at_v]);
       v_below = u[fields * j + at_v];
       mass += p.solid;
       momentum += p.solid * v_centre[j];
-      y_base += h;
       height += h;
       phi_sum += phi * h;
       phi_height += h;

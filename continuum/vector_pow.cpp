@@ -5,8 +5,9 @@
 #if defined(GOUGE_LIBMVEC) && defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define GOUGE_VECTOR_POW 1
-// glibc's AVX-512 pow (libmvec; the vector ABI's name for pow over 8 doubles).
-extern "C" __m512d _ZGVeN8vv_pow(__m512d, __m512d);
+// glibc's AVX-512 pow (libmvec; the vector ABI's name for pow over 8 doubles), declared with
+// the target it needs so that compilers for the baseline ISA pass its arguments in zmm registers.
+extern "C" __attribute__((target("avx512f"))) __m512d _ZGVeN8vv_pow(__m512d, __m512d);
 #endif
 
 namespace gouge::continuum {
