@@ -2,7 +2,10 @@
 
 #include <cmath>
 
-#if defined(GOUGE_LIBMVEC) && defined(__x86_64__) && defined(__GNUC__)
+// GCC only: clang 14's calls to this vector-ABI function came back wrong (1.0 for every value)
+// at -O0 and under the sanitizers, right at -O1 and up; clang builds (the sanitizer builds of
+// scripts/sanitize.sh) take std::pow.
+#if defined(GOUGE_LIBMVEC) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #include <immintrin.h>
 #define GOUGE_VECTOR_POW 1
 // glibc's AVX-512 pow (libmvec; the vector ABI's name for pow over 8 doubles), declared with

@@ -489,8 +489,9 @@ def main():
     if flowing:
         reasons = sorted({r["result"].summary.get("state_reason", "").split(" (")[0] for r in flowing
                           if r["state"] == "transient"})
-        out += ["", f"The {len(flowing)} runs that did not stop ran {min(r['strain'] for r in flowing):.1f} to "
-                f"{max(r['strain'] for r in flowing):.1f} strains; {sum(r['state'] == 'transient' for r in flowing)} "
+        lo, hi = min(r["strain"] for r in flowing), max(r["strain"] for r in flowing)
+        span = f"{lo:.1f} strains each" if f"{lo:.1f}" == f"{hi:.1f}" else f"{lo:.1f} to {hi:.1f} strains"
+        out += ["", f"The {len(flowing)} runs that did not stop ran {span}; {sum(r['state'] == 'transient' for r in flowing)} "
                 "of them are transient by the steady-state test (" + "; ".join(reasons) + ")."]
     out += ["", f"Part 3b (the same scenes from I = 1e-2, seeds 1 and 2): {sum(finished(r) for r in runs3b.values())} of "
             f"{len(plan3b)} runs finished.", "",
