@@ -363,9 +363,10 @@ def figure_fig4(h96, h48):
                     fmt="o-", color=colour, capsize=3, label=label + f", {rows[0]['n'] if rows else 0} seeds per mu")
     ax.set_xlabel("mu = tau / N applied (SBC, N = 1e-3, from rest)")
     ax.set_ylabel("fraction of samples that stop")
-    ax.set_ylim(-0.05, 1.05)
+    ax.set_ylim(-0.05, 1.3)
+    ax.set_yticks([0, 0.2, 0.4, 0.6, 0.8, 1.0])
     ax.set_title("Fig. 4: sample-dependent yield (95% Wilson intervals)", fontsize=9)
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     fig.savefig(f"{FIGURES}/fig4_fraction_stopped.png", dpi=120)
     plt.close(fig)
@@ -378,16 +379,20 @@ def run_rows(plan, runs, keys):
     for i, p in enumerate(plan):
         head = f"| scene{i} | " + " | ".join(f"{p[k]:g}" for k, _ in keys) + " | "
         r = runs.get(i)
-        if r is None or not finished(r):
-            rows.append(head + ("not run" if r is None else "running") + " | | | | | |")
+        if r is None:
+            rows.append(head + "not run | | | | | |")
+            continue
+        if not finished(r):  # its result file as of its last checkpoint
+            rows.append(head + f"running (checkpointed) | {r['strain']:.2f} | {r['I']:.4g} | | | {r['cpu']:.0f} |")
             continue
         rows.append(head + f"{r['state']} | {r['strain']:.2f} | {r['I']:.4g} | {r['mu']:.4f} ± {r['mu_err']:.4f} | "
                     f"{r['phi']:.4f} | {r['cpu']:.0f} |")
     return rows
 
 
-def cpu_hours(runs):
-    return sum(r["cpu"] for r in runs.values() if finished(r) and np.isfinite(r["cpu"])) / 3600
+def cpu_hours(runs, done=True):
+    """CPU hours in the finished runs (done) or, from their partial result files, the others."""
+    return sum(r["cpu"] for r in runs.values() if finished(r) == done and np.isfinite(r["cpu"])) / 3600
 
 
 def part1_text(p1, diffs):
@@ -496,11 +501,13 @@ def main():
     out += ["", f"Part 3b (the same scenes from I = 1e-2, seeds 1 and 2): {sum(finished(r) for r in runs3b.values())} of "
             f"{len(plan3b)} runs finished.", "",
             "### Cost and what still runs", "",
-            "| part | runs finished / planned | CPU hours spent (finished runs) |", "|---|---|---|"]
+            "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
+            "|---|---|---|---|"]
     for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("2. SBC at small N", plan2, runs2),
                              ("2, from rest", plan2r, runs2r), ("2b. SBC at the larger N", plan2b, runs2b),
                              ("3. Fig. 4 at H = 96", plan3, runs3), ("3b. Fig. 4 from a flowing start", plan3b, runs3b)):
-        out.append(f"| {name} | {sum(finished(r) for r in runs.values())} / {len(plan)} | {cpu_hours(runs):.2f} |")
+        out.append(f"| {name} | {sum(finished(r) for r in runs.values())} / {len(plan)} | {cpu_hours(runs):.2f} | "
+                   f"{cpu_hours(runs, done=False):.2f} |")
     out += ["", "<!-- campaign3:end -->", ""]
     replace_section("docs/validation.md", "campaign3", "\n".join(out), anchor="## Cross-validation")
 
