@@ -498,9 +498,16 @@ def main():
         span = f"{lo:.1f} strains each" if f"{lo:.1f}" == f"{hi:.1f}" else f"{lo:.1f} to {hi:.1f} strains"
         out += ["", f"The {len(flowing)} runs that did not stop ran {span}; {sum(r['state'] == 'transient' for r in flowing)} "
                 "of them are transient by the steady-state test (" + "; ".join(reasons) + ")."]
-    out += ["", f"Part 3b (the same scenes from I = 1e-2, seeds 1 and 2): {sum(finished(r) for r in runs3b.values())} of "
-            f"{len(plan3b)} runs finished.", "",
-            "### Cost and what still runs", "",
+    out += ["", f"Part 3b, the same scenes started flowing (I = 1e-2) for seeds 1 and 2: "
+            f"{sum(finished(r) for r in runs3b.values())} of {len(plan3b)} runs finished. Does the answer depend on the "
+            "start?", "", "| mu | seed | from rest: state (I) | from I = 1e-2: state (I) |", "|---|---|---|---|"]
+    rest = {(r["mu"], r["seed"]): r for r in runs3.values() if finished(r)}
+    for r in sorted((r for r in runs3b.values()), key=lambda q: (q["mu"], q["seed"])):
+        a = rest.get((r["mu"], r["seed"]))
+        left = f"{a['state']} ({a['I']:.3g})" if a else "not run"
+        right = f"{r['state']} ({r['I']:.3g})" if finished(r) else f"running (strain {r['strain']:.2f})"
+        out.append(f"| {r['mu']:.2f} | {r['seed']} | {left} | {right} |")
+    out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
             "|---|---|---|---|"]
     for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("2. SBC at small N", plan2, runs2),
