@@ -143,9 +143,14 @@ def figure_law(runs, law, key, label, fname, equation, paper_law):
         for a in (ax, inset):
             a.errorbar(x, y, e, fmt=markers.get(N, "^"), ms=4, capsize=2, label=f"N = {N:.0e} ({len(sel)} runs)")
     grid = np.logspace(-4, -1, 100)
+    # A law the steady runs do not resolve is not in the fit file's [laws]: no gouge curve then.
+    resolved = all(f"{key}_{p}" in law for p in ("qs", "a", "b"))
     for a in (ax, inset):
         a.plot(grid, equation(grid, paper_law), "k--", lw=1, label=f"{label}, paper")
-        a.plot(grid, equation(grid, law), "r-", lw=1, label=f"{label}, gouge fit (both N)")
+        if resolved:
+            a.plot(grid, equation(grid, law), "r-", lw=1, label=f"{label}, gouge fit (both N)")
+    if not resolved:
+        ax.set_title(f"{label}: not resolved by the steady runs (no gouge fit drawn)", fontsize=8)
     ax.set_xscale("log")
     ax.set(xlabel="inertial number I", ylabel=key.replace("mu", "friction mu").replace("phi", "porosity phi"),
            xlim=(6e-5, 0.15))
@@ -186,9 +191,11 @@ def figure_band_porosity(runs, law, excess):
     ax.plot(I, [r["loc"]["porosity_inside"] for r in sel], "*", ms=7, label="inside fast zones")
     ax.plot(I, [r["loc"]["porosity_outside"] for r in sel], "o", mfc="none", label="outside fast zones")
     grid = np.logspace(-4, -1, 100)
-    ax.plot(grid, eq8(grid, law), "k--", lw=1, label="Eq. 8, gouge fit")
-    ax.axhline(law["phi_qs"] + excess, color="r", lw=1,
-               label=f"phi_c = phi_qs + {excess:.4f} (gouge fit)")
+    if all(k in law for k in ("phi_qs", "phi_a", "phi_b")):
+        ax.plot(grid, eq8(grid, law), "k--", lw=1, label="Eq. 8, gouge fit")
+        ax.axhline(law["phi_qs"] + excess, color="r", lw=1, label=f"phi_c = phi_qs + {excess:.4f} (gouge fit)")
+    ax.axvline(6.75e-3, color="0.4", lw=1, ls=":", label="I_c = 6.75e-3 (the paper's laws, Eq. 11-12)")
+    ax.axvline(1e-3, color="0.4", lw=1, ls="-.", label="I = 1e-3 (the band runs of Sect. 6 below it)")
     ax.set_xscale("log")
     ax.set(xlabel="inertial number I", ylabel="porosity", xlim=(6e-5, 0.15))
     ax.legend(fontsize=7)
@@ -206,11 +213,17 @@ def figure_regime(runs, ic):
         right.plot([r["I"] for r in sel], [r["com_spread"] for r in sel], m, ms=size, mfc="none", label=label)
     for ax in (left, right):
         ax.set_xscale("log")
-        ax.axvline(ic, color="r", lw=1, label=f"I_c = {ic:.2g} (gouge fit)")
+        if ic > 0:
+            ax.axvline(ic, color="r", lw=1, label=f"I_c = {ic:.2g} (gouge fit)")
+        else:  # Eq. 8 or the excess not resolved: the paper's laws' I_c instead
+            ax.axvline(PAPER_IC[0], color="r", lw=1, ls="--", label=f"I_c = {PAPER_IC[0]:.2g} (the paper's; gouge's not fitted)")
         ax.set_xlabel("inertial number I")
         ax.set_xlim(6e-5, 0.15)
         ax.legend(fontsize=7)
-    left.set(ylabel="share of frames banded", ylim=(-0.03, 1.03),
+    left.axhline(0.8, color="0.4", lw=0.8, ls=":", label="targets: >= 0.8 below I = 1e-3, <= 0.1 from 1e-2")
+    left.axhline(0.1, color="0.4", lw=0.8, ls=":")
+    left.legend(fontsize=7, loc="upper right")
+    left.set(ylabel="share of frames banded", ylim=(-0.03, 1.4), yticks=[0, 0.2, 0.4, 0.6, 0.8, 1.0],
              title="80% of the jump within 0.6 H, below the null")
     right.set(ylabel="std of COM velocity / V", title="COM velocity spread (2nd half of each run)")
     fig.tight_layout()
@@ -249,8 +262,12 @@ def section(runs, fit_all, fit_N3, ic_fit):
     ic, ic_ci = f.get("critical_inertial_number"), f.get("critical_inertial_number_ci95", [np.nan, np.nan])
     ic_verdict = "consistent" if ic_ci[0] <= PAPER_IC[0] + PAPER_IC[1] and ic_ci[1] >= PAPER_IC[0] - PAPER_IC[1] else \
         "differs"
-    lines.append(f"| I_c (Eq. 11) | 6e-3 +- 1e-3 | {ic:.3g} [{ic_ci[0]:.3g}, {ic_ci[1]:.3g}] | "
-                 f"{fit_N3['fit'].get('critical_inertial_number', np.nan):.3g} | {ic_verdict} |")
+    ic_n3 = fit_N3["fit"].get("critical_inertial_number")
+    if ic:  # 0 or absent: Eq. 8 or the excess not resolved
+        lines.append(f"| I_c (Eq. 11) | 6e-3 +- 1e-3 | {ic:.3g} [{ic_ci[0]:.3g}, {ic_ci[1]:.3g}] | "
+                     f"{f'{ic_n3:.3g}' if ic_n3 else 'not fitted'} | {ic_verdict} |")
+    else:
+        lines.append("| I_c (Eq. 11) | 6e-3 +- 1e-3 | not fitted | not fitted | not fitted |")
     lines += ["", f"Fit quality: chi2/dof {f['chi2_dof']:.2f} (friction) and {f['chi2_dof_porosity']:.2f} (porosity) "
               f"over both N; {fit_N3['fit']['chi2_dof']:.2f} and {fit_N3['fit']['chi2_dof_porosity']:.2f} at N = 1e-3 "
               "alone."]
