@@ -15,8 +15,17 @@ fail() { echo "FAIL: $*"; exit 1; }
 printf '[layer]\nlength = 24\nthickness = 12\n[loading]\nmode = "rate"\nnormal_stress = 1e-3\ninertial_number = 0.05\n[run]\nstrain = 0.3\nseed = 3\ntrajectory_every = 0.1\n' > "$dir/s.toml"
 "$gouge" dem "$dir/s.toml" -o "$dir/t.h5" --quiet > /dev/null 2>&1 || fail "gouge dem"
 [[ -f "$dir/t-traj.xdmf" ]] || fail "no XDMF beside the trajectory"
-timeout 300 xvfb-run -a pvpython "$source_dir/scripts/render_trajectory.py" "$dir/t-traj.xdmf" "$dir/t.png" \
-  > "$dir/out" 2>&1 || fail "pvpython: $(tail -5 "$dir/out")"
+# pvpython itself aborts now and then at start-up under a loaded machine (SIGABRT in its X
+# set-up, ~1 s in, before reading anything; once in several full test runs here): one retry,
+# the first failure printed.
+render() {
+  timeout 300 xvfb-run -a pvpython "$source_dir/scripts/render_trajectory.py" "$dir/t-traj.xdmf" "$dir/t.png" \
+    > "$dir/out" 2>&1
+}
+if ! render; then
+  echo "paraview_render: pvpython failed once, retrying: $(tail -3 "$dir/out")"
+  render || fail "pvpython: $(tail -5 "$dir/out")"
+fi
 frames=$(/usr/bin/python3 -c "import h5py, sys; print(h5py.File(sys.argv[1])['particles/all/position/value'].shape[0])" \
   "$dir/t-traj.h5") || fail "reading the H5MD frames"
 ((frames >= 3)) || fail "only $frames frames in the trajectory"
