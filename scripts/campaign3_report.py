@@ -12,9 +12,11 @@ Statistics (the conventions of `gouge fit`, coupling/analysis/fitting.hpp): each
 its own standard error (integrated autocorrelation time) plus, in quadrature, the pooled
 sample-to-sample scatter of the replicate runs (same scene, another seed) beyond what those
 errors explain; intervals are 95%, from the covariance scaled by max(1, chi2/dof)."""
+import itertools
 import math
 import os
 import sys
+import tomllib
 
 import matplotlib
 
@@ -53,9 +55,6 @@ def load_part(directory):
 
 def planned_grid(sweep):
     """Scenes of a [grid] sweep file in gouge sweep's order."""
-    import itertools
-    import tomllib
-
     with open(sweep, "rb") as f:
         plan = tomllib.load(f)
     if "zip" in plan:
