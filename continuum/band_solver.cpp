@@ -43,43 +43,71 @@ long band_factor(double** cols, long n, long upper, long lower, long storage_upp
   return cols[n - 1][storage_upper] == 0.0 ? n : 0;
 }
 
+void band_scaled_rows(double* const* cols, long n, long storage_upper, double* rows) {
+  const long width = storage_upper + 1;
+  for (long k = 0; k < n; ++k) {
+    double* row = rows + k * width;
+    const double inverse = 1.0 / cols[k][storage_upper];
+    row[0] = inverse;
+    for (long i = 1; i <= storage_upper; ++i)  // U(k, k + i) sits in column k + i, at storage row storage_upper - i
+      row[i] = k + i < n ? cols[k + i][storage_upper - i] * inverse : 0.0;
+  }
+}
+
 namespace {
 
-/// band_solve for a band known at compile time (the transient's): the same operations, the
-/// inner loops of fixed length away from the matrix's corners.
-template <long Lower, long StorageUpper>
-void band_solve_fixed(double* const* cols, long n, const long* pivot, double* b) {
-  for (long k = 0; k + 1 < n; ++k) {  // L y = P b
+/// L y = P b: the multipliers of column k (stored negated below its diagonal) added into the
+/// rows below, after the interchange of step k. For the transient's band (3 below) the four
+/// entries b_k .. b_k+3 the step touches are carried in registers from step to step, not
+/// through memory (the same operations in the same order).
+void forward_lower3(double* const* cols, long n, long storage_upper, const long* pivot, double* b) {
+  long k = 0;
+  if (n >= 4) {
+    double w0 = b[0], w1 = b[1], w2 = b[2], w3 = b[3];
+    for (; k + 3 <= n - 1; ++k) {
+      switch (pivot[k] - k) {  // the interchange of rows k and l
+        case 1:
+          std::swap(w0, w1);
+          break;
+        case 2:
+          std::swap(w0, w2);
+          break;
+        case 3:
+          std::swap(w0, w3);
+          break;
+        default:
+          break;
+      }
+      const double m = w0;
+      const double* diagonal = cols[k] + storage_upper;
+      w1 += m * diagonal[1];
+      w2 += m * diagonal[2];
+      w3 += m * diagonal[3];
+      b[k] = w0;
+      w0 = w1;
+      w1 = w2;
+      w2 = w3;
+      w3 = k + 4 < n ? b[k + 4] : 0.0;
+    }
+    b[k] = w0;
+    b[k + 1] = w1;
+    b[k + 2] = w2;
+  }
+  for (; k + 1 < n; ++k) {  // the last rows, where the band is cut by the matrix's corner
     const long l = pivot[k];
     const double m = b[l];
     if (l != k) {
       b[l] = b[k];
       b[k] = m;
     }
-    const double* diagonal = cols[k] + StorageUpper;
-    if (k + Lower <= n - 1) {
-      for (long i = 1; i <= Lower; ++i) b[k + i] += m * diagonal[i];
-    } else {
-      for (long i = k + 1; i <= n - 1; ++i) b[i] += m * diagonal[i - k];
-    }
-  }
-  for (long k = n - 1; k >= 0; --k) {  // U x = y
-    const double* diagonal = cols[k] + StorageUpper;
-    b[k] /= *diagonal;
-    const double m = -b[k];
-    if (k >= StorageUpper) {
-      for (long i = -StorageUpper; i < 0; ++i) b[k + i] += m * diagonal[i];
-    } else {
-      for (long i = 0; i < k; ++i) b[i] += m * diagonal[i - k];
-    }
+    const double* diagonal = cols[k] + storage_upper;
+    for (long i = k + 1; i <= std::min(n - 1, k + 3); ++i) b[i] += m * diagonal[i - k];
   }
 }
 
-}  // namespace
-
-void band_solve(double* const* cols, long n, long storage_upper, long lower, const long* pivot, double* b) {
-  if (lower == 3 && storage_upper == 9) return band_solve_fixed<3, 9>(cols, n, pivot, b);
-  for (long k = 0; k + 1 < n; ++k) {  // L y = P b
+void forward(double* const* cols, long n, long storage_upper, long lower, const long* pivot, double* b) {
+  if (lower == 3) return forward_lower3(cols, n, storage_upper, pivot, b);
+  for (long k = 0; k + 1 < n; ++k) {
     const long l = pivot[k];
     const double m = b[l];
     if (l != k) {
@@ -90,19 +118,53 @@ void band_solve(double* const* cols, long n, long storage_upper, long lower, con
     const long last_row = std::min(n - 1, k + lower);
     for (long i = k + 1; i <= last_row; ++i) b[i] += m * diagonal[i - k];
   }
-  for (long k = n - 1; k >= 0; --k) {  // U x = y
-    const double* diagonal = cols[k] + storage_upper;
-    const long first_row = std::max(0L, k - storage_upper);
-    b[k] /= *diagonal;
-    const double m = -b[k];
-    for (long i = first_row; i < k; ++i) b[i] += m * diagonal[i - k];
+}
+
+/// U x = y by rows, U's rows divided by their pivots (band_scaled_rows): x_k = y_k / u_kk -
+/// sum_i (u_k,k+i / u_kk) x_k+i, the terms of the farther unknowns first, so that the chain
+/// from x_k+1 to x_k is one multiply and one subtraction, x_k+1 held in a register.
+template <long StorageUpper>
+void backward_fixed(long n, const double* rows, double* b) {
+  constexpr long width = StorageUpper + 1;
+  double next = 0.0;  // x_{k+1}
+  for (long k = n - 1; k >= 0; --k) {
+    const double* row = rows + k * width;
+    double x = b[k] * row[0];
+    if (k + StorageUpper < n) {
+      for (long i = StorageUpper; i >= 2; --i) x -= row[i] * b[k + i];
+    } else {
+      for (long i = n - 1 - k; i >= 2; --i) x -= row[i] * b[k + i];
+    }
+    if (k + 1 < n) x -= row[1] * next;
+    b[k] = x;
+    next = x;
   }
+}
+
+void backward(long n, long storage_upper, const double* rows, double* b) {
+  if (storage_upper == 9) return backward_fixed<9>(n, rows, b);
+  const long width = storage_upper + 1;
+  for (long k = n - 1; k >= 0; --k) {
+    const double* row = rows + k * width;
+    double x = b[k] * row[0];
+    for (long i = std::min(storage_upper, n - 1 - k); i >= 1; --i) x -= row[i] * b[k + i];
+    b[k] = x;
+  }
+}
+
+}  // namespace
+
+void band_solve(double* const* cols, long n, long storage_upper, long lower, const long* pivot, const double* rows,
+                double* b) {
+  forward(cols, n, storage_upper, lower, pivot, b);
+  backward(n, storage_upper, rows, b);
 }
 
 namespace {
 
 struct Content {
   std::vector<long> pivot;
+  std::vector<double> rows;  // U's rows divided by their pivots (band_scaled_rows)
   long last_flag = 0;
 };
 
@@ -124,14 +186,18 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
   const long zero =
       band_factor(SM_COLS_B(a), SM_COLUMNS_B(a), SM_UBAND_B(a), SM_LBAND_B(a), SM_SUBAND_B(a), c->pivot.data());
   c->last_flag = zero;
-  return zero > 0 ? SUNLS_LUFACT_FAIL : 0;
+  if (zero > 0) return SUNLS_LUFACT_FAIL;
+  c->rows.resize(static_cast<std::size_t>(SM_COLUMNS_B(a) * (SM_SUBAND_B(a) + 1)));
+  band_scaled_rows(SM_COLS_B(a), SM_COLUMNS_B(a), SM_SUBAND_B(a), c->rows.data());
+  return 0;
 }
 
 int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, double) {
   const double* bd = NV_DATA_S(b);
   double* xd = NV_DATA_S(x);
   if (xd != bd) std::copy(bd, bd + NV_LENGTH_S(b), xd);
-  band_solve(SM_COLS_B(a), SM_COLUMNS_B(a), SM_SUBAND_B(a), SM_LBAND_B(a), content(s)->pivot.data(), xd);
+  band_solve(SM_COLS_B(a), SM_COLUMNS_B(a), SM_SUBAND_B(a), SM_LBAND_B(a), content(s)->pivot.data(),
+             content(s)->rows.data(), xd);
   content(s)->last_flag = 0;
   return 0;
 }
@@ -147,6 +213,21 @@ int free_solver(SUNLinearSolver s) {
 }
 
 }  // namespace
+
+namespace {
+
+int zero_band(SUNMatrix a) {
+  std::fill(SM_DATA_B(a), SM_DATA_B(a) + SM_LDATA_B(a), 0.0);
+  return 0;
+}
+
+}  // namespace
+
+SUNMatrix new_band_matrix(long size, long upper, long lower, SUNContext ctx) {
+  SUNMatrix a = SUNBandMatrix(size, upper, lower, ctx);
+  if (a) a->ops->zero = zero_band;
+  return a;
+}
 
 SUNLinearSolver new_band_solver(long size, SUNContext ctx) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);

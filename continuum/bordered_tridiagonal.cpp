@@ -38,37 +38,13 @@ bool BorderedTridiagonalLU::factor(const BorderedTridiagonal& a) {
   const long n = a.n;
   n_ = n;
   bordered_ = a.bordered;
-  // l_[i]: the multiplier of step i (row i+1 below row i); d_, u_, u2_ the rows of U.
-  l_.assign(a.lower.begin() + std::min<long>(1, n), a.lower.end());
-  d_ = a.diagonal;
-  u_.assign(a.upper.begin(), a.upper.end());
-  u2_.assign(static_cast<std::size_t>(std::max<long>(n, 0)), 0.0);
-  swapped_.assign(static_cast<std::size_t>(std::max<long>(n, 0)), 0);
-  inverse_d_.resize(d_.size());
-  for (long i = 0; i + 1 < n; ++i) {
-    if (std::abs(d_[i]) >= std::abs(l_[i])) {
-      if (d_[i] == 0.0) return false;
-      inverse_d_[i] = 1.0 / d_[i];
-      const double f = l_[i] * inverse_d_[i];
-      l_[i] = f;
-      d_[i + 1] -= f * u_[i];
-    } else {  // interchange rows i and i + 1
-      inverse_d_[i] = 1.0 / l_[i];
-      const double f = d_[i] * inverse_d_[i];
-      d_[i] = l_[i];
-      l_[i] = f;
-      const double t = u_[i];
-      u_[i] = d_[i + 1];
-      d_[i + 1] = t - f * d_[i + 1];
-      if (i + 2 < n) {
-        u2_[i] = u_[i + 1];
-        u_[i + 1] = -f * u_[i + 1];
-      }
-      swapped_[i] = 1;
-    }
-  }
-  if (n > 0 && d_[n - 1] == 0.0) return false;
-  if (n > 0) inverse_d_[n - 1] = 1.0 / d_[n - 1];
+  const auto size = static_cast<std::size_t>(std::max<long>(n, 0));
+  l_.resize(size);
+  inverse_d_.resize(size);
+  scaled_u_.resize(size);
+  scaled_u2_.resize(size);
+  swapped_.resize(size);
+  if (n > 0 && !factor_tridiagonal(a)) return false;
   if (!bordered_) return true;
   z_ = a.column;
   solve_tridiagonal(z_.data());
@@ -79,21 +55,66 @@ bool BorderedTridiagonalLU::factor(const BorderedTridiagonal& a) {
   return schur_ != 0.0 && std::isfinite(schur_);
 }
 
-void BorderedTridiagonalLU::solve_tridiagonal(double* b) const {
-  const long n = n_;
+bool BorderedTridiagonalLU::factor_tridiagonal(const BorderedTridiagonal& a) {
+  const long n = a.n;
+  // One pass over the rows, the pivot row's diagonal d and upper entry u carried in registers
+  // (not through memory, whose store-to-load latency would add to the chain of divisions).
+  // Step i eliminates the entry below d; row i of U is (d, u, u2), stored divided by its pivot.
+  double d = a.diagonal[0], u = n > 1 ? a.upper[0] : 0.0;
   for (long i = 0; i + 1 < n; ++i) {
-    if (!swapped_[i]) {
-      b[i + 1] -= l_[i] * b[i];
-    } else {
-      const double t = b[i];
-      b[i] = b[i + 1];
-      b[i + 1] = t - l_[i] * b[i];
+    const double below = a.lower[i + 1], next_d = a.diagonal[i + 1];
+    const double next_u = i + 2 < n ? a.upper[i + 1] : 0.0;
+    if (std::abs(d) >= std::abs(below)) {
+      if (d == 0.0) return false;
+      const double inverse = 1.0 / d;
+      l_[i] = below * inverse;
+      inverse_d_[i] = inverse;
+      scaled_u_[i] = u * inverse;
+      scaled_u2_[i] = 0.0;
+      swapped_[i] = 0;
+      d = next_d - (below * u) / d;  // on the chain: one division and one subtraction
+      u = next_u;
+    } else {  // interchange rows i and i + 1 (as LAPACK's dgttrf)
+      const double inverse = 1.0 / below, f = d * inverse;
+      l_[i] = f;
+      inverse_d_[i] = inverse;
+      scaled_u_[i] = next_d * inverse;
+      scaled_u2_[i] = next_u * inverse;
+      swapped_[i] = 1;
+      d = u - f * next_d;
+      u = -f * next_u;
     }
   }
+  if (d == 0.0) return false;
+  inverse_d_[n - 1] = 1.0 / d;
+  scaled_u_[n - 1] = scaled_u2_[n - 1] = 0.0;
+  swapped_[n - 1] = 0;
+  return true;
+}
+
+void BorderedTridiagonalLU::solve_tridiagonal(double* b) const {
+  const long n = n_;
   if (n == 0) return;
-  b[n - 1] *= inverse_d_[n - 1];
-  if (n > 1) b[n - 2] = (b[n - 2] - u_[n - 2] * b[n - 1]) * inverse_d_[n - 2];
-  for (long i = n - 3; i >= 0; --i) b[i] = (b[i] - u_[i] * b[i + 1] - u2_[i] * b[i + 2]) * inverse_d_[i];
+  // Forward: L^-1 with the interchanges; the running entry x stays in a register.
+  double x = b[0];
+  for (long i = 0; i + 1 < n; ++i) {
+    const double next = b[i + 1];
+    const bool swap = swapped_[i] != 0;
+    const double pivot_row = swap ? next : x, other = swap ? x : next;
+    b[i] = pivot_row;
+    x = other - l_[i] * pivot_row;
+  }
+  b[n - 1] = x;
+  // Backward: U^-1 with U's rows divided by their pivots, x_i = b_i / d_i - (u_i / d_i) x_{i+1}
+  // - (u2_i / d_i) x_{i+2}: one multiply-add on the chain per row.
+  double x1 = b[n - 1] * inverse_d_[n - 1], x2 = 0.0;
+  b[n - 1] = x1;
+  for (long i = n - 2; i >= 0; --i) {
+    const double x0 = (b[i] * inverse_d_[i] - scaled_u2_[i] * x2) - scaled_u_[i] * x1;
+    b[i] = x0;
+    x2 = x1;
+    x1 = x0;
+  }
 }
 
 void BorderedTridiagonalLU::solve(double* b) const {

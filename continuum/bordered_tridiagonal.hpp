@@ -43,10 +43,11 @@ class BorderedTridiagonalLU {
   void solve(double* b) const;
 
  private:
+  bool factor_tridiagonal(const BorderedTridiagonal& a);
   void solve_tridiagonal(double* b) const;
   long n_ = 0;
   bool bordered_ = false;
-  std::vector<double> l_, d_, inverse_d_, u_, u2_, row_, z_;
+  std::vector<double> l_, inverse_d_, scaled_u_, scaled_u2_, row_, z_;
   std::vector<unsigned char> swapped_;
   double schur_ = 0.0;
 };

@@ -54,16 +54,24 @@ Real<T> inertial_number_of(const T& shear_rate, double pressure) {
   return abs(Real<T>(shear_rate)) / std::sqrt(pressure / units::grain_density);
 }
 
+/// g_loc(mu, P) given Eq. 5's inverse at mu (inertial_number_for(law.friction, mu), computed by
+/// the caller, e.g. 8 cells at a time): times Eq. 6's shift (1 + c_N P^k / (mu - mu_qs)) when the
+/// law carries one; 0 at or below mu_qs.
+template <class T>
+Real<T> local_fluidity_given(const LocalLaw& law, const T& mu, Real<T> inertial, double pressure) {
+  const FrictionLaw& f = law.friction;
+  if (!(mu > f.mu_qs)) return Real<T>(0.0);
+  if (law.sbc_shift > 0)
+    inertial *= 1.0 + law.sbc_shift * std::pow(pressure, law.sbc_exponent) / (Real<T>(mu) - f.mu_qs);
+  return std::sqrt(pressure / units::grain_density) * inertial / Real<T>(mu);
+}
+
 /// g_loc(mu, P) for the monotonic law: Eq. 5's inverse, times Eq. 6's shift
 /// (1 + c_N P^k / (mu - mu_qs)) when the law carries one; 0 at or below mu_qs.
 template <class T>
 Real<T> local_fluidity(const LocalLaw& law, const T& mu, double pressure) {
-  const FrictionLaw& f = law.friction;
-  if (!(mu > f.mu_qs)) return Real<T>(0.0);
-  Real<T> inertial = inertial_number_for(f, mu);
-  if (law.sbc_shift > 0)
-    inertial *= 1.0 + law.sbc_shift * std::pow(pressure, law.sbc_exponent) / (Real<T>(mu) - f.mu_qs);
-  return std::sqrt(pressure / units::grain_density) * inertial / Real<T>(mu);
+  if (!(mu > law.friction.mu_qs)) return Real<T>(0.0);
+  return local_fluidity_given(law, mu, inertial_number_for(law.friction, mu), pressure);
 }
 
 /// Cooperativity coefficient |mu - mu_s|^(2 alpha) of the Kamrin-Koval form.
@@ -81,12 +89,18 @@ inline double cooperativity_length(double amplitude, double mu, double mu_s, dou
   return amplitude / std::pow(std::abs(mu - mu_s), alpha);
 }
 
+/// S(g) of the Kamrin-Koval form given g_loc at mu.
+template <class T>
+Real<T> kamrin_koval_source(const LocalLaw& law, double alpha, const T& g, const T& mu, const Real<T>& g_loc) {
+  return cooperativity(mu, law.friction.mu_qs, alpha) * (g - g_loc);
+}
+
 /// S(g) of the chosen form at friction mu (>= 0) and pressure P.
 template <class T>
 Real<T> fluidity_source(FluidityForm form, const LocalLaw& law, double alpha, const T& g, const T& mu,
                         double pressure) {
   if (form == FluidityForm::kamrin_koval)
-    return cooperativity(mu, law.friction.mu_qs, alpha) * (g - local_fluidity(law, mu, pressure));
+    return kamrin_koval_source(law, alpha, g, mu, local_fluidity(law, mu, pressure));
   const Real<T> inertial = inertial_number_of(mu * g, pressure);
   return (local_friction(law, inertial) - mu) * g;
 }

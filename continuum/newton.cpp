@@ -27,7 +27,7 @@ std::unique_ptr<NewtonWorkspace> make_newton_workspace(long size, NewtonAlgebra 
   void* mem = w->mem.get();
   check(KINInit(mem, residual, w->u.get()), "KINInit");
   if (algebra == NewtonAlgebra::band) {
-    w->matrix.reset(SUNBandMatrix(size, band, band, w->ctx));
+    w->matrix.reset(new_band_matrix(size, band, band, w->ctx));
     w->solver.reset(new_band_solver(size, w->ctx));
   } else {
     w->matrix.reset(new_bordered_tridiagonal_matrix(algebra == NewtonAlgebra::bordered_tridiagonal ? size - 1 : size,

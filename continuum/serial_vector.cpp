@@ -91,14 +91,31 @@ double dot(N_Vector x, N_Vector y) {
   return sum_of(size(x), [&](long i) { return xd[i] * yd[i]; });
 }
 
+/// The reduction of term(i) over i by pick (a binary max or min that keeps its first argument
+/// unless the second wins), in four interleaved lanes started at init: the four chains run in
+/// parallel, and the result is the same as one lane's, a max or min being exact.
+template <class Term, class Pick>
+double pick_of(long n, double init, Term&& term, Pick&& pick) {
+  double m0 = init, m1 = init, m2 = init, m3 = init;
+  long i = 0;
+  for (; i + 4 <= n; i += 4) {
+    m0 = pick(m0, term(i));
+    m1 = pick(m1, term(i + 1));
+    m2 = pick(m2, term(i + 2));
+    m3 = pick(m3, term(i + 3));
+  }
+  for (; i < n; ++i) m0 = pick(m0, term(i));
+  return pick(pick(m0, m1), pick(m2, m3));
+}
+
+// NaN entries are skipped, as nvector_serial does: a comparison with NaN is false.
+inline double larger(double m, double a) { return a > m ? a : m; }
+inline double smaller(double m, double a) { return a < m ? a : m; }
+
 double max_norm(N_Vector x) {
   const double* xd = at(x);
-  double m = 0.0;
-  for (long i = 0, n = size(x); i < n; ++i) {
-    const double a = std::abs(xd[i]);
-    m = a > m ? a : m;  // NaN entries are skipped, as nvector_serial does
-  }
-  return m;
+  return pick_of(
+      size(x), 0.0, [&](long i) { return std::abs(xd[i]); }, larger);
 }
 
 double weighted_square_sum(N_Vector x, N_Vector w) {
@@ -125,9 +142,8 @@ double wrms_norm_masked(N_Vector x, N_Vector w, N_Vector id) {
 
 double minimum(N_Vector x) {
   const double* xd = at(x);
-  double m = xd[0];
-  for (long i = 1, n = size(x); i < n; ++i) m = xd[i] < m ? xd[i] : m;
-  return m;
+  return pick_of(
+      size(x), xd[0], [&](long i) { return xd[i]; }, smaller);
 }
 
 double weighted_l2_norm(N_Vector x, N_Vector w) { return std::sqrt(weighted_square_sum(x, w)); }
@@ -161,15 +177,17 @@ sunbooleantype inverse_test(N_Vector x, N_Vector z) {
 sunbooleantype constraint_mask(N_Vector c, N_Vector x, N_Vector m) {
   const double *cd = at(c), *xd = at(x);
   double* md = at(m);
-  double violated = 0.0;
-  for (long i = 0, n = size(x); i < n; ++i) {
+  const long n = size(x);
+  for (long i = 0; i < n; ++i) {  // branch-free: the compiler vectorises it
     const double a = std::abs(cd[i]), p = xd[i] * cd[i];
     // c = 0 gives a = 0: neither test holds.
-    const double bad = ((a > 1.5) & (p <= 0.0)) | ((a > 0.5) & (p < 0.0)) ? 1.0 : 0.0;
-    md[i] = bad;
-    violated = violated > bad ? violated : bad;
+    const bool bad = ((a > 1.5) & (p <= 0.0)) | ((a > 0.5) & (p < 0.0));
+    md[i] = bad ? 1.0 : 0.0;
   }
-  return violated > 0.0 ? SUNFALSE : SUNTRUE;
+  return pick_of(
+             n, 0.0, [&](long i) { return md[i]; }, larger) > 0.0
+             ? SUNFALSE
+             : SUNTRUE;
 }
 
 double min_quotient(N_Vector num, N_Vector denom) {

@@ -284,12 +284,14 @@ void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vec
   out.velocity.resize(n);
   out.porosity.resize(porosity ? n : 0);
   double face = 0.0;
+  // inertial_number_of's rate scale, hoisted out of the loop (the same division, the same bits).
+  const double inertial_rate = std::sqrt(c.normal_stress / units::grain_density);
   for (int j = 0; j < n; ++j) {
     out.y[j] = c.centre(j);
     out.shear_rate[j] = mu * g[j];
     out.velocity[j] = face + 0.5 * h * out.shear_rate[j];
     face += h * out.shear_rate[j];
-    if (porosity) out.porosity[j] = inertial_number_of(out.shear_rate[j], c.normal_stress);
+    if (porosity) out.porosity[j] = std::abs(out.shear_rate[j]) / inertial_rate;
   }
   if (porosity) porosity_profile(c.law.dilatancy, out.porosity);  // Eq. 8 of every cell's I, in place
   out.wall_velocity = face;

@@ -9,6 +9,7 @@
 #include "continuum/band_solver.hpp"
 #include "continuum/dual.hpp"
 #include "continuum/sundials_support.hpp"
+#include "continuum/vector_pow.hpp"
 
 namespace gouge::continuum {
 
@@ -52,6 +53,8 @@ struct Problem {
   double phi0;        // initial porosity
   double mu_target;   // the friction the drive aims at
   double g_scale;     // the fluidity scale at that friction
+  // Per-cell powers of the residual's vector path (residual below), reused from call to call.
+  mutable std::vector<double> eq5_inverse, porosity_target;
 };
 
 template <class T>
@@ -74,8 +77,35 @@ constexpr int stencil_offset[stencil_size] = {at_v - fields,  at_g - fields, at_
                                               at_mu + fields, at_g + fields, at_phi + fields};
 constexpr int slot_v = 3, slot_g = 5, slot_phi = 6;  // where the cell's own v, g, phi sit in the stencil
 
+/// The powers of a cell's laws, computed for all cells at once (8 at a time) by residual:
+/// Eq. 5's inverse at |mu| and Eq. 8's porosity at the cell's inertial number.
+struct CellPowers {
+  double eq5_inverse, porosity_target;
+};
+
+/// |gammadot| smoothed over 1e-9 of the inertial rate: the kink at rest otherwise stalls Newton
+/// in cells that start or stop shearing.
 template <class T>
-void cell_rows(const Problem& p, double t, int j, const CellStencil<T>& s, T* rj) {
+T smoothed_speed(const Problem& p, const T& rate) {
+  using std::sqrt;
+  return sqrt(rate * rate + p.rate_floor * p.rate_floor);
+}
+
+/// S(g) of the fluidity row at the cell's friction, from its powers where residual gave them.
+template <class T>
+T cell_source(const Problem& p, const CellStencil<T>& s, const CellPowers* powers) {
+  using std::abs;
+  const Column& c = *p.column;
+  const T mu = abs(s.mu);
+  if constexpr (std::is_arithmetic_v<T>)
+    if (powers && c.form == FluidityForm::kamrin_koval)
+      return kamrin_koval_source(c.law, c.alpha, s.g, mu,
+                                 local_fluidity_given(c.law, mu, powers->eq5_inverse, c.normal_stress));
+  return fluidity_source(c.form, c.law, c.alpha, s.g, mu, c.normal_stress);
+}
+
+template <class T>
+void cell_rows(const Problem& p, double t, int j, const CellStencil<T>& s, T* rj, const CellPowers* powers = nullptr) {
   using std::abs;
   using std::sqrt;
   const Column& c = *p.column;
@@ -109,14 +139,11 @@ void cell_rows(const Problem& p, double t, int j, const CellStencil<T>& s, T* rj
   else
     flux_above = (ghost_fluidity(resolve_wall(c.top, c.law, s.mu, N), s.g, value(h)) - s.g) / h;
   const T lap = (flux_above - flux_below) / h;
-  rj[row_fluidity] = p.fluidity_time * s.g_dot -
-                     (c.diffusivity() * lap - fluidity_source(c.form, c.law, c.alpha, s.g, T(abs(s.mu)), N));
+  rj[row_fluidity] = p.fluidity_time * s.g_dot - (c.diffusivity() * lap - cell_source(p, s, powers));
   // Dilatancy.
   if (p.options.dilatancy) {
-    // |gammadot| smoothed over 1e-9 of the inertial rate: the kink at rest otherwise stalls
-    // Newton in cells that start or stop shearing.
-    const T speed = sqrt(rate * rate + p.rate_floor * p.rate_floor);
-    const T target = porosity(c.law.dilatancy, inertial_number_of(speed, N));
+    const T speed = smoothed_speed(p, rate);
+    const T target = powers ? T(powers->porosity_target) : porosity(c.law.dilatancy, inertial_number_of(speed, N));
     rj[row_dilatancy] = s.phi_dot - speed / p.gamma_phi * (target - s.phi);
   } else {
     rj[row_dilatancy] = s.phi_dot;
@@ -137,16 +164,50 @@ CellStencil<double> cell_stencil(const double* u, const double* up, int j, int n
   return s;
 }
 
-void residual(const Problem& p, double t, const double* u, const double* up, double* r) {
+/// Each cell's powers (CellPowers) over the whole column, through pow_each: the same values as
+/// the laws' own std::pow to 1 ulp, at a third of the cost (the powers were a fifth of a start-up).
+void cell_powers(const Problem& p, const double* u) {
+  const Column& c = *p.column;
+  const int n = c.cells;
+  const FrictionLaw& f = c.law.friction;
+  const DilatancyLaw& d = c.law.dilatancy;
+  std::vector<double>&inverse = p.eq5_inverse, &target = p.porosity_target;
+  inverse.resize(n);
+  target.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const double mu = std::abs(u[fields * j + at_mu]);
+    inverse[j] = mu > f.mu_qs ? (mu - f.mu_qs) / f.a : 1.0;  // as inertial_number_for (unused at or below mu_qs)
+    const double v_below = j > 0 ? u[fields * (j - 1) + at_v] : 0.0;
+    const double rate = (u[fields * j + at_v] - v_below) / cell_height(p, u[fields * j + at_phi]);
+    target[j] = inertial_number_of(smoothed_speed(p, rate), c.normal_stress);
+  }
+  pow_each(inverse.data(), 1.0 / f.b, inverse.data(), inverse.size());
+  if (!p.options.dilatancy) return;
+  pow_each(target.data(), d.b, target.data(), target.size());
+  for (double& v : target) v = d.phi_qs + d.a * v;  // Eq. 8, as porosity()
+}
+
+[[gnu::flatten]] void residual(const Problem& p, double t, const double* u, const double* up, double* r) {
   const int n = p.column->cells;
-  for (int j = 0; j < n; ++j) cell_rows(p, t, j, cell_stencil(u, up, j, n), r + fields * j);
+  // The vector path where pow_each has one; elsewhere each cell's laws call std::pow.
+  if (vector_pow_available()) {
+    cell_powers(p, u);
+    for (int j = 0; j < n; ++j) {
+      const CellPowers powers{p.eq5_inverse[j], p.porosity_target[j]};
+      cell_rows(p, t, j, cell_stencil(u, up, j, n), r + fields * j, &powers);
+    }
+  } else {
+    for (int j = 0; j < n; ++j) cell_rows(p, t, j, cell_stencil(u, up, j, n), r + fields * j);
+  }
   // Top wall travel.
   r[fields * n] = up[fields * n] - u[fields * (n - 1) + at_v];
 }
 
 /// The exact iteration matrix dF/dy + cj dF/dy', entry by entry through put(row, col, value).
+// Flattened, as residual: every law, stencil and dual-number operation inlined into the loop
+// over cells (together 1.2x the start-up; the dual rows went through memory otherwise).
 template <class Put>
-void jacobian(const Problem& p, double t, double cj, const double* u, const double* up, Put&& put) {
+[[gnu::flatten]] void jacobian(const Problem& p, double t, double cj, const double* u, const double* up, Put&& put) {
   using D = Dual<stencil_size>;
   const int n = p.column->cells;
   for (int j = 0; j < n; ++j) {
@@ -186,7 +247,6 @@ int residual_callback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user)
 
 int jacobian_callback(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* user, N_Vector,
                       N_Vector, N_Vector) {
-  SUNMatZero(J);
   jacobian(*static_cast<const Problem*>(user), t, cj, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
            [J](long row, long col, double v) { SM_ELEMENT_B(J, row, col) = v; });
   return 0;
@@ -213,7 +273,9 @@ Problem make_problem(const Column& c, const ModelSpec& spec, const TransientOpti
                  t_inertial,
                  phi0,
                  mu_target,
-                 g_scale};
+                 g_scale,
+                 {},
+                 {}};
 }
 
 }  // namespace
@@ -341,7 +403,7 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   check(IDASetSuppressAlg(mem.get(), SUNTRUE), "IDASetSuppressAlg");
   check(IDASetConstraints(mem.get(), constraints.get()), "IDASetConstraints");
   check(IDASetMaxNumSteps(mem.get(), 200000), "IDASetMaxNumSteps");
-  Matrix matrix(SUNBandMatrix(size, band_above, band_below, ctx));
+  Matrix matrix(new_band_matrix(size, band_above, band_below, ctx));
   LinearSolver solver(new_band_solver(size, ctx));
   check(IDASetLinearSolver(mem.get(), solver.get(), matrix.get()), "IDASetLinearSolver");
   if (spec.exact_jacobian) check(IDASetJacFn(mem.get(), jacobian_callback), "IDASetJacFn");

@@ -41,6 +41,7 @@ add_executable(continuum_tests
   continuum/jacobian_test.cpp
   continuum/transient_solver_test.cpp
   continuum/steady_reference_test.cpp
+  continuum/transient_reference_test.cpp
   continuum/linear_algebra_test.cpp
   continuum/vector_pow_test.cpp
 )

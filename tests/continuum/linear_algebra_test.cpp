@@ -142,19 +142,24 @@ TEST(BorderedTridiagonal, RefusesASingularBlock) {
   EXPECT_FALSE(lu.factor(a));
 }
 
-TEST(BandSolver, GivesSunLinSolBandsNumbersBitForBit) {
-  // The same elimination in the same order: the solution equals SUNDIALS's to the last bit,
-  // for the transient's band (6 above, 3 below: the fixed-length path) and another (2, 1),
-  // with weak diagonals so that rows are interchanged.
+TEST(BandSolver, AgreesWithSunLinSolBandToRoundOff) {
+  // The same elimination in the same order (the same factors); the back substitution by scaled
+  // rows rounds differently, so the solutions agree to round-off, not bit for bit: both
+  // residuals |A x - b| at a backward-stable level (1e-13 |A| |x|, as the tridiagonal test), and
+  // the two solutions within 1e-11 of |x| (cond(A) eps for these random 40-row bands, whose
+  // condition numbers stay below 1e4). For the transient's band (6 above, 3 below: the
+  // register path of the forward sweep and the fixed-length back substitution) and another (2,
+  // 1), with weak diagonals so that rows are interchanged.
   Context ctx;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (auto [upper, lower] : {std::pair<long, long>{6, 3}, {2, 1}})
-    for (long n : {1L, 4L, 40L}) {
+    for (long n : {1L, 2L, 4L, 5L, 40L}) {
       SUNMatrix a = SUNBandMatrix(n, upper, lower, ctx), b = SUNBandMatrix(n, upper, lower, ctx);
+      std::vector<double> dense(n * n, 0.0);
       for (long j = 0; j < n; ++j)
         for (long i = std::max(0L, j - upper); i <= std::min(n - 1, j + lower); ++i)
-          SM_ELEMENT_B(a, i, j) = SM_ELEMENT_B(b, i, j) = i == j ? 0.1 * u(rng) : u(rng);
+          dense[i * n + j] = SM_ELEMENT_B(a, i, j) = SM_ELEMENT_B(b, i, j) = i == j ? 0.1 * u(rng) : u(rng);
       N_Vector rhs = N_VNew_Serial(n, ctx), x_ours = N_VNew_Serial(n, ctx), x_theirs = N_VNew_Serial(n, ctx);
       for (long i = 0; i < n; ++i) NV_Ith_S(rhs, i) = u(rng);
       SUNLinearSolver ours = new_band_solver(n, ctx), theirs = SUNLinSol_Band(rhs, b, ctx);
@@ -162,7 +167,17 @@ TEST(BandSolver, GivesSunLinSolBandsNumbersBitForBit) {
       ASSERT_EQ(SUNLinSolSetup(theirs, b), 0);
       SUNLinSolSolve(ours, a, x_ours, rhs, 0.0);
       SUNLinSolSolve(theirs, b, x_theirs, rhs, 0.0);
-      for (long i = 0; i < n; ++i) EXPECT_EQ(NV_Ith_S(x_ours, i), NV_Ith_S(x_theirs, i)) << n << " " << i;
+      double size = 0.0, norm = 0.0;
+      for (long i = 0; i < n; ++i) size += std::abs(NV_Ith_S(x_theirs, i));
+      for (long i = 0; i < n * n; ++i) norm = std::max(norm, std::abs(dense[i]));
+      for (N_Vector x : {x_ours, x_theirs})
+        for (long i = 0; i < n; ++i) {
+          double r = -NV_Ith_S(rhs, i);
+          for (long j = 0; j < n; ++j) r += dense[i * n + j] * NV_Ith_S(x, j);
+          EXPECT_LT(std::abs(r), 1e-13 * norm * size) << n << " " << i;
+        }
+      for (long i = 0; i < n; ++i)
+        EXPECT_NEAR(NV_Ith_S(x_ours, i), NV_Ith_S(x_theirs, i), 1e-11 * size) << n << " " << i;
       SUNLinSolFree(ours);
       SUNLinSolFree(theirs);
       N_VDestroy(rhs), N_VDestroy(x_ours), N_VDestroy(x_theirs);
