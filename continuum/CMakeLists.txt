@@ -21,3 +21,7 @@ if(GOUGE_MVEC_LIBRARY AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_definitions(gouge_continuum PRIVATE GOUGE_LIBMVEC)
   target_link_libraries(gouge_continuum PRIVATE ${GOUGE_MVEC_LIBRARY})
 endif()
+# The vector operations are compiled twice (AVX2 and the baseline, picked at load time:
+# continuum/serial_vector.cpp); without contraction into fused multiply-adds both give the
+# same bits.
+set_source_files_properties(serial_vector.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -14,8 +14,10 @@ void BorderedTridiagonal::zero() {
   std::fill(lower.begin(), lower.end(), 0.0);
   std::fill(diagonal.begin(), diagonal.end(), 0.0);
   std::fill(upper.begin(), upper.end(), 0.0);
-  std::fill(column.begin(), column.end(), 0.0);
-  std::fill(row.begin(), row.end(), 0.0);
+  if (bordered) {  // unread without the border
+    std::fill(column.begin(), column.end(), 0.0);
+    std::fill(row.begin(), row.end(), 0.0);
+  }
   corner = 0.0;
 }
 
@@ -44,7 +46,10 @@ bool BorderedTridiagonalLU::factor(const BorderedTridiagonal& a) {
   scaled_u_.resize(size);
   scaled_u2_.resize(size);
   swapped_.resize(size);
-  if (n > 0 && !factor_tridiagonal(a)) return false;
+  // From both ends where the rows are strictly diagonally dominant (checked on the way: no
+  // interchanges needed), else by rows with interchanges.
+  twisted_ = n >= 8 && factor_twisted(a);
+  if (!twisted_ && n > 0 && !factor_tridiagonal(a)) return false;
   if (!bordered_) return true;
   z_ = a.column;
   solve_tridiagonal(z_.data());
@@ -92,7 +97,98 @@ bool BorderedTridiagonalLU::factor_tridiagonal(const BorderedTridiagonal& a) {
   return true;
 }
 
+bool BorderedTridiagonalLU::factor_twisted(const BorderedTridiagonal& a) {
+  // Eliminated from both ends towards the middle row m at once: the top rows downwards
+  // (multipliers l_i = a_i+1 / d_i), the bottom rows upwards (l_i = c_i-1 / e_i), two independent
+  // division chains in one loop. Strict diagonal dominance of every row, checked beside the
+  // chains where it costs nothing, keeps every pivot away from zero without interchanges; false
+  // where a row lacks it (or the middle pivot vanishes).
+  const long n = a.n, m = n / 2;
+  middle_ = m;
+  long weak = 0;  // rows without strict dominance (the end rows have one neighbour)
+  auto check = [&](long r) {
+    const double off = (r > 0 ? std::abs(a.lower[r]) : 0.0) + (r + 1 < n ? std::abs(a.upper[r]) : 0.0);
+    weak += !(std::abs(a.diagonal[r]) > off);
+  };
+  double d = a.diagonal[0], e = a.diagonal[n - 1];
+  for (long k = 0; k + 1 < m || n - 1 - k > m + 1; ++k) {
+    if (k + 1 < m) {  // top row k eliminates the lower entry of row k + 1
+      const long i = k;
+      check(i);
+      const double inverse = 1.0 / d;
+      l_[i] = a.lower[i + 1] * inverse;
+      inverse_d_[i] = inverse;
+      scaled_u_[i] = a.upper[i] * inverse;
+      d = a.diagonal[i + 1] - (a.lower[i + 1] * a.upper[i]) / d;
+    }
+    if (n - 1 - k > m + 1) {  // bottom row i eliminates the upper entry of row i - 1
+      const long i = n - 1 - k;
+      check(i);
+      const double inverse = 1.0 / e;
+      l_[i] = a.upper[i - 1] * inverse;
+      inverse_d_[i] = inverse;
+      scaled_u_[i] = a.lower[i] * inverse;
+      e = a.diagonal[i - 1] - (a.upper[i - 1] * a.lower[i]) / e;
+    }
+  }
+  for (long r : {m - 1, m, m + 1}) check(r);
+  if (weak > 0) return false;
+  // The last pivots next to the middle: rows m - 1 and m + 1.
+  inverse_d_[m - 1] = 1.0 / d;
+  scaled_u_[m - 1] = a.upper[m - 1] * inverse_d_[m - 1];
+  inverse_d_[m + 1] = 1.0 / e;
+  scaled_u_[m + 1] = a.lower[m + 1] * inverse_d_[m + 1];
+  middle_lower_ = a.lower[m] * inverse_d_[m - 1];
+  middle_upper_ = a.upper[m] * inverse_d_[m + 1];
+  const double pivot = a.diagonal[m] - middle_lower_ * a.upper[m - 1] - middle_upper_ * a.lower[m + 1];
+  if (pivot == 0.0 || !std::isfinite(pivot)) return false;
+  inverse_d_[m] = 1.0 / pivot;
+  return true;
+}
+
+void BorderedTridiagonalLU::solve_twisted(double* b) const {
+  const long n = n_, m = middle_;
+  // Forward: both ends towards the middle, the running entries in registers; the top takes
+  // m - 1 steps, the bottom n - m - 2 (one fewer when n is even).
+  const long top_steps = m - 1, bottom_steps = n - m - 2;
+  double top = b[0], bottom = b[n - 1];
+  long k = 0;
+  for (; k < bottom_steps; ++k) {
+    b[k] = top;
+    top = b[k + 1] - l_[k] * top;
+    b[n - 1 - k] = bottom;
+    bottom = b[n - 2 - k] - l_[n - 1 - k] * bottom;
+  }
+  for (; k < top_steps; ++k) {
+    b[k] = top;
+    top = b[k + 1] - l_[k] * top;
+  }
+  b[m - 1] = top;
+  b[m + 1] = bottom;
+  const double x_m = (b[m] - middle_lower_ * top - middle_upper_ * bottom) * inverse_d_[m];
+  b[m] = x_m;
+  // Backward: from the middle outwards, x_i = y_i / d_i - (c_i / d_i) x_i+1 above it and
+  // x_i = z_i / e_i - (a_i / e_i) x_i-1 below.
+  double up = x_m, down = x_m;
+  long i = m - 1, j = m + 1;
+  for (; i >= 0 && j < n; --i, ++j) {
+    up = b[i] * inverse_d_[i] - scaled_u_[i] * up;
+    b[i] = up;
+    down = b[j] * inverse_d_[j] - scaled_u_[j] * down;
+    b[j] = down;
+  }
+  for (; i >= 0; --i) {
+    up = b[i] * inverse_d_[i] - scaled_u_[i] * up;
+    b[i] = up;
+  }
+  for (; j < n; ++j) {
+    down = b[j] * inverse_d_[j] - scaled_u_[j] * down;
+    b[j] = down;
+  }
+}
+
 void BorderedTridiagonalLU::solve_tridiagonal(double* b) const {
+  if (twisted_) return solve_twisted(b);
   const long n = n_;
   if (n == 0) return;
   // Forward: L^-1 with the interchanges; the running entry x stays in a register.

@@ -44,12 +44,17 @@ class BorderedTridiagonalLU {
 
  private:
   bool factor_tridiagonal(const BorderedTridiagonal& a);
+  bool factor_twisted(const BorderedTridiagonal& a);
   void solve_tridiagonal(double* b) const;
+  void solve_twisted(double* b) const;
   long n_ = 0;
   bool bordered_ = false;
   std::vector<double> l_, inverse_d_, scaled_u_, scaled_u2_, row_, z_;
   std::vector<unsigned char> swapped_;
   double schur_ = 0.0;
+  bool twisted_ = false;  // factored from both ends (factor_twisted) rather than by rows with interchanges
+  long middle_ = 0;
+  double middle_lower_ = 0.0, middle_upper_ = 0.0;
 };
 
 /// A SUNMatrix holding a BorderedTridiagonal (SUNMatZero and SUNMatDestroy work on it).

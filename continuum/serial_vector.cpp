@@ -4,6 +4,17 @@
 
 #include <cmath>
 
+// Every operation in two builds, picked at load time for the CPU (GCC's target_clones): AVX2
+// (x86-64-v3) and the baseline. The same operations in the same order, only wider registers,
+// and no contraction into fused multiply-adds (this file is compiled with -ffp-contract=off), so
+// both give the same bits. 1.15x the steady SBC solve at 1024 cells; an AVX-512 build was slower
+// (the switches between 512-bit and scalar code around it).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define GOUGE_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define GOUGE_CLONES
+#endif
+
 namespace gouge::continuum {
 
 namespace {
@@ -13,7 +24,7 @@ inline long size(N_Vector v) { return static_cast<long>(NV_LENGTH_S(v)); }
 
 /// sum over i of term(i), in four interleaved partial sums.
 template <class Term>
-double sum_of(long n, Term&& term) {
+[[gnu::always_inline]] inline double sum_of(long n, Term&& term) {
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
   long i = 0;
   for (; i + 4 <= n; i += 4) {
@@ -26,7 +37,7 @@ double sum_of(long n, Term&& term) {
   return (s0 + s1) + (s2 + s3);
 }
 
-void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
+GOUGE_CLONES void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
   const double *xd = at(x), *yd = at(y);
   double* zd = at(z);
   const long n = size(x);
@@ -45,48 +56,48 @@ void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
   }
 }
 
-void constant(double c, N_Vector z) {
+GOUGE_CLONES void constant(double c, N_Vector z) {
   double* zd = at(z);
   for (long i = 0, n = size(z); i < n; ++i) zd[i] = c;
 }
 
-void product(N_Vector x, N_Vector y, N_Vector z) {
+GOUGE_CLONES void product(N_Vector x, N_Vector y, N_Vector z) {
   const double *xd = at(x), *yd = at(y);
   double* zd = at(z);
   for (long i = 0, n = size(x); i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
-void quotient(N_Vector x, N_Vector y, N_Vector z) {
+GOUGE_CLONES void quotient(N_Vector x, N_Vector y, N_Vector z) {
   const double *xd = at(x), *yd = at(y);
   double* zd = at(z);
   for (long i = 0, n = size(x); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 
-void scale(double c, N_Vector x, N_Vector z) {
+GOUGE_CLONES void scale(double c, N_Vector x, N_Vector z) {
   const double* xd = at(x);
   double* zd = at(z);
   for (long i = 0, n = size(x); i < n; ++i) zd[i] = c * xd[i];
 }
 
-void absolute(N_Vector x, N_Vector z) {
+GOUGE_CLONES void absolute(N_Vector x, N_Vector z) {
   const double* xd = at(x);
   double* zd = at(z);
   for (long i = 0, n = size(x); i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 
-void inverse(N_Vector x, N_Vector z) {
+GOUGE_CLONES void inverse(N_Vector x, N_Vector z) {
   const double* xd = at(x);
   double* zd = at(z);
   for (long i = 0, n = size(x); i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 
-void add_constant(N_Vector x, double b, N_Vector z) {
+GOUGE_CLONES void add_constant(N_Vector x, double b, N_Vector z) {
   const double* xd = at(x);
   double* zd = at(z);
   for (long i = 0, n = size(x); i < n; ++i) zd[i] = xd[i] + b;
 }
 
-double dot(N_Vector x, N_Vector y) {
+GOUGE_CLONES double dot(N_Vector x, N_Vector y) {
   const double *xd = at(x), *yd = at(y);
   return sum_of(size(x), [&](long i) { return xd[i] * yd[i]; });
 }
@@ -95,7 +106,7 @@ double dot(N_Vector x, N_Vector y) {
 /// unless the second wins), in four interleaved lanes started at init: the four chains run in
 /// parallel, and the result is the same as one lane's, a max or min being exact.
 template <class Term, class Pick>
-double pick_of(long n, double init, Term&& term, Pick&& pick) {
+[[gnu::always_inline]] inline double pick_of(long n, double init, Term&& term, Pick&& pick) {
   double m0 = init, m1 = init, m2 = init, m3 = init;
   long i = 0;
   for (; i + 4 <= n; i += 4) {
@@ -109,16 +120,16 @@ double pick_of(long n, double init, Term&& term, Pick&& pick) {
 }
 
 // NaN entries are skipped, as nvector_serial does: a comparison with NaN is false.
-inline double larger(double m, double a) { return a > m ? a : m; }
-inline double smaller(double m, double a) { return a < m ? a : m; }
+[[gnu::always_inline]] inline double larger(double m, double a) { return a > m ? a : m; }
+[[gnu::always_inline]] inline double smaller(double m, double a) { return a < m ? a : m; }
 
-double max_norm(N_Vector x) {
+GOUGE_CLONES double max_norm(N_Vector x) {
   const double* xd = at(x);
   return pick_of(
       size(x), 0.0, [&](long i) { return std::abs(xd[i]); }, larger);
 }
 
-double weighted_square_sum(N_Vector x, N_Vector w) {
+GOUGE_CLONES double weighted_square_sum(N_Vector x, N_Vector w) {
   const double *xd = at(x), *wd = at(w);
   return sum_of(size(x), [&](long i) {
     const double p = xd[i] * wd[i];
@@ -126,7 +137,7 @@ double weighted_square_sum(N_Vector x, N_Vector w) {
   });
 }
 
-double weighted_square_sum_masked(N_Vector x, N_Vector w, N_Vector id) {
+GOUGE_CLONES double weighted_square_sum_masked(N_Vector x, N_Vector w, N_Vector id) {
   const double *xd = at(x), *wd = at(w), *idd = at(id);
   return sum_of(size(x), [&](long i) {
     const double p = idd[i] > 0.0 ? xd[i] * wd[i] : 0.0;
@@ -140,7 +151,7 @@ double wrms_norm_masked(N_Vector x, N_Vector w, N_Vector id) {
   return std::sqrt(weighted_square_sum_masked(x, w, id) / static_cast<double>(size(x)));
 }
 
-double minimum(N_Vector x) {
+GOUGE_CLONES double minimum(N_Vector x) {
   const double* xd = at(x);
   return pick_of(
       size(x), xd[0], [&](long i) { return xd[i]; }, smaller);
@@ -148,18 +159,18 @@ double minimum(N_Vector x) {
 
 double weighted_l2_norm(N_Vector x, N_Vector w) { return std::sqrt(weighted_square_sum(x, w)); }
 
-double l1_norm(N_Vector x) {
+GOUGE_CLONES double l1_norm(N_Vector x) {
   const double* xd = at(x);
   return sum_of(size(x), [&](long i) { return std::abs(xd[i]); });
 }
 
-void compare(double c, N_Vector x, N_Vector z) {
+GOUGE_CLONES void compare(double c, N_Vector x, N_Vector z) {
   const double* xd = at(x);
   double* zd = at(z);
   for (long i = 0, n = size(x); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
 }
 
-sunbooleantype inverse_test(N_Vector x, N_Vector z) {
+GOUGE_CLONES sunbooleantype inverse_test(N_Vector x, N_Vector z) {
   const double* xd = at(x);
   double* zd = at(z);
   bool no_zero = true;
@@ -174,7 +185,7 @@ sunbooleantype inverse_test(N_Vector x, N_Vector z) {
 
 /// The constraint test of nvector_serial: c = +-2 requires x * c > 0, c = +-1 requires
 /// x * c >= 0; m marks the violations. True when there are none.
-sunbooleantype constraint_mask(N_Vector c, N_Vector x, N_Vector m) {
+GOUGE_CLONES sunbooleantype constraint_mask(N_Vector c, N_Vector x, N_Vector m) {
   const double *cd = at(c), *xd = at(x);
   double* md = at(m);
   const long n = size(x);
@@ -190,7 +201,7 @@ sunbooleantype constraint_mask(N_Vector c, N_Vector x, N_Vector m) {
              : SUNTRUE;
 }
 
-double min_quotient(N_Vector num, N_Vector denom) {
+GOUGE_CLONES double min_quotient(N_Vector num, N_Vector denom) {
   const double *nd = at(num), *dd = at(denom);
   bool none = true;
   double m = BIG_REAL;
@@ -203,7 +214,7 @@ double min_quotient(N_Vector num, N_Vector denom) {
   return m;
 }
 
-int linear_combination(int count, double* c, N_Vector* x, N_Vector z) {
+GOUGE_CLONES int linear_combination(int count, double* c, N_Vector* x, N_Vector z) {
   double* zd = at(z);
   const long n = size(z);
   // z may be x[0] (z = c0 z + ...): the first term is written first, the rest added.
@@ -217,7 +228,7 @@ int linear_combination(int count, double* c, N_Vector* x, N_Vector z) {
   return 0;
 }
 
-int scale_add_multi(int count, double* a, N_Vector x, N_Vector* y, N_Vector* z) {
+GOUGE_CLONES int scale_add_multi(int count, double* a, N_Vector x, N_Vector* y, N_Vector* z) {
   const double* xd = at(x);
   const long n = size(x);
   for (int k = 0; k < count; ++k) {

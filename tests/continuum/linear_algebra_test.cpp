@@ -88,7 +88,8 @@ TEST_F(SerialVectorTest, EveryOperationAgreesWithNvectorSerial) {
   }
 }
 
-/// A random bordered tridiagonal matrix; `weak_diagonal` makes most pivots need interchanges.
+/// A random bordered tridiagonal matrix; `weak_diagonal` makes most pivots need interchanges,
+/// else the diagonal dominates its row strictly (the factorisation from both ends from n = 8).
 BorderedTridiagonal random_matrix(long n, bool bordered, bool weak_diagonal, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   BorderedTridiagonal a(n, bordered);
@@ -111,7 +112,7 @@ TEST(BorderedTridiagonal, SolvesWithAndWithoutInterchangesAndBorder) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (bool bordered : {false, true})
     for (bool weak : {false, true})
-      for (long n : {1L, 2L, 3L, 200L}) {
+      for (long n : {1L, 2L, 3L, 8L, 9L, 200L, 201L}) {  // strong diagonals from n = 8: eliminated from both ends
         const BorderedTridiagonal a = random_matrix(n, bordered, weak, rng);
         BorderedTridiagonalLU lu;
         if (!lu.factor(a)) {
