@@ -2,8 +2,11 @@
 
 #include <toml++/toml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -86,6 +89,41 @@ void read_bool(const toml::table* t, const std::string& prefix, const std::strin
 }
 
 /// Apply "a.b.c=value": the value is read as TOML, or taken as a string if it is not TOML.
+/// A value in TOML's plain decimal float form, [+-](0 | [1-9][0-9]*) then a fraction .[0-9]+
+/// and/or an exponent [eE][+-][0-9]+ (at least one of the two), read as TOML reads it (the
+/// correctly rounded double, which strtod gives): the common case of a sweep's values without
+/// a TOML parse per value (half of building a sweep point). Anything else (integers, '_',
+/// inf, nan, other forms, out of range): nullopt, and the caller parses it as TOML.
+std::optional<toml::value<double>> plain_float(const std::string& text) {
+  const char* c = text.c_str();
+  auto digits = [&c] {
+    const char* start = c;
+    while (*c >= '0' && *c <= '9') ++c;
+    return c - start;
+  };
+  if (*c == '+' || *c == '-') ++c;
+  const char* integer = c;
+  const auto integer_digits = digits();
+  if (integer_digits == 0 || (integer_digits > 1 && *integer == '0')) return std::nullopt;
+  bool fraction_or_exponent = false;
+  if (*c == '.') {
+    ++c;
+    if (digits() == 0) return std::nullopt;
+    fraction_or_exponent = true;
+  }
+  if (*c == 'e' || *c == 'E') {
+    ++c;
+    if (*c == '+' || *c == '-') ++c;
+    if (digits() == 0) return std::nullopt;
+    fraction_or_exponent = true;
+  }
+  if (*c != '\0' || !fraction_or_exponent) return std::nullopt;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE || !std::isfinite(value)) return std::nullopt;
+  return toml::value<double>(value);
+}
+
 void apply_override(toml::table& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -103,6 +141,10 @@ void apply_override(toml::table& root, const std::string& assignment) {
     }
     if (!node->is_table()) throw std::invalid_argument("--set " + path + ": " + parts[k] + " is not a table");
     table = node->as_table();
+  }
+  if (const std::optional<toml::value<double>> number = plain_float(text)) {
+    table->insert_or_assign(parts.back(), *number);
+    return;
   }
   try {
     toml::table parsed = toml::parse("value = " + text);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -41,7 +42,9 @@ ContinuumSweep sweep_continuum(const SceneTemplate& base, const std::vector<Swee
   threads = static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(points, 1)));
   // Every point's scene is built and validated first (on the sweep's threads): a bad value is
   // refused, naming its key, before any solve runs; with several bad points, the first's.
-  std::vector<Scene> scenes(points);
+  // Built in place on the workers: default-made scenes would be allocated by this thread and
+  // freed by the workers (malloc's arenas then contend; 1.2x less scaling on two threads).
+  std::vector<std::optional<Scene>> scenes(points);
   std::vector<std::exception_ptr> refused(points);
   parallel_over(points, threads, [&](std::size_t i) {
     try {
@@ -51,8 +54,8 @@ ContinuumSweep sweep_continuum(const SceneTemplate& base, const std::vector<Swee
         sets.push_back(axes[a].key + "=" + axes[a].values[rest % axes[a].values.size()]);
         rest /= axes[a].values.size();
       }
-      scenes[i] = base.with(sets);
-      if (adjust) adjust(scenes[i]);
+      scenes[i].emplace(base.with(sets));
+      if (adjust) adjust(*scenes[i]);
     } catch (...) {
       refused[i] = std::current_exception();
     }
@@ -69,7 +72,7 @@ ContinuumSweep sweep_continuum(const SceneTemplate& base, const std::vector<Swee
   parallel_over(points, threads, [&](std::size_t i) {
     if (failed) return;
     try {
-      const ContinuumRun r = run_continuum(scenes[i], model, false);
+      const ContinuumRun r = run_continuum(*scenes[i], model, false);
       out.friction[i] = r.profile.friction;
       out.inertial_number[i] = r.profile.inertial_number;
       out.wall_velocity[i] = r.profile.wall_velocity;

@@ -49,6 +49,24 @@ TEST(SceneFile, OverridesAndRoundTrip) {
   EXPECT_EQ(to_toml(parse_scene(to_toml(s))), to_toml(s));
 }
 
+TEST(SceneFile, AnOverriddenNumberIsTheNumberTomlReads) {
+  // --set values in the plain decimal float form skip the TOML parse (sweeps set thousands);
+  // every value must come out as the same double as written in a TOML file, and other forms
+  // (integers, '_' separators, an underflow, a leading zero TOML refuses) keep TOML's reading.
+  for (const std::string value : {"0.03", "0.030000000000000002", "1e-4", "2.5E-3", "0.010000000000000002", "7.5e-3",
+                                  "1e-320", "+0.0625", "0.000_1"}) {
+    const Scene from_file = parse_scene("[loading]\nnormal_stress = " + value + "\n");
+    const Scene overridden = parse_scene("", {"loading.normal_stress=" + value});
+    EXPECT_EQ(overridden.dem.loading.normal_stress, from_file.dem.loading.normal_stress) << value;
+  }
+  for (const std::string value : {"96.0", "96.00000000000001", "1e2", "48", "1_000.5"}) {  // an integer too
+    const Scene from_file = parse_scene("[layer]\nthickness = " + value + "\n");
+    const Scene overridden = parse_scene("", {"layer.thickness=" + value});
+    EXPECT_EQ(overridden.dem.sample.layer.thickness, from_file.dem.sample.layer.thickness) << value;
+  }
+  EXPECT_THROW(parse_scene("", {"loading.normal_stress=01.5"}), std::invalid_argument);
+}
+
 TEST(SceneFile, EveryKeySurvivesTheRoundTrip) {
   // Each numeric key, set in turn to 1.1 x its default (or 0.9 x when that is refused): after
   // to_toml and a parse back it holds the new value (a key that to_toml dropped, or wrote from
