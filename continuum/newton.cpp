@@ -55,15 +55,17 @@ NewtonWorkspace& thread_newton_workspace(int slot, long size, NewtonAlgebra alge
   return *w;
 }
 
-NewtonOutcome newton_solve(NewtonWorkspace& w, const ModelSpec& spec, void* user, const char* what) {
+NewtonOutcome newton_solve(NewtonWorkspace& w, const ModelSpec& spec, void* user, const char* what,
+                           NewtonStepping stepping) {
   void* mem = w.mem.get();
+  const bool affine = stepping == NewtonStepping::affine;
   check(KINSetUserData(mem, user), "KINSetUserData");
-  check(KINSetConstraints(mem, w.constraints.get()), "KINSetConstraints");
+  check(KINSetConstraints(mem, affine ? nullptr : w.constraints.get()), "KINSetConstraints");
   check(KINSetFuncNormTol(mem, spec.residual_tolerance), "KINSetFuncNormTol");
   check(KINSetNumMaxIters(mem, spec.max_iterations), "KINSetNumMaxIters");
   w.tolerance = spec.residual_tolerance;
   NewtonOutcome out;
-  out.flag = KINSol(mem, w.u.get(), KIN_LINESEARCH, w.uscale.get(), w.fscale.get());
+  out.flag = KINSol(mem, w.u.get(), affine ? KIN_NONE : KIN_LINESEARCH, w.uscale.get(), w.fscale.get());
   KINGetNumNonlinSolvIters(mem, &out.iterations);
   KINGetFuncNorm(mem, &out.residual_norm);
   // KIN_SUCCESS only, or a start or stalled step (KIN_INITIAL_GUESS_OK, KIN_STEP_LT_STPTOL:

@@ -47,8 +47,15 @@ struct NewtonOutcome {
   std::string message;  ///< when not converged
 };
 
+/// How KINSol steps: with its line search and the constraints of the workspace (any problem),
+/// or, for a problem affine in u whose solution meets the constraints by construction, full
+/// Newton steps without the constraint test (the same iterates: there the line search takes the
+/// full step and no constraint binds, so both only cost vector operations).
+enum class NewtonStepping { line_search, affine };
+
 /// KINSol from the workspace's u (scales and constraints as filled in), with the model's
 /// tolerance and iteration limit; `what` names the problem in messages.
-NewtonOutcome newton_solve(NewtonWorkspace& w, const ModelSpec& spec, void* user, const char* what);
+NewtonOutcome newton_solve(NewtonWorkspace& w, const ModelSpec& spec, void* user, const char* what,
+                           NewtonStepping stepping = NewtonStepping::line_search);
 
 }  // namespace gouge::continuum

@@ -298,8 +298,10 @@ void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vec
   out.inertial_number = units::inertial_number(face, c.thickness, c.normal_stress);
 }
 
-/// The workspace slots of thread_newton_workspace, one per residual function.
-enum WorkspaceSlot { stress_slot, rate_bordered_slot, rate_band_slot };
+/// The workspace slots of thread_newton_workspace, one per residual function and stepping (a
+/// KINSOL memory keeps one stepping: switching the strategy or dropping the constraints between
+/// calls on the same memory crashed Debian's KINSOL 6.4.1).
+enum WorkspaceSlot { stress_slot, stress_affine_slot, rate_bordered_slot, rate_band_slot };
 
 /// Records a Newton's outcome in the profile (iterations add up over attempts).
 bool record(const NewtonOutcome& o, SteadyProfile& out) {
@@ -401,7 +403,14 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
   // Exact Jacobian: gouge's tridiagonal solver; difference quotients need SUNDIALS's band
   // (and no Jacobian function).
   const NewtonAlgebra algebra = spec.exact_jacobian ? NewtonAlgebra::tridiagonal : NewtonAlgebra::band;
-  NewtonWorkspace& w = thread_newton_workspace(stress_slot, n, algebra, 1, spec.exact_jacobian, stress_callback,
+  // Kamrin-Koval rows at fixed mu are affine in g, and their matrix (-A^2 lap + |mu - mu_s|^2a,
+  // an M-matrix with the walls' ghosts) keeps g >= 0 for g_loc, g_w >= 0: one full Newton
+  // step, no line search or constraint test needed (1.2x at 1024 cells, the same numbers).
+  const NewtonStepping stepping = c.form == FluidityForm::kamrin_koval && problem.cooperativity > 0.0
+                                      ? NewtonStepping::affine
+                                      : NewtonStepping::line_search;
+  NewtonWorkspace& w = thread_newton_workspace(stepping == NewtonStepping::affine ? stress_affine_slot : stress_slot, n,
+                                               algebra, 1, spec.exact_jacobian, stress_callback,
                                                spec.exact_jacobian ? stress_tridiagonal_callback : nullptr);
   double *u = data(w.u), *uscale = data(w.uscale), *fscale = data(w.fscale), *constraints = data(w.constraints);
   const double g_loc = local_fluidity(c.law, mu, c.normal_stress);
@@ -413,7 +422,7 @@ SteadyProfile solve_steady_stress(const Column& c, double mu, const ModelSpec& s
     fscale[j] = row_scale;
     constraints[j] = 1.0;  // g >= 0
   }
-  if (record(newton_solve(w, spec, &problem, "steady SBC"), out) && finite(u, n)) {
+  if (record(newton_solve(w, spec, &problem, "steady SBC", stepping), out) && finite(u, n)) {
     fill_profile(out, c, mu, std::vector<double>(u, u + n), outputs.porosity);
     out.status = SolveStatus::converged;
   }
