@@ -2,34 +2,48 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
 namespace gouge {
 
 namespace {
 
-using Keys = std::set<std::string>;
+/// The keys a table allows: views of literals, so that checking a scene allocates nothing.
+using Keys = std::initializer_list<std::string_view>;
 
-std::string joined(const Keys& keys) {
+/// The allowed keys for a message, sorted.
+template <class Range>
+std::string joined(const Range& keys) {
+  std::vector<std::string> sorted(keys.begin(), keys.end());
+  std::sort(sorted.begin(), sorted.end());
   std::string s;
-  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + k;
+  for (const auto& k : sorted) s += (s.empty() ? "" : ", ") + k;
   return s;
 }
 
-void check_keys(const toml::table& table, const std::string& prefix, const Keys& allowed) {
+template <class Range>
+void check_keys(const toml::table& table, std::string_view prefix, const Range& allowed) {
   for (auto&& [key, node] : table) {
-    const std::string name(key.str());
-    if (!allowed.count(name))
-      throw std::invalid_argument("unknown key " + prefix + name + " (allowed in [" +
-                                  prefix.substr(0, prefix.size() - 1) + "]: " + joined(allowed) + ")");
+    const std::string_view name = key.str();
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+      throw std::invalid_argument("unknown key " + std::string(prefix) + std::string(name) + " (allowed in [" +
+                                  std::string(prefix.substr(0, prefix.empty() ? 0 : prefix.size() - 1)) +
+                                  "]: " + joined(allowed) + ")");
   }
+}
+
+void check_keys(const toml::table& table, std::string_view prefix, Keys allowed) {
+  check_keys<Keys>(table, prefix, allowed);
 }
 
 const toml::table* subtable(const toml::table& root, const std::string& name) {
@@ -39,34 +53,34 @@ const toml::table* subtable(const toml::table& root, const std::string& name) {
   return node->as_table();
 }
 
-void read_number(const toml::table* t, const std::string& prefix, const std::string& key, double& out) {
+void read_number(const toml::table* t, std::string_view prefix, std::string_view key, double& out) {
   if (!t) return;
   const toml::node* node = t->get(key);
   if (!node) return;
   if (auto v = node->value<double>()) {
     if (!std::isfinite(*v))
-      throw std::invalid_argument(prefix + key + " = " + std::to_string(*v) + ": expected a finite number");
+      throw std::invalid_argument(std::string(prefix) + std::string(key) + " = " + std::to_string(*v) +
+                                  ": expected a finite number");
     out = *v;
     return;
   }
-  throw std::invalid_argument(prefix + key + ": expected a number");
+  throw std::invalid_argument(std::string(prefix) + std::string(key) + ": expected a number");
 }
 
-void read_optional(const toml::table* t, const std::string& prefix, const std::string& key,
-                   std::optional<double>& out) {
+void read_optional(const toml::table* t, std::string_view prefix, std::string_view key, std::optional<double>& out) {
   if (!t || !t->get(key)) return;
   double v = 0;
   read_number(t, prefix, key, v);
   out = v;
 }
 
-void read_count(const toml::table* t, const std::string& prefix, const std::string& key, double& out) {
+void read_count(const toml::table* t, std::string_view prefix, std::string_view key, double& out) {
   read_number(t, prefix, key, out);
   if (out != static_cast<double>(static_cast<long long>(out)))
-    throw std::invalid_argument(prefix + key + ": expected an integer");
+    throw std::invalid_argument(std::string(prefix) + std::string(key) + ": expected an integer");
 }
 
-void read_string(const toml::table* t, const std::string& prefix, const std::string& key, std::string& out) {
+void read_string(const toml::table* t, std::string_view prefix, std::string_view key, std::string& out) {
   if (!t) return;
   const toml::node* node = t->get(key);
   if (!node) return;
@@ -74,10 +88,10 @@ void read_string(const toml::table* t, const std::string& prefix, const std::str
     out = *v;
     return;
   }
-  throw std::invalid_argument(prefix + key + ": expected a string");
+  throw std::invalid_argument(std::string(prefix) + std::string(key) + ": expected a string");
 }
 
-void read_bool(const toml::table* t, const std::string& prefix, const std::string& key, bool& out) {
+void read_bool(const toml::table* t, std::string_view prefix, std::string_view key, bool& out) {
   if (!t) return;
   const toml::node* node = t->get(key);
   if (!node) return;
@@ -85,7 +99,7 @@ void read_bool(const toml::table* t, const std::string& prefix, const std::strin
     out = *v;
     return;
   }
-  throw std::invalid_argument(prefix + key + ": expected true or false");
+  throw std::invalid_argument(std::string(prefix) + std::string(key) + ": expected true or false");
 }
 
 /// Apply "a.b.c=value": the value is read as TOML, or taken as a string if it is not TOML.
@@ -161,7 +175,8 @@ continuum::WallKind wall_kind(const std::string& name, const std::string& key) {
   throw std::invalid_argument(key + " = \"" + name + "\": allowed dirichlet, neumann, robin");
 }
 
-const Keys wall_keys = {"wall_condition", "wall_fluidity", "wall_friction", "wall_fluidity_ratio", "robin_length"};
+constexpr std::array<std::string_view, 5> wall_keys = {"wall_condition", "wall_fluidity", "wall_friction",
+                                                       "wall_fluidity_ratio", "robin_length"};
 
 void read_wall(const toml::table* t, const std::string& prefix, continuum::WallCondition& w) {
   if (!t) return;
@@ -320,26 +335,29 @@ Scene scene_from_table(const toml::table& root) {
   const toml::table* model = subtable(root, "model");
   auto& m = scene.model;
   if (model) {
-    Keys allowed = {"kind",
-                    "cells",
-                    "nonlocal_amplitude",
-                    "local_law",
-                    "nonlocal_exponent",
-                    "fluidity_form",
-                    "dilatancy_barrier",
-                    "fluidity_time",
-                    "dilatancy_strain",
-                    "end_strain",
-                    "relative_tolerance",
-                    "absolute_tolerance",
-                    "residual_tolerance",
-                    "max_iterations",
-                    "auto_accuracy",
-                    "auto_profile_accuracy",
-                    "jacobian",
-                    "top",
-                    "bottom"};
-    allowed.insert(wall_keys.begin(), wall_keys.end());
+    static const std::vector<std::string_view> allowed = [] {
+      std::vector<std::string_view> keys = {"kind",
+                                            "cells",
+                                            "nonlocal_amplitude",
+                                            "local_law",
+                                            "nonlocal_exponent",
+                                            "fluidity_form",
+                                            "dilatancy_barrier",
+                                            "fluidity_time",
+                                            "dilatancy_strain",
+                                            "end_strain",
+                                            "relative_tolerance",
+                                            "absolute_tolerance",
+                                            "residual_tolerance",
+                                            "max_iterations",
+                                            "auto_accuracy",
+                                            "auto_profile_accuracy",
+                                            "jacobian",
+                                            "top",
+                                            "bottom"};
+      keys.insert(keys.end(), wall_keys.begin(), wall_keys.end());
+      return keys;
+    }();
     check_keys(*model, "model.", allowed);
     std::string kind = "ngf";
     read_string(model, "model.", "kind", kind);
