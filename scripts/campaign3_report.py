@@ -213,27 +213,37 @@ def sbc_points():
     return pts
 
 
-def c_n_per_N(p1, sbc, draws=1000):
-    """c_N of Eq. 6 at each N against the same-N RBC law (Eq. 5 + the N's offset), and beside it
-    the model-free ratio I_SBC / I_RBC(mu) - 1 at each stress ratio. Interval: percentiles over
-    draws that refit the RBC law to the RBC runs' mu drawn from their errors and draw every SBC
-    I from its error, scaled by sqrt(chi2/dof) of the c_N fit where that exceeds 1 (the [stats]
-    misfit scaling); beside it the interval with the RBC law held fixed."""
-    out = []
+def rbc_refits(p1, draws=1000):
+    """The joint Eq. 5 fit of part 1 redone on the RBC runs' mu drawn from their errors: the
+    RBC law's own uncertainty, for every comparison of SBC runs with it."""
     steady = p1["steady"]
     I = np.array([r["I"] for r in steady])
     mu = np.array([r["mu"] for r in steady])
     sigma = np.array([r["mu_sigma"] for r in steady])
     n_index = np.array([p1["level"][r["N"]] for r in steady])
-    refits = [eq5_offsets_fit(I, mu + sigma * rng.standard_normal(len(mu)), sigma, n_index, len(p1["Ns"]))[0]
-              for _ in range(draws)]
+    return [eq5_offsets_fit(I, mu + sigma * rng.standard_normal(len(mu)), sigma, n_index, len(p1["Ns"]))[0]
+            for _ in range(draws)]
+
+
+def same_n_law(q, p1, N):
+    """Eq. 5 (mu_qs, a, b) at normal stress N from the joint fit's parameters q."""
+    k = p1["level"][N]
+    return (q[0] + (q[2 + k] if k > 0 else 0.0), q[1], q[2])
+
+
+def c_n_per_N(p1, sbc, refits):
+    """c_N of Eq. 6 at each N against the same-N RBC law (Eq. 5 + the N's offset), and beside it
+    the model-free ratio I_SBC / I_RBC(mu) - 1 at each stress ratio. Interval: percentiles over
+    draws that refit the RBC law to the RBC runs' mu drawn from their errors (rbc_refits) and draw
+    every SBC I from its error, scaled by sqrt(chi2/dof) of the c_N fit where that exceeds 1 (the
+    [stats] misfit scaling); beside it the interval with the RBC law held fixed."""
+    out = []
     p = p1["params"]
     for N in p1["Ns"]:
         pts = [r for r in sbc if math.isclose(r["N"], N, rel_tol=1e-9)]
-        k = p1["level"][N]
 
         def law(q):
-            return (q[0] + (q[2 + k] if k > 0 else 0.0), q[1], q[2])
+            return same_n_law(q, p1, N)
 
         def ratios(q, data):
             return [i / eq5_inverse(m, law(q)) - 1 for m, _, i, _ in data]
@@ -264,6 +274,41 @@ def c_n_per_N(p1, sbc, draws=1000):
                    ci_fixed=np.percentile(fixed, [2.5, 97.5]), draws=len(both),
                    sources=sorted({r["source"] for r in pts}))
         out.append(row)
+    return out
+
+
+def transient_sbc_rows(p1, refits):
+    """The SBC runs of part 2 (mu = 0.29 .. 0.36) that are transient by the steady-state test,
+    for orientation only (in no fit): each run's I over its last window against the same-N RBC
+    law at its stress ratio, the interval from the RBC law's refits alone (a transient run's I
+    has no steady error), and the run's own trend (first and second half, drift z)."""
+    rows = []
+    for r in load(f"{PART2}/scene*.h5"):
+        if r["state"] != "transient" or not 0.285 <= r["mu"] <= 0.365:
+            continue
+        s = r["result"].summary
+        ratios = [r["I"] / eq5_inverse(r["mu"], same_n_law(q, p1, r["N"])) - 1 for q in refits]
+        best = r["I"] / eq5_inverse(r["mu"], same_n_law(p1["params"], p1, r["N"])) - 1
+        rows.append(dict(N=r["N"], mu=r["mu"], seed=r["seed"], strain=r["strain"], I=r["I"], ratio=best,
+                         ci=np.nanpercentile(ratios, [2.5, 97.5]), first=s.get("first_half_inertial_number", np.nan),
+                         second=s.get("second_half_inertial_number", np.nan),
+                         drift=s.get("drift_z_inertial_number", np.nan),
+                         samples=s.get("independent_samples_inertial_number", np.nan)))
+    return rows
+
+
+def transient_sbc_text(rows):
+    if not rows:
+        return []
+    out = ["", "The part 2 runs that are still transient at their end (not in the fits above; for orientation "
+           "only): I over the kept window against the same-N RBC law at the run's stress ratio, the interval "
+           "from the RBC law's refits alone, and the run's own trend:", "",
+           "| N | mu | seed | strain | I (SBC, transient) | I_SBC / I_RBC - 1 | 95% interval (RBC law) | "
+           "I first half -> second half | drift z of I | independent samples of I |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['N']:g} | {r['mu']:.2f} | {r['seed']} | {r['strain']:.1f} | {r['I']:.4g} | {r['ratio']:+.3f} | "
+                   f"[{r['ci'][0]:+.3f}, {r['ci'][1]:+.3f}] | {r['first']:.4g} -> {r['second']:.4g} | "
+                   f"{r['drift']:+.1f} | {r['samples']:.1f} |")
     return out
 
 
@@ -440,7 +485,9 @@ def main():
     p8 = part1(runs1, plan1, "phi")
     figure_law(p8, PAPER_EQ8, "Eq. 8", "porosity (RBC, measured)", "eq8_equal_N.png")
     sbc = sbc_points()
-    cn_rows = c_n_per_N(p1, sbc)
+    refits = rbc_refits(p1)
+    cn_rows = c_n_per_N(p1, sbc, refits)
+    transient_rows = transient_sbc_rows(p1, refits)
     figure_c_n(cn_rows)
     h96 = stop_fractions([r for r in runs3.values()])
     h48 = stop_fractions(load("data/sbc_yield/runs/scene*.h5"))
@@ -475,6 +522,7 @@ def main():
     for row in cn_rows:
         for m, i, r, lo, hi, seed in row.get("per_mu", []):
             out.append(f"| {row['N']:g} | {m:.2f} | {seed} | {i:.4g} | {r:+.3f} | [{lo:+.3f}, {hi:+.3f}] |")
+    out += transient_sbc_text(transient_rows)
     out += ["", f"Paper: c_N = {PAPER_CN[0]} ± {PAPER_CN[1]}, one value for every N. The earlier SBC runs at "
             "H = 96 (data/sbc_H96, one seed each, the earlier preparation) are not used: 19 of their 20 are "
             "transient by the steady-state test.", "",
