@@ -189,11 +189,8 @@ void read_wall(const toml::table* t, const std::string& prefix, continuum::WallC
   read_number(t, prefix, "robin_length", w.robin_length);
 }
 
-Scene scene_from_table(const toml::table& root) {
-  check_keys(root, "", {"grains", "layer", "walls", "loading", "run", "laws", "model"});
-  Scene scene;
-  auto& sample = scene.dem.sample;
-
+/// [grains]: the contact law and the size distribution.
+void read_grains(const toml::table& root, dem::SampleSpec& sample) {
   const toml::table* grains = subtable(root, "grains");
   if (grains)
     check_keys(
@@ -214,7 +211,10 @@ Scene scene_from_table(const toml::table& root) {
     read_number(grains, "grains.", "restitution", e);
     sample.law.gamma_n = dem::gamma_n_for_restitution(e, sample.law.kn, 0.5, sample.law.allow_attraction);
   }
+}
 
+/// [layer]: the layer's shape and preparation.
+void read_layer(const toml::table& root, dem::SampleSpec& sample) {
   const toml::table* layer = subtable(root, "layer");
   if (layer)
     check_keys(*layer, "layer.",
@@ -227,7 +227,10 @@ Scene scene_from_table(const toml::table& root) {
   read_number(layer, "layer.", "preshear_inertial_number", sample.preshear_inertial_number);
   read_number(layer, "layer.", "preshear_slow_inertial_number", sample.preshear_slow_inertial_number);
   read_number(layer, "layer.", "preshear_slow_strain", sample.preshear_slow_strain);
+}
 
+/// [walls]: the wall grains' spacing.
+void read_walls(const toml::table& root, dem::SampleSpec& sample) {
   const toml::table* walls = subtable(root, "walls");
   if (walls) {
     check_keys(*walls, "walls.", {"spacing"});
@@ -242,7 +245,10 @@ Scene scene_from_table(const toml::table& root) {
       }
     }
   }
+}
 
+/// [loading]: rate or stress, with the defaults of each.
+void read_loading(const toml::table& root, Scene& scene) {
   const toml::table* loading = subtable(root, "loading");
   if (loading)
     check_keys(*loading, "loading.", {"mode", "normal_stress", "wall_velocity", "stress_ratio", "inertial_number"});
@@ -265,9 +271,11 @@ Scene scene_from_table(const toml::table& root) {
     else
       scene.dem.loading.stress_ratio = 0.28;
   }
+}
 
+/// [run]: the run's length, step, sampling, stop and steady-state settings (and the seed).
+void read_run(const toml::table& root, dem::RunSpec& r, dem::SampleSpec& sample) {
   const toml::table* run = subtable(root, "run");
-  auto& r = scene.dem.run;
   if (run)
     check_keys(*run, "run.",
                {"strain",
@@ -316,24 +324,29 @@ Scene scene_from_table(const toml::table& root) {
   read_number(run, "run.", "steady_min_samples", r.steady_min_samples);
   read_bool(run, "run.", "until_steady", r.until_steady);
   read_number(run, "run.", "max_strain", r.max_strain);
+}
 
+/// [laws]: Eqs. 5, 6, 8 and 12.
+void read_laws(const toml::table& root, continuum::Laws& laws_out) {
   const toml::table* laws = subtable(root, "laws");
   if (laws)
     check_keys(
         *laws, "laws.",
         {"mu_qs", "mu_a", "mu_b", "phi_qs", "phi_a", "phi_b", "c_N", "sbc_exponent", "critical_porosity_excess"});
-  read_number(laws, "laws.", "mu_qs", scene.laws.friction.mu_qs);
-  read_number(laws, "laws.", "mu_a", scene.laws.friction.a);
-  read_number(laws, "laws.", "mu_b", scene.laws.friction.b);
-  read_number(laws, "laws.", "phi_qs", scene.laws.dilatancy.phi_qs);
-  read_number(laws, "laws.", "phi_a", scene.laws.dilatancy.a);
-  read_number(laws, "laws.", "phi_b", scene.laws.dilatancy.b);
-  read_number(laws, "laws.", "c_N", scene.laws.c_N);
-  read_number(laws, "laws.", "sbc_exponent", scene.laws.sbc_exponent);
-  read_number(laws, "laws.", "critical_porosity_excess", scene.laws.critical_porosity_excess);
+  read_number(laws, "laws.", "mu_qs", laws_out.friction.mu_qs);
+  read_number(laws, "laws.", "mu_a", laws_out.friction.a);
+  read_number(laws, "laws.", "mu_b", laws_out.friction.b);
+  read_number(laws, "laws.", "phi_qs", laws_out.dilatancy.phi_qs);
+  read_number(laws, "laws.", "phi_a", laws_out.dilatancy.a);
+  read_number(laws, "laws.", "phi_b", laws_out.dilatancy.b);
+  read_number(laws, "laws.", "c_N", laws_out.c_N);
+  read_number(laws, "laws.", "sbc_exponent", laws_out.sbc_exponent);
+  read_number(laws, "laws.", "critical_porosity_excess", laws_out.critical_porosity_excess);
+}
 
+/// [model]: the continuum model, its solver settings and its walls.
+void read_model(const toml::table& root, continuum::ModelSpec& m) {
   const toml::table* model = subtable(root, "model");
-  auto& m = scene.model;
   if (model) {
     static const std::vector<std::string_view> allowed = [] {
       std::vector<std::string_view> keys = {"kind",
@@ -413,6 +426,19 @@ Scene scene_from_table(const toml::table& root) {
       read_wall(w, prefix, side == std::string("top") ? m.top : m.bottom);
     }
   }
+}
+
+Scene scene_from_table(const toml::table& root) {
+  check_keys(root, "", {"grains", "layer", "walls", "loading", "run", "laws", "model"});
+  Scene scene;
+  auto& sample = scene.dem.sample;
+  read_grains(root, sample);
+  read_layer(root, sample);
+  read_walls(root, sample);
+  read_loading(root, scene);
+  read_run(root, scene.dem.run, sample);
+  read_laws(root, scene.laws);
+  read_model(root, scene.model);
   if (scene.model.kind == continuum::ModelKind::localizing) scene.model.form = continuum::FluidityForm::henann_kamrin;
   dem::resolve_defaults(scene.dem);
   try {
