@@ -6,9 +6,11 @@
 //   RBC   T bordered by the friction: unknowns (g_0 .. g_{n-1}, mu), a last column dF_j/dmu
 //         and a last row (the wall velocity constraint), solved by block elimination
 //         (T z = b once per factorisation, the Schur complement e - c.z a scalar).
-// T is factorised with partial pivoting (row interchanges, as LAPACK's dgttrf), O(n) in time
-// and memory: against SUNDIALS's band LU on the interleaved 3n form this is 3x fewer unknowns
-// and no bandwidth. A zero pivot or a vanishing Schur complement is reported as a recoverable
+// T is factorised in O(n) time and memory: where every row is strictly diagonally dominant
+// (the Kamrin-Koval rows always are) from both ends towards the middle row at once (two
+// independent chains of divisions, no interchanges needed), else with partial pivoting (row
+// interchanges, as LAPACK's dgttrf). Against SUNDIALS's band LU on the interleaved 3n form this
+// is 3x fewer unknowns and no bandwidth. A zero pivot or a vanishing Schur complement is reported as a recoverable
 // failure (SUNLS_LUFACT_FAIL), so that the caller can fall back to the band solver.
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
