@@ -338,13 +338,21 @@ double analytic_wall_velocity(const Column& c, double mu) {
 
 std::vector<double> analytic_branches(const Column& c, double V, double mu_max) {
   const double mu_s = c.law.friction.mu_qs;
-  // Grid: logarithmic in |mu - mu_s| on both sides (the structure is near mu_s), from 1e-9.
-  std::vector<double> grid;
-  constexpr int per_side = 200;
-  for (int k = per_side; k >= 0; --k) grid.push_back(mu_s - 1e-9 * std::pow(mu_s / 1e-9, k / double(per_side)));
-  grid.front() = 1e-6 * mu_s;
-  for (int k = 0; k <= per_side; ++k)
-    grid.push_back(mu_s + 1e-9 * std::pow((mu_max - mu_s) / 1e-9, k / double(per_side)));
+  // Grid: logarithmic in |mu - mu_s| on both sides (the structure is near mu_s), from 1e-9. It
+  // depends on mu_s and mu_max alone: kept per thread for the next scan with the same two (402
+  // powers, a sixth of a scan).
+  thread_local double grid_mu_s = NAN, grid_mu_max = NAN;
+  thread_local std::vector<double> grid;
+  if (!(grid_mu_s == mu_s && grid_mu_max == mu_max)) {
+    grid.clear();
+    constexpr int per_side = 200;
+    for (int k = per_side; k >= 0; --k) grid.push_back(mu_s - 1e-9 * std::pow(mu_s / 1e-9, k / double(per_side)));
+    grid.front() = 1e-6 * mu_s;
+    for (int k = 0; k <= per_side; ++k)
+      grid.push_back(mu_s + 1e-9 * std::pow((mu_max - mu_s) / 1e-9, k / double(per_side)));
+    grid_mu_s = mu_s;
+    grid_mu_max = mu_max;
+  }
   std::vector<double> roots;
   auto f = [&](double mu) { return analytic_wall_velocity(c, mu) - V; };
   for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
