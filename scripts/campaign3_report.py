@@ -254,26 +254,31 @@ def c_n_per_N(p1, sbc, refits):
 
         data = [(r["mu"], N, r["I"], r["I_err"]) for r in pts]
         row = dict(N=N, points=len(pts), per_mu=[])
-        if len(pts) < 2:
+        if not pts:
             out.append(row)
             continue
-        best = fit_c_n(data, law(p), SBC_EXPONENT)
-        inflate = math.sqrt(max(1.0, best[1]))
+        # c_N needs two runs; one still gets its model-free ratio (its I error unscaled).
+        best = fit_c_n(data, law(p), SBC_EXPONENT) if len(pts) >= 2 else None
+        inflate = math.sqrt(max(1.0, best[1])) if best else 1.0
         both, fixed, ratio_draws = [], [], []
         for q in refits:
             noisy = [(m, n, i + inflate * e * rng.standard_normal(), e) for m, n, i, e in data]
-            c = fit_c_n(noisy, law(q), SBC_EXPONENT)
-            if c:
-                both.append(c[0])
-            c = fit_c_n(noisy, law(p), SBC_EXPONENT)
-            if c:
-                fixed.append(c[0])
+            if best:
+                c = fit_c_n(noisy, law(q), SBC_EXPONENT)
+                if c:
+                    both.append(c[0])
+                c = fit_c_n(noisy, law(p), SBC_EXPONENT)
+                if c:
+                    fixed.append(c[0])
             ratio_draws.append(ratios(q, noisy))
         ratio_draws = np.array(ratio_draws)
         best_ratios = ratios(p, data)
         for j, (m, _, i, _) in enumerate(data):
             lo, hi = np.nanpercentile(ratio_draws[:, j], [2.5, 97.5])
             row["per_mu"].append((m, i, best_ratios[j], lo, hi, pts[j]["seed"]))
+        if not best:
+            out.append(row)
+            continue
         row.update(c=best[0], chi2=best[1], used=best[2], inflate=inflate, ci=np.percentile(both, [2.5, 97.5]),
                    ci_fixed=np.percentile(fixed, [2.5, 97.5]), draws=len(both),
                    sources=sorted({r["source"] for r in pts}))
@@ -331,8 +336,10 @@ def sign_text(row):
     return "not decided (the interval holds 0)"
 
 
-def figure_c_n(rows):
-    fig, (ax, axr) = plt.subplots(1, 2, figsize=(10.5, 3.9))
+def figure_c_n(rows, transient):
+    """Left: c_N per N. Right: each steady SBC run's I over the same-N RBC law's (filled), the
+    part 2 runs still transient at their end hollow (not in any fit), the paper's Eq. 6 beside."""
+    fig, (ax, axr) = plt.subplots(1, 2, figsize=(13.5, 3.9), gridspec_kw=dict(width_ratios=[1, 1.1]))
     done = [r for r in rows if "c" in r]
     if not done:
         ax.text(0.5, 0.5, "no N with 2 or more steady SBC runs yet", transform=ax.transAxes, ha="center")
@@ -351,6 +358,12 @@ def figure_c_n(rows):
     ax.set_title("c_N per N at equal N, H = 96", fontsize=9)
     ax.legend(fontsize=7)
     colours = dict(zip(sorted({r["N"] for r in rows}, reverse=True), plt.cm.viridis(np.linspace(0, 0.85, len(rows)))))
+    for N in sorted({t["N"] for t in transient}, reverse=True):
+        pts = [t for t in transient if t["N"] == N]
+        axr.errorbar([t["mu"] + 0.002 * (t["seed"] - 1.5) for t in pts], [t["ratio"] for t in pts],
+                     yerr=[[t["ratio"] - t["ci"][0] for t in pts], [t["ci"][1] - t["ratio"] for t in pts]], fmt="o",
+                     mfc="white", color=colours.get(N, "k"), capsize=2, alpha=0.8,
+                     label=f"N = {N:g}, transient at its end (hollow; RBC law's interval)")
     for r in rows:
         pts = r.get("per_mu", [])
         if not pts:
@@ -360,14 +373,14 @@ def figure_c_n(rows):
         axr.errorbar(x, y, yerr=[[q - lo for _, _, q, lo, _, _ in pts], [hi - q for _, _, q, _, hi, _ in pts]], fmt="o",
                      color=colours[r["N"]], capsize=2, label=f"N = {r['N']:g}")
     grid = np.linspace(0.285, 0.365, 50)
-    for N in (1e-3, 1e-4):
+    for N in sorted({r["N"] for r in rows if r.get("per_mu")} | {t["N"] for t in transient}, reverse=True):
         axr.plot(grid, PAPER_CN[0] * N ** SBC_EXPONENT / (grid - PAPER_EQ5[0]), "--", color=colours.get(N, "k"), lw=1,
                  label=f"paper's Eq. 6 at N = {N:g}")
     axr.axhline(0, color="0.5", lw=0.8)
     axr.set_xlabel("mu = tau / N (SBC)")
     axr.set_ylabel("I_SBC / I_RBC(mu, N) - 1")
     axr.set_title("SBC against the same-N RBC law, run by run (95%)", fontsize=9)
-    axr.legend(fontsize=7)
+    axr.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(f"{FIGURES}/c_N_per_N.png", dpi=120)
     plt.close(fig)
@@ -495,7 +508,7 @@ def main():
     refits = rbc_refits(p1)
     cn_rows = c_n_per_N(p1, sbc, refits)
     transient_rows = transient_sbc_rows(p1, refits)
-    figure_c_n(cn_rows)
+    figure_c_n(cn_rows, transient_rows)
     h96 = stop_fractions([r for r in runs3.values()])
     h48 = stop_fractions(load("data/sbc_yield/runs/scene*.h5"))
     figure_fig4(h96, h48)
