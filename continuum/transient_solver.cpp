@@ -346,169 +346,103 @@ BandMeasure narrowest_window(const std::vector<double>& y, const std::vector<dou
   return out;
 }
 
-TransientResult solve_transient(const Column& c, const ModelSpec& spec, const TransientOptions& o) {
-  TransientResult out;
+namespace {
+
+/// The DAE's vectors: the state at rest (fluidity g0, porosity phi0), which unknowns are
+/// differential, each unknown's absolute tolerance (its scale times the model's), g >= 0.
+struct TransientVectors {
+  Vector y, yp, id, atol, constraints;
+};
+
+TransientVectors initial_vectors(const Problem& p, const ModelSpec& spec, SUNContext ctx) {
+  const Column& c = *p.column;
+  const TransientOptions& o = p.options;
   const int n = c.cells;
   const long size = static_cast<long>(fields) * n + 1;
-  const double N = c.normal_stress;
-  if (!o.inertia && o.drive != Drive::stress)
-    throw std::invalid_argument("transient: quasistatic momentum (no inertia) needs a stress drive");
-  Problem p = make_problem(c, spec, o);
-  const double t_inertial = p.t_inertial, phi0 = p.phi0, mu_target = p.mu_target, g_scale = p.g_scale;
-
-  Context ctx;
-  Vector y = make_vector(size, ctx), yp = make_vector(size, ctx), id = make_vector(size, ctx),
-         atol = make_vector(size, ctx), constraints = make_vector(size, ctx);
-  const double v_scale = o.drive == Drive::rate ? o.wall_velocity : std::max(1e-8, mu_target * g_scale * c.thickness);
-  const double g0 = o.initial_fluidity > 0 ? o.initial_fluidity : 1e-3 * g_scale;
+  TransientVectors v{make_vector(size, ctx), make_vector(size, ctx), make_vector(size, ctx), make_vector(size, ctx),
+                     make_vector(size, ctx)};
+  const double v_scale =
+      o.drive == Drive::rate ? o.wall_velocity : std::max(1e-8, p.mu_target * p.g_scale * c.thickness);
+  const double g0 = o.initial_fluidity > 0 ? o.initial_fluidity : 1e-3 * p.g_scale;
   for (int j = 0; j < n; ++j) {
-    double* x = data(y) + fields * j;
+    double* x = data(v.y) + fields * j;
     x[at_v] = 0.0;
     x[at_mu] = 0.0;
     x[at_g] = g0;
-    x[at_phi] = phi0;
-    double* i = data(id) + fields * j;
+    x[at_phi] = p.phi0;
+    double* i = data(v.id) + fields * j;
     i[at_v] = ((j + 1 == n && o.drive == Drive::rate) || !o.inertia) ? 0.0 : 1.0;
     i[at_mu] = 0.0;
     i[at_g] = 1.0;
     i[at_phi] = 1.0;
-    double* a = data(atol) + fields * j;
+    double* a = data(v.atol) + fields * j;
     a[at_v] = spec.absolute_tolerance * v_scale;
     a[at_mu] = spec.absolute_tolerance;
-    a[at_g] = spec.absolute_tolerance * g_scale;
+    a[at_g] = spec.absolute_tolerance * p.g_scale;
     a[at_phi] = spec.absolute_tolerance;
-    double* k = data(constraints) + fields * j;
+    double* k = data(v.constraints) + fields * j;
     k[at_v] = 0.0;
     k[at_mu] = 0.0;
     k[at_g] = 1.0;  // g >= 0
     k[at_phi] = 0.0;
   }
-  data(y)[size - 1] = 0.0;
-  data(id)[size - 1] = 1.0;
-  data(atol)[size - 1] = spec.absolute_tolerance * c.thickness;
-  data(constraints)[size - 1] = 0.0;
-  N_VConst(0.0, yp.get());
+  data(v.y)[size - 1] = 0.0;
+  data(v.id)[size - 1] = 1.0;
+  data(v.atol)[size - 1] = spec.absolute_tolerance * c.thickness;
+  data(v.constraints)[size - 1] = 0.0;
+  N_VConst(0.0, v.yp.get());
+  return v;
+}
 
-  IdaMemory mem(IDACreate(ctx));
-  if (!mem) throw SolverError("IDACreate", -1);
-  check(IDASetErrHandlerFn(
-            mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
-        "IDASetErrHandlerFn");
-  check(IDAInit(mem.get(), residual_callback, 0.0, y.get(), yp.get()), "IDAInit");
-  check(IDASVtolerances(mem.get(), spec.relative_tolerance, atol.get()), "IDASVtolerances");
-  check(IDASetUserData(mem.get(), &p), "IDASetUserData");
-  check(IDASetId(mem.get(), id.get()), "IDASetId");
-  // Index-1 DAE: keep the algebraic friction out of the local error test (it follows the
-  // differential variables exactly); this halves the steps with the same answers.
-  check(IDASetSuppressAlg(mem.get(), SUNTRUE), "IDASetSuppressAlg");
-  check(IDASetConstraints(mem.get(), constraints.get()), "IDASetConstraints");
-  check(IDASetMaxNumSteps(mem.get(), 200000), "IDASetMaxNumSteps");
-  Matrix matrix(new_band_matrix(size, band_above, band_below, ctx));
-  LinearSolver solver(new_band_solver(size, ctx));
-  check(IDASetLinearSolver(mem.get(), solver.get(), matrix.get()), "IDASetLinearSolver");
-  if (spec.exact_jacobian) check(IDASetJacFn(mem.get(), jacobian_callback), "IDASetJacFn");
+/// One output of the series: time, strain, top velocity and friction, thickness, the porosity
+/// (excluding 6 d at each wall) and the centre-of-mass velocity, and the velocity frame.
+void record_output(const Problem& p, const double* u, double t, TransientResult& out) {
+  const Column& c = *p.column;
+  const int n = c.cells;
+  const long size = static_cast<long>(fields) * n + 1;
+  double height = 0, mass = 0, momentum = 0, phi_sum = 0, phi_height = 0;
+  std::vector<double> v_centre(n);
+  double v_below = 0;
+  for (int j = 0; j < n; ++j) {
+    const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
+    v_centre[j] = 0.5 * (v_below + u[fields * j + at_v]);
+    v_below = u[fields * j + at_v];
+    mass += p.solid;
+    momentum += p.solid * v_centre[j];
+    height += h;
+    phi_sum += phi * h;
+    phi_height += h;
+  }
+  double ex_sum = 0, ex_h = 0, yb = 0;
+  for (int j = 0; j < n; ++j) {
+    const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
+    if (yb + 0.5 * h >= 6.0 && yb + 0.5 * h <= height - 6.0) {
+      ex_sum += phi * h;
+      ex_h += h;
+    }
+    yb += h;
+  }
+  out.time.push_back(t);
+  out.strain.push_back(u[size - 1] / c.thickness);
+  out.top_velocity_x.push_back(u[fields * (n - 1) + at_v]);
+  out.thickness.push_back(height);
+  out.friction_boundary.push_back(u[fields * (n - 1) + at_mu]);
+  out.porosity.push_back(ex_h > 0 ? ex_sum / ex_h : phi_sum / phi_height);
+  out.com_velocity_x.push_back(momentum / mass);
+  out.velocity_frames.push_back(std::move(v_centre));
+}
 
-  const double t_first = 1e-2 * t_inertial;
-  int flag = IDACalcIC(mem.get(), IDA_YA_YDP_INIT, t_first);
-  if (flag < 0) {
-    out.flag = flag;
-    out.message = "IDACalcIC returned SUNDIALS flag " + std::to_string(flag) + " at t = 0";
-    return out;
-  }
-  double t_end = o.max_time;
-  if (t_end <= 0) {
-    if (o.drive == Drive::rate)
-      t_end = spec.end_strain * c.thickness / o.wall_velocity + p.ramp;
-    else
-      t_end = 1e6 * t_inertial;
-  }
-  auto record = [&](double t) {
-    const double* u = data(y);
-    double height = 0, mass = 0, momentum = 0, phi_sum = 0, phi_height = 0;
-    std::vector<double> v_centre(n);
-    double v_below = 0;
-    for (int j = 0; j < n; ++j) {
-      const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
-      v_centre[j] = 0.5 * (v_below + u[fields * j + at_v]);
-      v_below = u[fields * j + at_v];
-      mass += p.solid;
-      momentum += p.solid * v_centre[j];
-      height += h;
-      phi_sum += phi * h;
-      phi_height += h;
-    }
-    // Global porosity excluding 6 d at each wall.
-    double ex_sum = 0, ex_h = 0, yb = 0;
-    for (int j = 0; j < n; ++j) {
-      const double phi = u[fields * j + at_phi], h = cell_height(p, phi);
-      if (yb + 0.5 * h >= 6.0 && yb + 0.5 * h <= height - 6.0) {
-        ex_sum += phi * h;
-        ex_h += h;
-      }
-      yb += h;
-    }
-    out.time.push_back(t);
-    out.strain.push_back(u[size - 1] / c.thickness);
-    out.top_velocity_x.push_back(u[fields * (n - 1) + at_v]);
-    out.thickness.push_back(height);
-    out.friction_boundary.push_back(u[fields * (n - 1) + at_mu]);
-    out.porosity.push_back(ex_h > 0 ? ex_sum / ex_h : phi_sum / phi_height);
-    out.com_velocity_x.push_back(momentum / mass);
-    out.velocity_frames.push_back(std::move(v_centre));
-  };
-  record(0.0);
-  out.state = TransientState::transient;
-  std::vector<double> previous(data(y), data(y) + size);
-  const double factor = std::pow(10.0, 1.0 / o.outputs_per_decade);
-  for (double t_out = t_first;; t_out *= factor) {
-    const double target = std::min(t_out, t_end);
-    double t_reached = 0;
-    flag = IDASolve(mem.get(), target, &t_reached, y.get(), yp.get(), IDA_NORMAL);
-    if (flag < 0) {
-      out.flag = flag;
-      out.state = TransientState::failed;
-      out.message = "IDASolve returned SUNDIALS flag " + std::to_string(flag) + " at t = " + std::to_string(t_reached);
-      break;
-    }
-    record(t_reached);
-    const double* u = data(y);
-    // Steady: velocities and fluidities change by less than the tolerance per output, after
-    // the ramp. Stopped (SBC): the top wall is slower than 1e-9 of the inertial velocity.
-    double change = 0, norm = 0;
-    for (int j = 0; j < n; ++j) {
-      change = std::max(change, std::abs(u[fields * j + at_v] - previous[fields * j + at_v]));
-      norm = std::max(norm, std::abs(u[fields * j + at_v]));
-    }
-    previous.assign(u, u + size);
-    const double inertial_velocity = std::sqrt(N / units::grain_density);
-    if (o.drive == Drive::stress && t_reached > 10 * p.fluidity_time &&
-        std::abs(u[fields * (n - 1) + at_v]) < 1e-9 * inertial_velocity) {
-      out.state = TransientState::stopped;
-      break;
-    }
-    if (t_reached > 3 * p.ramp && norm > 0 && change <= o.steady_tolerance * norm) {
-      out.state = TransientState::steady;
-      break;
-    }
-    if (o.drive == Drive::rate && out.strain.back() >= spec.end_strain) break;
-    if (t_reached >= t_end) break;
-  }
-  long steps = 0;
-  IDAGetNumSteps(mem.get(), &steps);
-  out.steps = steps;
-  IDAGetNumResEvals(mem.get(), &out.residuals);
-  IDAGetNumJacEvals(mem.get(), &out.jacobians);
-  IDAGetNumErrTestFails(mem.get(), &out.error_test_failures);
-  IDAGetNumNonlinSolvConvFails(mem.get(), &out.convergence_failures);
-  // Final profile on the material cells.
-  const double* u = data(y);
+/// The last state as a profile on the material cells (each cell's height from its porosity).
+void final_profile(const Problem& p, const double* u, TransientResult& out) {
+  const Column& c = *p.column;
+  const int n = c.cells;
   SteadyProfile& f = out.final_profile;
   f.status = out.state == TransientState::failed      ? SolveStatus::failed
              : out.state == TransientState::transient ? SolveStatus::unsteady
                                                       : SolveStatus::converged;
   if (f.status == SolveStatus::unsteady)
     f.message = "transient: not steady by the end strain (model.end_strain); the last profile is kept";
-  f.normal_stress = N;
+  f.normal_stress = c.normal_stress;
   f.friction = u[fields * (n - 1) + at_mu];
   double base = 0, v_below = 0;
   for (int j = 0; j < n; ++j) {
@@ -523,7 +457,114 @@ TransientResult solve_transient(const Column& c, const ModelSpec& spec, const Tr
   }
   f.thickness = base;
   f.wall_velocity = u[fields * (n - 1) + at_v];
-  f.inertial_number = units::inertial_number(f.wall_velocity, base, N);
+  f.inertial_number = units::inertial_number(f.wall_velocity, base, c.normal_stress);
+}
+
+/// IDA with its memory, the band matrix and gouge's band solver, set up on the problem: the
+/// vectors' tolerances, differential ids and constraints, the exact Jacobian when asked for.
+struct Ida {
+  IdaMemory mem;
+  Matrix matrix;
+  LinearSolver solver;
+};
+
+Ida start_ida(Problem& p, const ModelSpec& spec, TransientVectors& v, SUNContext ctx) {
+  const long size = transient_size(*p.column);
+  Ida ida{IdaMemory(IDACreate(ctx)), Matrix(new_band_matrix(size, band_above, band_below, ctx)),
+          LinearSolver(new_band_solver(size, ctx))};
+  void* mem = ida.mem.get();
+  if (!mem) throw SolverError("IDACreate", -1);
+  check(IDASetErrHandlerFn(
+            mem, [](int, const char*, const char*, char*, void*) {}, nullptr),
+        "IDASetErrHandlerFn");
+  check(IDAInit(mem, residual_callback, 0.0, v.y.get(), v.yp.get()), "IDAInit");
+  check(IDASVtolerances(mem, spec.relative_tolerance, v.atol.get()), "IDASVtolerances");
+  check(IDASetUserData(mem, &p), "IDASetUserData");
+  check(IDASetId(mem, v.id.get()), "IDASetId");
+  // Index-1 DAE: keep the algebraic friction out of the local error test (it follows the
+  // differential variables exactly); this halves the steps with the same answers.
+  check(IDASetSuppressAlg(mem, SUNTRUE), "IDASetSuppressAlg");
+  check(IDASetConstraints(mem, v.constraints.get()), "IDASetConstraints");
+  check(IDASetMaxNumSteps(mem, 200000), "IDASetMaxNumSteps");
+  check(IDASetLinearSolver(mem, ida.solver.get(), ida.matrix.get()), "IDASetLinearSolver");
+  if (spec.exact_jacobian) check(IDASetJacFn(mem, jacobian_callback), "IDASetJacFn");
+  return ida;
+}
+
+/// The state at an output: steady when the velocities change by less than the tolerance per
+/// output, after the ramp; stopped (SBC) when the top wall is slower than 1e-9 of the inertial
+/// velocity; else transient. `previous` (the last output's state) is updated.
+TransientState output_state(const Problem& p, const double* u, std::vector<double>& previous, double t) {
+  const Column& c = *p.column;
+  const int n = c.cells;
+  double change = 0, norm = 0;
+  for (int j = 0; j < n; ++j) {
+    change = std::max(change, std::abs(u[fields * j + at_v] - previous[fields * j + at_v]));
+    norm = std::max(norm, std::abs(u[fields * j + at_v]));
+  }
+  previous.assign(u, u + previous.size());
+  const double inertial_velocity = std::sqrt(c.normal_stress / units::grain_density);
+  if (p.options.drive == Drive::stress && t > 10 * p.fluidity_time &&
+      std::abs(u[fields * (n - 1) + at_v]) < 1e-9 * inertial_velocity)
+    return TransientState::stopped;
+  if (t > 3 * p.ramp && norm > 0 && change <= p.options.steady_tolerance * norm) return TransientState::steady;
+  return TransientState::transient;
+}
+
+/// IDA's counters over the run (TransientResult's steps, residuals, Jacobians, failures).
+void read_counters(void* mem, TransientResult& out) {
+  long steps = 0;
+  IDAGetNumSteps(mem, &steps);
+  out.steps = steps;
+  IDAGetNumResEvals(mem, &out.residuals);
+  IDAGetNumJacEvals(mem, &out.jacobians);
+  IDAGetNumErrTestFails(mem, &out.error_test_failures);
+  IDAGetNumNonlinSolvConvFails(mem, &out.convergence_failures);
+}
+
+}  // namespace
+
+TransientResult solve_transient(const Column& c, const ModelSpec& spec, const TransientOptions& o) {
+  TransientResult out;
+  if (!o.inertia && o.drive != Drive::stress)
+    throw std::invalid_argument("transient: quasistatic momentum (no inertia) needs a stress drive");
+  Problem p = make_problem(c, spec, o);
+  Context ctx;
+  TransientVectors v = initial_vectors(p, spec, ctx);
+  Vector &y = v.y, &yp = v.yp;
+  const Ida ida = start_ida(p, spec, v, ctx);
+  void* mem = ida.mem.get();
+  const double t_first = 1e-2 * p.t_inertial;
+  int flag = IDACalcIC(mem, IDA_YA_YDP_INIT, t_first);
+  if (flag < 0) {
+    out.flag = flag;
+    out.message = "IDACalcIC returned SUNDIALS flag " + std::to_string(flag) + " at t = 0";
+    return out;
+  }
+  double t_end = o.max_time;
+  if (t_end <= 0)
+    t_end = o.drive == Drive::rate ? spec.end_strain * c.thickness / o.wall_velocity + p.ramp : 1e6 * p.t_inertial;
+  record_output(p, data(y), 0.0, out);
+  out.state = TransientState::transient;
+  std::vector<double> previous(data(y), data(y) + transient_size(c));
+  const double factor = std::pow(10.0, 1.0 / o.outputs_per_decade);
+  for (double t_out = t_first;; t_out *= factor) {
+    double t_reached = 0;
+    flag = IDASolve(mem, std::min(t_out, t_end), &t_reached, y.get(), yp.get(), IDA_NORMAL);
+    if (flag < 0) {
+      out.flag = flag;
+      out.state = TransientState::failed;
+      out.message = "IDASolve returned SUNDIALS flag " + std::to_string(flag) + " at t = " + std::to_string(t_reached);
+      break;
+    }
+    record_output(p, data(y), t_reached, out);
+    out.state = output_state(p, data(y), previous, t_reached);
+    if (out.state != TransientState::transient) break;
+    if (o.drive == Drive::rate && out.strain.back() >= spec.end_strain) break;
+    if (t_reached >= t_end) break;
+  }
+  read_counters(mem, out);
+  final_profile(p, data(y), out);
   return out;
 }
 
