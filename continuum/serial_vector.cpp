@@ -7,8 +7,9 @@
 // Every operation in two builds, picked at load time for the CPU (GCC's target_clones): AVX2
 // (x86-64-v3) and the baseline. The same operations in the same order, only wider registers,
 // and no contraction into fused multiply-adds (this file is compiled with -ffp-contract=off), so
-// both give the same bits. 1.15x the steady SBC solve at 1024 cells; an AVX-512 build was slower
-// (the switches between 512-bit and scalar code around it).
+// both give the same bits. 1.18x the steady SBC solve at 1024 cells (0.52 -> 0.44 s per 20000
+// solves); an AVX-512 build (x86-64-v4 beside them) was slower, 0.66 -> 0.90 s, for a reason
+// not measured here (no hardware counters).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define GOUGE_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
