@@ -339,7 +339,7 @@ def sign_text(row):
 def figure_c_n(rows, transient):
     """Left: c_N per N. Right: each steady SBC run's I over the same-N RBC law's (filled), the
     part 2 runs still transient at their end hollow (not in any fit), the paper's Eq. 6 beside."""
-    fig, (ax, axr) = plt.subplots(1, 2, figsize=(13.5, 3.9), gridspec_kw=dict(width_ratios=[1, 1.1]))
+    fig, (ax, axr) = plt.subplots(1, 2, figsize=(13.5, 4.4), gridspec_kw=dict(width_ratios=[1, 1.1]))
     done = [r for r in rows if "c" in r]
     if not done:
         ax.text(0.5, 0.5, "no N with 2 or more steady SBC runs yet", transform=ax.transAxes, ha="center")
@@ -356,7 +356,7 @@ def figure_c_n(rows, transient):
     ax.set_xlabel("N")
     ax.set_ylabel("c_N (Eq. 6)")
     ax.set_title("c_N per N at equal N, H = 96", fontsize=9)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.17), ncol=2)
     colours = dict(zip(sorted({r["N"] for r in rows}, reverse=True), plt.cm.viridis(np.linspace(0, 0.85, len(rows)))))
     for N in sorted({t["N"] for t in transient}, reverse=True):
         pts = [t for t in transient if t["N"] == N]
