@@ -172,12 +172,17 @@ int run_dem(const DemOptions& o) {
     std::string stored;
     run = io::load_checkpoint(checkpoint, stored);
     // Run-control keys may change on resume (a longer run, another blow-up guard, checkpoint
-    // interval or time limit); every key that shaped the stored part must be the same.
+    // interval or time limit); every key that shaped the stored part must be the same. The
+    // continuum's [laws] and [model] do not shape a DEM run: they are not compared (a new
+    // continuum default would otherwise refuse every checkpoint written before it).
     Scene stored_scene = parse_scene(stored, {}, checkpoint);
     const dem::RunSpec& now = scene.dem.run;
     Scene physical = scene;
-    dem::reset_run_control(physical.dem.run);
-    dem::reset_run_control(stored_scene.dem.run);
+    for (Scene* s : {&physical, &stored_scene}) {
+      dem::reset_run_control(s->dem.run);
+      s->laws = continuum::Laws{};
+      s->model = continuum::ModelSpec{};
+    }
     if (to_toml(stored_scene) != to_toml(physical))
       throw std::invalid_argument("--resume: the scene differs from the one in " + checkpoint +
                                   " (resume needs the same scene and --set values; only the run-control keys "

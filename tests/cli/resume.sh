@@ -16,7 +16,11 @@ out=$("$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet --resume --set run.strai
 s2=$(strain "$dir/r.h5")
 /usr/bin/python3 -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(0 if a < 0.11 and 0.2 <= b < 0.21 else 1)" "$s1" "$s2" ||
   { echo "FAIL: strain $s1 -> $s2 (want ~0.1 -> ~0.2)"; exit 1; }
-out=$("$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet --resume --set run.strain=0.2 --set loading.normal_stress=1e-3 2>&1)
+# The continuum's keys do not shape a DEM run: a changed [model] or [laws] still resumes.
+out=$("$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet --resume --set run.strain=0.25 --set model.cells=128 \
+  --set model.absolute_tolerance=1e-9 --set laws.c_N=0.2 2>&1) || { echo "FAIL: a continuum key refused the resume: $out"; exit 1; }
+[[ "$out" == *"extending the finished run from strain"* ]] || { echo "FAIL: no extension with continuum keys: $out"; exit 1; }
+out=$("$gouge" dem "$dir/s.toml" -o "$dir/r.h5" --quiet --resume --set run.strain=0.3 --set loading.normal_stress=1e-3 2>&1)
 rc=$?
 [[ $rc -eq 2 && "$out" == *"scene differs"* ]] || { echo "FAIL: a physics change was not refused (rc $rc): $out"; exit 1; }
 # run.until_steady across a stop: a run stopped by run.max_time and resumed without it ends
