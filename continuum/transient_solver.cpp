@@ -181,7 +181,9 @@ void cell_powers(const Problem& p, const double* u) {
     const double rate = (u[fields * j + at_v] - v_below) / cell_height(p, u[fields * j + at_phi]);
     target[j] = inertial_number_of(smoothed_speed(p, rate), c.normal_stress);
   }
-  pow_each(inverse.data(), 1.0 / f.b, inverse.data(), inverse.size());
+  // Eq. 5's inverse enters only the Kamrin-Koval source (cell_source); the other form's law is
+  // evaluated per cell.
+  if (c.form == FluidityForm::kamrin_koval) pow_each(inverse.data(), 1.0 / f.b, inverse.data(), inverse.size());
   if (!p.options.dilatancy) return;
   pow_each(target.data(), d.b, target.data(), target.size());
   for (double& v : target) v = d.phi_qs + d.a * v;  // Eq. 8, as porosity()
