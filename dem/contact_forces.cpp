@@ -155,6 +155,35 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
   return {r.max_overlap, r.contacts};
 }
 
+ContactSummary contact_forces_then_move(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
+                                        NeighbourList& list, ForceWorkspace& ws, bool records_packed,
+                                        const MotionPass& pass, double& moved_sq) {
+  const std::size_t n = g.size();
+  if (ws.kernel == ContactKernel::avx512 && !records_packed) pack_records(g, 0, n, ws.records());
+  // Chunks of rows, a multiple of 8 (the vector pass moves grains eight at a time from a
+  // multiple of 8): 256 rows hold ~800 entries, so the kernel's one partial block per chunk
+  // adds ~1% to its blocks.
+  constexpr std::size_t chunk = 256;
+  ContactSummary sum;
+  moved_sq = 0.0;
+  std::size_t moved_up_to = 0;
+  for (std::size_t r0 = 0; r0 < n; r0 += chunk) {
+    const std::size_t r1 = std::min(n, r0 + chunk);
+    const RowResult r = kernel_rows(law, dt, box, g, list, ws.kernel, ws.records(), static_cast<std::uint32_t>(r0),
+                                    static_cast<std::uint32_t>(r1), g.fx.data(), g.fy.data(), g.torque.data(), nullptr);
+    sum.max_overlap = std::max(sum.max_overlap, r.max_overlap);
+    sum.contacts += r.contacts;
+    // Grains below r1 are final: their own rows are done, and rows before r1 were the only
+    // ones with them as partners.
+    const std::size_t up_to = std::min(r1, g.free_count);
+    if (up_to > moved_up_to) {
+      moved_sq = std::max(moved_sq, move_grains(g, box, moved_up_to, up_to, pass));
+      moved_up_to = up_to;
+    }
+  }
+  return sum;
+}
+
 std::size_t share_begin(std::size_t n, int parts, int member) {
   if (member <= 0) return 0;
   if (member >= parts) return n;

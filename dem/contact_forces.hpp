@@ -8,6 +8,7 @@
 #include "dem/box.hpp"
 #include "dem/contact_kernel.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/grain_motion.hpp"
 #include "dem/grains.hpp"
 #include "dem/neighbour_list.hpp"
 
@@ -64,6 +65,17 @@ std::size_t share_begin(std::size_t n, int parts, int member);
 
 /// Sizes the per-member buffers for a team of `parts` (outside the parallel region).
 void prepare_workspace(ForceWorkspace& workspace, int parts);
+
+/// One thread: the forces of every listed pair, as team_contact_forces with a team of one
+/// (forces zeroed beforehand, records packed unless `records_packed` is false), and, fused
+/// into the same sweep, move_grains(pass) on every free grain as soon as its force is final:
+/// the rows go in chunks, and after a chunk's rows no later row reaches its grains (partners
+/// follow their row, j > i), so each grain takes its kicks and drift while its data is still
+/// in cache. The same operations in the same order as the two calls one after the other, so
+/// the same bits. The largest squared move (move_grains' result) is stored in `moved_sq`.
+ContactSummary contact_forces_then_move(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
+                                        NeighbourList& list, ForceWorkspace& workspace, bool records_packed,
+                                        const MotionPass& pass, double& moved_sq);
 
 /// Zero the forces and torques, then add every contact's (Eqs. 1-2). Springs advance by dt.
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,

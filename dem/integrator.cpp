@@ -89,6 +89,83 @@ void compute_forces(System& s, ContactRecord* record) {
   apply_walls(s);
 }
 
+/// The rest of a step's drift once the free grains have moved (their largest squared move
+/// since the last build: `moved_free_sq`): the top wall's first half kick and drift, the wall
+/// grains placed, their forces zeroed and their records packed. True when some grain has moved
+/// more than half the skin, so the list must be rebuilt before the step's forces.
+bool finish_drift(System& s, double moved_free_sq, double* records) {
+  Grains& g = s.grains;
+  const std::size_t n = g.size();
+  top_wall_half_kick(s);
+  s.top.displacement_x += s.dt * s.top.vx;
+  s.top.y += s.dt * s.top.vy;
+  sync_wall_grains(s);
+  for (auto* v : {&g.fx, &g.fy, &g.torque}) std::fill(v->begin() + g.free_count, v->end(), 0.0);
+  if (records)
+    pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(), g.vy.data(),
+                       g.omega.data(), g.free_count, n, records);
+  const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
+  return std::max(walls, moved_free_sq) > 0.25 * s.list.skin * s.list.skin;
+}
+
+/// The step's end once its forces are final: the force on the top wall and its second half kick.
+void finish_step(System& s) {
+  sum_wall_forces(s);
+  top_wall_half_kick(s);
+  s.time += s.dt;
+  ++s.step;
+}
+
+/// advance on one thread: each step's forces and the next step's kicks and drift in one sweep
+/// (contact_forces_then_move) where nothing comes between them (no drag, not the last step).
+void advance_one_thread(System& s, std::uint64_t steps) {
+  Grains& g = s.grains;
+  const bool packed = s.workspace.kernel == ContactKernel::avx512;
+  double* records = packed ? s.workspace.records() : nullptr;
+  MotionPass pass;
+  pass.h = 0.5 * s.dt;
+  pass.dt = s.dt;
+  pass.zero_forces = true;
+  pass.vector = packed;
+  pass.records = records;
+  double moved = 0.0, max_overlap = 0.0;
+  std::size_t contacts = 0;
+  bool moved_already = false;  // this step's free-grain move was fused into the last step's forces
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    pass.x_ref = s.list.x_ref.data();
+    pass.y_ref = s.list.y_ref.data();
+    if (!moved_already) {
+      pass.finish_previous = k > 0;
+      moved = move_grains(g, s.box, 0, g.free_count, pass);
+    }
+    bool records_packed = packed;
+    if (finish_drift(s, moved, records)) {
+      rebuild_neighbours(s, 1);
+      ensure_flat_rows(s.list);
+      records_packed = false;  // a spatial sort relabels the grains
+      pass.x_ref = s.list.x_ref.data();
+      pass.y_ref = s.list.y_ref.data();
+    }
+    ContactSummary c;
+    moved_already = k + 1 < steps && s.background_damping == 0.0;
+    if (moved_already) {
+      pass.finish_previous = true;
+      c = contact_forces_then_move(s.law, s.dt, s.box, g, s.list, s.workspace, records_packed, pass, moved);
+    } else {
+      TeamReady ready;
+      ready.records_packed = records_packed;
+      ready.forces_zeroed = true;
+      c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, 0, nullptr, ready);
+      if (s.background_damping > 0.0) apply_background_damping(s, 0, g.free_count);
+    }
+    max_overlap = std::max(max_overlap, c.max_overlap);
+    contacts = c.contacts;
+    finish_step(s);
+  }
+  half_kick_range(g, 0, g.free_count, pass.h);  // the last step's second half kick
+  s.last_contacts = {max_overlap, contacts};
+}
+
 }  // namespace
 
 void sync_wall_grains(System& s) {
@@ -126,13 +203,13 @@ void advance(System& s, std::uint64_t steps) {
   if (needs_rebuild(s.list, s.grains, s.box) || s.list.thread_rows.size() != static_cast<std::size_t>(team) + 1)
     build_neighbour_list(s.list, s.grains, s.box, team);
   Grains& g = s.grains;
-  const double limit_sq = 0.25 * s.list.skin * s.list.skin;
   std::vector<double> moved(static_cast<std::size_t>(team), 0.0);
   std::vector<ContactSummary> summaries(static_cast<std::size_t>(team));
   std::vector<double> overlaps(static_cast<std::size_t>(team), 0.0);
   prepare_workspace(s.workspace, team);
   prepare_records(s.workspace, g.size());
   ensure_flat_rows(s.list);
+  if (team == 1) return advance_one_thread(s, steps);
   const bool packed = s.workspace.kernel == ContactKernel::avx512;
   // Three barriers a step. Each member moves its share of the free grains, which is inside its
   // share of the force reduction (free grains come first and are split the same way), so its
@@ -170,18 +247,7 @@ void advance(System& s, std::uint64_t steps) {
           moved[mine] = move_grains(g, s.box, free_lo, free_hi, pass);
 #pragma omp barrier
 #pragma omp single
-          {
-            top_wall_half_kick(s);
-            s.top.displacement_x += s.dt * s.top.vx;
-            s.top.y += s.dt * s.top.vy;
-            sync_wall_grains(s);
-            for (auto* v : {&g.fx, &g.fy, &g.torque}) std::fill(v->begin() + g.free_count, v->end(), 0.0);
-            if (records)
-              pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(),
-                                 g.vy.data(), g.omega.data(), g.free_count, n, records);
-            const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
-            if (std::max(walls, *std::max_element(moved.begin(), moved.end())) > limit_sq) stopped_at = k;
-          }
+          if (finish_drift(s, *std::max_element(moved.begin(), moved.end()), records)) stopped_at = k;
           if (stopped_at == k) break;  // every member reads it after the single's barrier
         }
         TeamReady ready;
@@ -195,12 +261,7 @@ void advance(System& s, std::uint64_t steps) {
         if (!wall_in_last_share) {
 #pragma omp barrier
         }
-        if (me == team - 1) {
-          sum_wall_forces(s);
-          top_wall_half_kick(s);
-          s.time += s.dt;
-          ++s.step;
-        }
+        if (me == team - 1) finish_step(s);
         if (k + 1 == steps) half_kick_range(g, free_lo, free_hi, h);  // the last step's second half kick
       }
     }

@@ -22,7 +22,10 @@ void initialise_forces(System& s);
 /// Advance by one step.
 void step(System& s, ContactRecord* record = nullptr);
 /// Advance by `steps` steps; with several threads, inside one persistent OpenMP team (no
-/// fork-join per step). s.last_contacts then holds the largest overlap over all the steps.
+/// fork-join per step); on one thread, each grain's kicks and drift taken inside the contact
+/// sweep as soon as its force is final (contact_forces_then_move). Either way the arithmetic of
+/// `steps` calls of step(), in the same order (the same bits). s.last_contacts then holds the
+/// largest overlap over all the steps.
 void advance(System& s, std::uint64_t steps);
 
 /// The thread count that steps this system fastest, from a short trial on copies of it (the

@@ -147,6 +147,11 @@ SlabSample sample_profiles(ShearRun& run, const ContactRecord& record) {
   return slabs;
 }
 
+std::uint64_t settling_steps(double normal_stress, double dt) {
+  const auto steps = static_cast<std::uint64_t>(std::ceil(5.0 * inertial_time(normal_stress) / dt));
+  return std::min<std::uint64_t>(steps, 20000);
+}
+
 ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
   ShearRun run;
   run.scene = scene;
@@ -154,9 +159,7 @@ ShearRun start_shear(const DemScene& scene, System prepared, int threads) {
   run.system = adopt_sample(scene, std::move(prepared), threads);
   System& s = run.system;
   // Settle under this run's normal stress, wall held in x.
-  const auto settle_steps =
-      static_cast<std::uint64_t>(std::ceil(5.0 * inertial_time(scene.loading.normal_stress) / s.dt));
-  relax(s, 0.05, std::min<std::uint64_t>(settle_steps, 20000));
+  relax(s, 0.05, settling_steps(scene.loading.normal_stress, s.dt));
   for (auto* v : {&s.grains.vx, &s.grains.vy, &s.grains.omega}) std::fill(v->begin(), v->end(), 0.0);
   s.top.vx = s.top.vy = 0.0;
   run.thickness0 = s.thickness();

@@ -77,6 +77,10 @@ System adopt_sample(const DemScene& scene, System prepared, int threads);
 /// Use `threads` threads from now on, keeping the neighbour list and every contact's spring.
 void use_threads(System& s, int threads);
 
+/// The steps start_shear relaxes a sample under normal stress N with time step dt before the
+/// clock starts: 5 inertial times, at most 20000 steps.
+std::uint64_t settling_steps(double normal_stress, double dt);
+
 /// Take over a prepared sample: apply the scene's normal stress, relax, start the clock.
 ShearRun start_shear(const DemScene& scene, System prepared, int threads);
 

@@ -17,7 +17,8 @@ from doc_section import replace_section  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TABLE_ROW = re.compile(r"^(\S.*?)\s{2,}(\d+)\s+([\d.e+-]+)\s+([\d.e+-]+)\s+([\d.]+)\s+([\d.e+-]+)\s+([\d.]+)\s+(\S+)\s+(\S+)\s+([\d.]+)$")
-WHOLE_ROW = re.compile(r"^(gouge dem, .*?|plain loop)\s+([\d.e+-]+)\s+([\d.]+)$")
+# p-steps/s and / plain by the strain's steps, then (when printed) by all steps, settling included.
+WHOLE_ROW = re.compile(r"^(gouge dem, .*?|plain loop)\s+([\d.e+-]+)\s+([\d.]+)(?:\s+([\d.e+-]+)\s+([\d.]+))?$")
 
 
 def read(name):
@@ -35,7 +36,7 @@ def parse_table(text):
                          "two": float(two), "two_one": float(two_one),
                          "lammps": float(lammps) if lammps != "n/a" else None,
                          "ratio": float(ratio) if ratio != "n/a" else None, "ns": float(ns)})
-    whole = {m.group(1).strip(): (float(m.group(2)), float(m.group(3)))
+    whole = {m.group(1).strip(): (float(m.group(2)), float(m.group(3)), float(m.group(5)) if m.group(5) else None)
              for m in map(WHOLE_ROW.match, text.splitlines()) if m}
     return rows, whole
 
@@ -75,8 +76,10 @@ def targets(rows, whole, previous=None):
     fast = next((v for k, v in whole.items() if k.startswith("gouge dem") and "scalar" not in k and k.endswith("1")),
                 None)
     if fast:
-        out.append(f"- The whole `gouge dem` run on one thread against the plain loop's steps: {fast[1]:.2f}x "
-                   f"(target >= 2x: {verdict(fast[1] >= 2.0)}).")
+        settled = (f"; {fast[2]:.2f}x counting the settling steps too (the process steps them; "
+                   f"{verdict(fast[2] >= 2.0)} by that count)") if fast[2] is not None else ""
+        out.append(f"- The whole `gouge dem` run on one thread against the plain loop's steps, the strain's steps "
+                   f"counted: {fast[1]:.2f}x (target >= 2x: {verdict(fast[1] >= 2.0)}){settled}.")
     one = next((v for k, v in whole.items() if k.endswith("threads 1") and "scalar" not in k), None)
     two = next((v for k, v in whole.items() if k.endswith("threads 2")), None)
     auto = next((v for k, v in whole.items() if k.endswith("threads auto")), None)

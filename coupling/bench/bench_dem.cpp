@@ -228,18 +228,24 @@ void whole_run_rows(const BenchOptions& o) {
   for (std::size_t i = 0; i < engine.system.grains.free_count; ++i)
     worst = std::max(worst, std::abs(engine.system.grains.y[i] - plain.system.grains.y[i]));
   const double plain_rate = median(plain_rates);
+  // The run also steps the settling under N (dem::settling_steps) before its strain counts.
+  const std::uint64_t settling = dem::settling_steps(scene.loading.normal_stress, engine.system.dt);
+  const double all_steps = static_cast<double>(steps + settling) / static_cast<double>(steps);
   std::printf(
       "\nwhole gouge dem runs (%s, %.0f grains, strain %g = %llu steps; process wall time with the sample read\n"
       "from the cache, the settling under N, the measurements and the result written; auto includes its trial),\n"
       "against the plain loop (coupling/bench/plain_loop.hpp, steps only, 1 thread) on the same state, medians of\n"
-      "%d alternating rounds; plain loop vs engine after 200 steps: max |dy| = %.1e d\n",
-      b.name, n, strain, static_cast<unsigned long long>(steps), rounds, worst);
-  std::printf("%-30s %13s %11s\n", "", "p-steps/s", "/ plain");
+      "%d alternating rounds; plain loop vs engine after 200 steps: max |dy| = %.1e d; 'all steps' counts\n"
+      "the %llu steps of the settling under N beside the strain's\n",
+      b.name, n, strain, static_cast<unsigned long long>(steps), rounds, worst,
+      static_cast<unsigned long long>(settling));
+  std::printf("%-30s %13s %11s %15s %11s\n", "", "p-steps/s", "/ plain", "all steps p-s/s", "/ plain");
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const std::string label = "gouge dem, " + variants[v].first + ", threads " + variants[v].second;
-    std::printf("%-30s %13.3e %11.2f\n", label.c_str(), median(rates[v]), median(rates[v]) / plain_rate);
+    std::printf("%-30s %13.3e %11.2f %15.3e %11.2f\n", label.c_str(), median(rates[v]), median(rates[v]) / plain_rate,
+                all_steps * median(rates[v]), all_steps * median(rates[v]) / plain_rate);
   }
-  std::printf("%-30s %13.3e %11.2f\n", "plain loop", plain_rate, 1.0);
+  std::printf("%-30s %13.3e %11.2f %15.3e %11.2f\n", "plain loop", plain_rate, 1.0, plain_rate, 1.0);
 }
 
 }  // namespace

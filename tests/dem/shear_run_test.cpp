@@ -81,6 +81,35 @@ TEST(ShearRun, PersistentTeamStepsEqualSingleSteps) {
   EXPECT_EQ(a.system.top.y, b.system.top.y);
 }
 
+TEST(ShearRun, OneThreadFusedSweepEqualsSingleSteps) {
+  // On one thread advance() moves each grain inside the contact sweep as soon as its force is
+  // final (contact_forces_then_move); step() computes all forces, then moves. The same
+  // arithmetic in the same order: bit-identical states, with both kernels, over rebuilds with a
+  // spatial sort at each, on a layer of ~400 grains (two chunks of rows).
+  DemScene scene = tiny_rbc();
+  scene.sample.layer = {24.0, 16.0};
+  std::vector<ContactKernel> kernels = {ContactKernel::scalar};
+  if (avx512_available()) kernels.push_back(ContactKernel::avx512);
+  for (ContactKernel kernel : kernels) {
+    ShearRun a = start_shear(scene, testing::small_layer(24.0, 16.0), 1);
+    a.system.workspace.kernel = kernel;
+    a.system.sort_every = 1;
+    a.system.list.skin = 0.05;  // rebuilds every few tens of steps
+    ShearRun b = a;
+    const std::uint64_t builds = a.system.list.builds;
+    for (int k = 0; k < 2000; ++k) step(a.system);
+    advance(b.system, 2000);
+    ASSERT_GT(b.system.grains.free_count, 256u);  // more than one chunk
+    EXPECT_GE(b.system.list.builds - builds, 10u) << "too few rebuilds to test them";
+    EXPECT_EQ(a.system.step, b.system.step);
+    EXPECT_EQ(a.system.grains.x, b.system.grains.x) << kernel_name(kernel);
+    EXPECT_EQ(a.system.grains.vx, b.system.grains.vx) << kernel_name(kernel);
+    EXPECT_EQ(a.system.grains.omega, b.system.grains.omega) << kernel_name(kernel);
+    EXPECT_EQ(a.system.list.spring, b.system.list.spring) << kernel_name(kernel);
+    EXPECT_EQ(a.system.top.y, b.system.top.y) << kernel_name(kernel);
+  }
+}
+
 TEST(ShearRun, StressBelowYieldStopsCleanly) {
   DemScene scene = tiny_rbc();
   scene.loading.inertial_number.reset();
