@@ -191,12 +191,16 @@ int run_dem(const DemOptions& o) {
                                   "and run.steady_min_samples may change)");
     const bool finished = run.state == dem::RunState::steady || run.state == dem::RunState::transient;
     const bool time_left = now.max_time == 0 || run.system.time < now.max_time;
-    const double target = now.until_steady && run.state == dem::RunState::transient ? now.strain_cap() : now.strain;
+    run.scene = scene.dem;
+    // A run that ended at its strain cap is "finished" (RunState::steady) whatever its verdict:
+    // with run.until_steady it goes on to the new cap unless the verdict, under the new keys,
+    // says steady.
+    const bool verdict_steady = finished && dem::summarise(run).state == dem::RunState::steady;
+    const double target = now.until_steady && !verdict_steady ? now.strain_cap() : now.strain;
     if (finished && run.strain() < target && time_left) {
       run.state = dem::RunState::running;
       std::fprintf(stderr, "extending the finished run from strain %.4f to %.4f\n", run.strain(), target);
     }
-    run.scene = scene.dem;
     // Another thread count only re-splits the rows: the list, every spring and the reference
     // positions stay as stored.
     const int stored_threads = run.system.threads;

@@ -40,4 +40,17 @@ for k in ('friction_boundary', 'porosity', 'time'):
     assert (a['series'][k][:] == b['series'][k][:]).all(), k
 assert a['summary'].attrs['state'] == b['summary'].attrs['state']
 " "$dir/whole.h5" "$dir/part.h5" || { echo "FAIL: until_steady resumed run differs from the unbroken one"; exit 1; }
-echo "resume: ok ($s1 -> $s2; until_steady across a stop)"
+# A run.until_steady run that ends transient at its strain cap goes on when resumed with a larger
+# run.max_strain (the cap, not the verdict, ended it).
+printf '[layer]\nlength = 12\nthickness = 16\n[loading]\ninertial_number = 5e-2\n[run]\nstrain = 0.1\nmax_strain = 0.12\nuntil_steady = true\ncheckpoint_every = 0.05\n' > "$dir/t.toml"
+"$gouge" dem "$dir/t.toml" -o "$dir/t.h5" --quiet > /dev/null 2>&1 || { echo "FAIL: capped until_steady run"; exit 1; }
+state() { /usr/bin/python3 -c "import h5py,sys; a = h5py.File(sys.argv[1])['summary'].attrs['state']; print(a.decode() if isinstance(a, bytes) else a)" "$1"; }
+[[ $(state "$dir/t.h5") == transient ]] || { echo "FAIL: the capped run is not transient: $(state "$dir/t.h5")"; exit 1; }
+t1=$(strain "$dir/t.h5")
+out=$("$gouge" dem "$dir/t.toml" -o "$dir/t.h5" --quiet --resume --set run.max_strain=0.2 2>&1) ||
+  { echo "FAIL: capped run resume: $out"; exit 1; }
+[[ "$out" == *"extending the finished run from strain"* ]] || { echo "FAIL: a transient capped run was not extended: $out"; exit 1; }
+t2=$(strain "$dir/t.h5")
+/usr/bin/python3 -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(0 if a < 0.13 and b > a + 0.02 else 1)" "$t1" "$t2" ||
+  { echo "FAIL: capped run strain $t1 -> $t2 (want it past the old cap)"; exit 1; }
+echo "resume: ok ($s1 -> $s2; until_steady across a stop; a capped transient run extended $t1 -> $t2)"
