@@ -94,7 +94,11 @@ RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box,
                       ContactKernel kernel, const double* records, std::uint32_t row_begin, std::uint32_t row_end,
                       double* fx, double* fy, double* torque, ContactRecord* record) {
   if (kernel == ContactKernel::avx512) {
-    const KernelInputs in{records, list.row.data(), list.partner.data(), list.spring.data(), box.length, dt};
+    KernelInputs in{records, list.row.data(), list.partner.data(), list.spring.data(), box.length, dt};
+    const double* fields[record_field::unused] = {g.x.data(),  g.y.data(),  g.radius.data(), g.inv_contact_mass.data(),
+                                                  g.vx.data(), g.vy.data(), g.omega.data()};
+    std::copy(std::begin(fields), std::end(fields), in.fields);
+    in.grains = g.size();
     const KernelOutputs out{fx, fy, torque, record ? record->fx.data() : nullptr, record ? record->fy.data() : nullptr};
     const KernelResult r = avx512_contact_entries(law, in, list.start[row_begin], list.start[row_end], out);
     return {r.max_overlap, r.contacts};
@@ -157,7 +161,7 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
 
 ContactSummary contact_forces_then_move(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
                                         NeighbourList& list, ForceWorkspace& ws, bool records_packed,
-                                        const MotionPass& pass, double& moved_sq) {
+                                        double background_damping, const MotionPass& pass, double& moved_sq) {
   const std::size_t n = g.size();
   if (ws.kernel == ContactKernel::avx512 && !records_packed) pack_records(g, 0, n, ws.records());
   // Chunks of rows, a multiple of 8 (the vector pass moves grains eight at a time from a
@@ -177,6 +181,7 @@ ContactSummary contact_forces_then_move(const LinearSpringDashpot& law, double d
     // ones with them as partners.
     const std::size_t up_to = std::min(r1, g.free_count);
     if (up_to > moved_up_to) {
+      if (background_damping > 0.0) damp_range(g, moved_up_to, up_to, background_damping);
       moved_sq = std::max(moved_sq, move_grains(g, box, moved_up_to, up_to, pass));
       moved_up_to = up_to;
     }

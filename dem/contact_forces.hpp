@@ -67,7 +67,8 @@ std::size_t share_begin(std::size_t n, int parts, int member);
 void prepare_workspace(ForceWorkspace& workspace, int parts);
 
 /// One thread: the forces of every listed pair, as team_contact_forces with a team of one
-/// (forces zeroed beforehand, records packed unless `records_packed` is false), and, fused
+/// (forces zeroed beforehand, records packed unless `records_packed` is false), then the drag
+/// damp_range(background_damping) when it is positive, and, fused
 /// into the same sweep, move_grains(pass) on every free grain as soon as its force is final:
 /// the rows go in chunks, and after a chunk's rows no later row reaches its grains (partners
 /// follow their row, j > i), so each grain takes its kicks and drift while its data is still
@@ -75,7 +76,7 @@ void prepare_workspace(ForceWorkspace& workspace, int parts);
 /// the same bits. The largest squared move (move_grains' result) is stored in `moved_sq`.
 ContactSummary contact_forces_then_move(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
                                         NeighbourList& list, ForceWorkspace& workspace, bool records_packed,
-                                        const MotionPass& pass, double& moved_sq);
+                                        double background_damping, const MotionPass& pass, double& moved_sq);
 
 /// Zero the forces and torques, then add every contact's (Eqs. 1-2). Springs advance by dt.
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,

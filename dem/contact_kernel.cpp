@@ -148,7 +148,18 @@ __attribute__((target("avx512f,avx512dq"))) KernelResult avx512_contact_entries(
       index_j = tail_j;
     }
     __m512d gi[record_field::size], gj[record_field::size];
-    load_transposed(in.records, index_i, gi);
+    const std::uint32_t first_row = index_i[0];
+    if (count == lanes && index_i[lanes - 1] - first_row < lanes && first_row + lanes <= in.grains) {
+      // Rows within 8 consecutive grains (rows are sorted): lane l takes grain first_row + offset_l.
+      const __m512i offset =
+          _mm512_cvtepu32_epi64(_mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index_i)),
+                                                 _mm256_set1_epi32(static_cast<int>(first_row))));
+      for (unsigned f = 0; f < record_field::unused; ++f)
+        gi[f] = _mm512_permutexvar_pd(offset, _mm512_loadu_pd(in.fields[f] + first_row));
+      gi[record_field::unused] = zero;
+    } else {
+      load_transposed(in.records, index_i, gi);
+    }
     load_transposed(in.records, index_j, gj);
     const __m512d xi = gi[record_field::x], xj = gj[record_field::x];
     const __m512d yi = gi[record_field::y], yj = gj[record_field::y];

@@ -48,6 +48,12 @@ struct KernelInputs {
   double* spring;                ///< lambda of each entry, updated
   double box_length;
   double dt;
+  /// The same fields as separate arrays (record_field order, radius and inverse contact mass
+  /// included; `grains` long): a block whose rows lie within 8 consecutive grains reads its
+  /// grains i from them, one vector load and one lane permutation a field, instead of eight
+  /// records and their transposition.
+  const double* fields[record_field::unused] = {};
+  std::size_t grains = 0;
 };
 struct KernelOutputs {
   double *fx, *fy, *torque;       ///< accumulated into (not zeroed)

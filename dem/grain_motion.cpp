@@ -61,6 +61,14 @@ GOUGE_CLONES double largest_move_sq_range(const double* __restrict x, const doub
   return worst;
 }
 
+void damp_range(Grains& g, std::size_t lo, std::size_t hi, double damping) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    g.fx[i] -= damping * g.mass[i] * g.vx[i];
+    g.fy[i] -= damping * g.mass[i] * g.vy[i];
+    g.torque[i] -= damping * g.omega[i] / g.inv_inertia[i];
+  }
+}
+
 namespace {
 
 /// move_grains one grain at a time.

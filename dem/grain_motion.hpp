@@ -14,6 +14,9 @@ namespace gouge::dem {
 void half_kick_range(Grains& grains, std::size_t lo, std::size_t hi, double h);
 /// x += dt v (x wrapped into [0, L)), y += dt v_y for grains [lo, hi).
 void drift_range(Grains& grains, const Box& box, std::size_t lo, std::size_t hi, double dt);
+/// The preparation's viscous drag on grains [lo, hi) from their half-step velocities:
+/// F -= c m v, T -= c w / (1/I), with c = `damping`.
+void damp_range(Grains& grains, std::size_t lo, std::size_t hi, double damping);
 /// The largest squared displacement of grains [lo, hi) from (x_ref, y_ref), x periodic.
 double largest_move_sq_range(const double* x, const double* y, const double* x_ref, const double* y_ref, const Box& box,
                              std::size_t lo, std::size_t hi);

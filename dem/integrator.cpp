@@ -70,12 +70,7 @@ void sum_wall_forces(System& s) {
 
 /// The preparation's viscous drag on free grains [lo, hi), from their half-step velocities.
 void apply_background_damping(System& s, std::size_t lo, std::size_t hi) {
-  Grains& g = s.grains;
-  for (std::size_t i = lo; i < hi; ++i) {
-    g.fx[i] -= s.background_damping * g.mass[i] * g.vx[i];
-    g.fy[i] -= s.background_damping * g.mass[i] * g.vy[i];
-    g.torque[i] -= s.background_damping * g.omega[i] / g.inv_inertia[i];
-  }
+  damp_range(s.grains, lo, hi, s.background_damping);
 }
 
 void apply_walls(System& s) {
@@ -116,8 +111,8 @@ void finish_step(System& s) {
   ++s.step;
 }
 
-/// advance on one thread: each step's forces and the next step's kicks and drift in one sweep
-/// (contact_forces_then_move) where nothing comes between them (no drag, not the last step).
+/// advance on one thread: each step's forces (with the preparation's drag) and the next step's
+/// kicks and drift in one sweep (contact_forces_then_move), except on the last step.
 void advance_one_thread(System& s, std::uint64_t steps) {
   Grains& g = s.grains;
   const bool packed = s.workspace.kernel == ContactKernel::avx512;
@@ -147,10 +142,11 @@ void advance_one_thread(System& s, std::uint64_t steps) {
       pass.y_ref = s.list.y_ref.data();
     }
     ContactSummary c;
-    moved_already = k + 1 < steps && s.background_damping == 0.0;
+    moved_already = k + 1 < steps;
     if (moved_already) {
       pass.finish_previous = true;
-      c = contact_forces_then_move(s.law, s.dt, s.box, g, s.list, s.workspace, records_packed, pass, moved);
+      c = contact_forces_then_move(s.law, s.dt, s.box, g, s.list, s.workspace, records_packed, s.background_damping,
+                                   pass, moved);
     } else {
       TeamReady ready;
       ready.records_packed = records_packed;

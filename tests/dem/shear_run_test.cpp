@@ -88,11 +88,12 @@ TEST(ShearRun, OneThreadFusedSweepEqualsSingleSteps) {
   // spatial sort at each, on a layer of ~400 grains (two chunks of rows).
   DemScene scene = tiny_rbc();
   scene.sample.layer = {24.0, 16.0};
-  std::vector<ContactKernel> kernels = {ContactKernel::scalar};
-  if (avx512_available()) kernels.push_back(ContactKernel::avx512);
-  for (ContactKernel kernel : kernels) {
+  std::vector<std::pair<ContactKernel, double>> cases = {{ContactKernel::scalar, 0.0}, {ContactKernel::scalar, 0.05}};
+  if (avx512_available()) cases.insert(cases.end(), {{ContactKernel::avx512, 0.0}, {ContactKernel::avx512, 0.05}});
+  for (const auto& [kernel, damping] : cases) {  // damping: the preparation's drag, applied in the sweep
     ShearRun a = start_shear(scene, testing::small_layer(24.0, 16.0), 1);
     a.system.workspace.kernel = kernel;
+    a.system.background_damping = damping;
     a.system.sort_every = 1;
     a.system.list.skin = 0.05;  // rebuilds every few tens of steps
     ShearRun b = a;
