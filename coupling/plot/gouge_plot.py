@@ -17,7 +17,7 @@ Writes into the output folder:
                           (Fig. 8a-b), with the --sweep continuum lines of the same H when given
   fluctuations.png        std of boundary shear stress / N against I (Fig. 5)
 Runs under /usr/bin/python3 (Debian's python3-matplotlib and python3-h5py)."""
-import argparse, os, sys
+import argparse, csv, json, os, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -185,25 +185,8 @@ def panels(items, per_panel=8, width=4.2, height=3.6):
     return fig, list(axes[:count]), chunks
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("files", nargs="+")
-    ap.add_argument("-o", "--output", default="figures")
-    ap.add_argument("--laws")
-    ap.add_argument("--precision", help="CSV of `gouge bench precision --output`")
-    ap.add_argument("--stability", help="CSV of `gouge bench stability --output`")
-    ap.add_argument("--compare", help="comparison file of `gouge compare -o` (model error lines on the work-precision chart)")
-    ap.add_argument("--sweep", help="table.csv of a continuum sweep over layer.thickness (SBC): Fig. 8")
-    a = ap.parse_args()
-    os.makedirs(a.output, exist_ok=True)
-    runs = [read(p) for p in a.files]
-    fitted = laws_from(a.laws)
-    out = lambda n: os.path.join(a.output, n)
-
-    runs, varying = label_runs(runs)
-    swept = ", ".join(short for _, short, _ in varying) or "none"
-
-    # Velocity profiles: slabs between the walls only, one colour per swept value, <= 8 a panel.
+def velocity_profiles(runs, out):
+    """Velocity profiles: slabs between the walls only, one colour per swept value, <= 8 a panel."""
     fig, axes, chunks = panels(runs)
     for ax, chunk in zip(axes, chunks):
         for r in chunk:
@@ -219,7 +202,9 @@ def main():
     fig.tight_layout(); fig.savefig(out("velocity_profiles.png"), dpi=130); record("velocity_profiles.png", axes)
     plt.close(fig)
 
-    # Centre-of-mass velocity.
+
+def com_velocity(runs, out):
+    """Centre-of-mass velocity of every DEM run against strain."""
     with_com = [r for r in runs if "com" in r and r["engine"] == "dem"]
     fig, axes, chunks = panels(with_com, height=3.0)
     for ax, chunk in zip(axes, chunks):
@@ -229,8 +214,11 @@ def main():
         ax.set_xlabel("strain"); ax.set_ylabel("$v_x^{COM} / V$"); ax.legend(fontsize=6)
     fig.tight_layout(); fig.savefig(out("com_velocity.png"), dpi=130); record("com_velocity.png", axes); plt.close(fig)
 
-    dem = [r for r in runs if r["engine"] == "dem" and r["state"] == "steady"]
-    # Against I, or against L when the runs sweep the cell width at one I (system size).
+
+def abscissa(dem, varying):
+    """Against I, or against L when the runs sweep the cell width at one I (system size): the
+    x value of a run, the axis label, whether L is the axis, and each run's series (RBC and SBC
+    apart, then by the swept quantity other than I, L, mu and the seed) with its colour."""
     Is = [r["summary"]["inertial_number"] for r in dem]
     by_length = any(k == "layer.length" for k, _, _ in varying) and dem and max(Is) < 1.3 * min(Is)
     x_of = (lambda r: float(scene_value(r, "layer.length"))) if by_length else (lambda r: r["summary"]["inertial_number"])
@@ -246,6 +234,13 @@ def main():
         return ", ".join(g)
     groups = sorted({group_of(r) for r in dem})
     colours = {g: c for g, c in zip(groups, plt.cm.tab10(np.arange(len(groups)) % 10))}
+    return x_of, x_label, by_length, group_of, groups, colours
+
+
+def law_figures(dem, fitted, axis, out):
+    """mu(I) (Eq. 5) and phi(I) (Eq. 8) of the steady DEM runs, the paper's curves and the fit
+    beside them, a linear-scale inset (against L: no curves)."""
+    x_of, x_label, by_length, group_of, groups, colours = axis
     grid = np.logspace(-4, 0, 200)
     for key, ylabel, fname, qs, aa, bb, errkey in [("friction", r"$\mu$", "friction.png", "mu_qs", "mu_a", "mu_b", "friction_err"),
                                                    ("porosity", r"$\phi$", "porosity.png", "phi_qs", "phi_a", "phi_b", "porosity_err")]:
@@ -289,7 +284,9 @@ def main():
         ax.set_xlabel(x_label); ax.set_ylabel(ylabel); ax.legend(fontsize=6, loc="lower right")
         fig.tight_layout(); fig.savefig(out(fname), dpi=130); record(fname, [ax]); plt.close(fig)
 
-    # Porosity profiles: slabs between the walls, one colour per swept value, <= 8 a panel.
+
+def porosity_profiles(runs, out):
+    """Porosity profiles: slabs between the walls, one colour per swept value, <= 8 a panel."""
     fig, axes, chunks = panels(runs, width=3.8, height=4.2)
     for ax, chunk in zip(axes, chunks):
         values = []
@@ -304,7 +301,10 @@ def main():
     fig.tight_layout(); fig.savefig(out("porosity_profiles.png"), dpi=130); record("porosity_profiles.png", axes)
     plt.close(fig)
 
-    # Shear-stress fluctuations (Fig. 5): colour by N, open circles RBC, filled squares SBC.
+
+def fluctuations(dem, axis, out):
+    """Shear-stress fluctuations (Fig. 5): colour by N, open circles RBC, filled squares SBC."""
+    x_of, x_label, by_length = axis[:3]
     fig, ax = plt.subplots(figsize=(5, 4))
     normal = sorted({r["summary"]["normal_stress"] for r in dem})
     colour_N = {N: c for N, c in zip(normal, plt.cm.plasma(np.linspace(0, 0.8, max(len(normal), 1))))}
@@ -326,9 +326,12 @@ def main():
             ax.set_ylim(min(ys) / 1.5, max(ys) * 1.5)
     ax.set_xlabel(x_label); ax.set_ylabel(r"std$(\sigma_{xy}(H))/N$"); ax.legend(fontsize=6)
     fig.tight_layout(); fig.savefig(out("fluctuations.png"), dpi=130); record("fluctuations.png", [ax]); plt.close(fig)
-    # Porosity inside and outside fast zones against I, with Eq. 8 and I_c (Fig. 9b).
+
+
+def porosity_bands(dem, fitted, out):
+    """Porosity inside and outside fast zones against I, with Eq. 8 and I_c (Fig. 9b); 1 if drawn."""
+    grid = np.logspace(-4, 0, 200)
     sel = [r for r in dem if r["mode"] == "rate" and "porosity_inside_band" in r["summary"] and r["summary"]["porosity_inside_band"] > 0]
-    written = 6
     if sel:
         laws = dict(PAPER)
         if fitted:
@@ -346,93 +349,101 @@ def main():
             ax.axvline((3.2e-3 / PAPER["phi_a"]) ** (1 / PAPER["phi_b"]), color="k", lw=0.6, ls="--", label="paper's $I_c$ = 6.75e-3")
         ax.set_xlabel("$I$"); ax.set_ylabel(r"$\phi$"); ax.set_ylim(0.17, 0.25); ax.legend(fontsize=6)
         fig.tight_layout(); fig.savefig(out("porosity_bands.png"), dpi=130); plt.close(fig)
-        written += 1
-    if a.precision:
-        # Speed against accuracy for "mu at given I": continuum grid/tolerance sweep, DEM runs.
-        import csv
-        rows = list(csv.DictReader(open(a.precision)))
-        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+        return 1
+    return 0
+
+
+def work_precision(precision, compare, dem, out):
+    """Speed against accuracy for "mu at given I" and for the velocity profile: the continuum's
+    grid/tolerance sweep (`gouge bench precision` CSV), the DEM runs, the model error."""
+    rows = list(csv.DictReader(open(precision)))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    for tol in sorted({r["residual_tolerance"] for r in rows}, key=float):
+        sel = [r for r in rows if r["residual_tolerance"] == tol]
+        ax.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["relative_error"]), 1e-12) for r in sel], "o-",
+                  ms=3, label="continuum NGF, Newton tol %s" % tol)
+    # DEM points, one series per I (runs at different I answer different questions).
+    for I_txt in sorted({"%.1e" % r["summary"]["inertial_number"] for r in dem if r["mode"] == "rate"}, key=float):
+        pts = [(r["summary"]["cpu_seconds"], r["summary"]["friction_err"] / r["summary"]["friction"]) for r in dem
+               if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0
+               and "%.1e" % r["summary"]["inertial_number"] == I_txt]
+        if pts:
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "s", mfc="none", label="DEM, I = %s (1 SE)" % I_txt)
+    # DEM error against averaging strain: standard error of 16 batch means of the boundary
+    # friction over the first part of the kept series, at the CPU time that part cost.
+    for r in dem:
+        curve = error_against_cpu(r)
+        if curve:
+            ax.loglog(curve[0], curve[1], "k-", lw=0.6, alpha=0.6)
+    ax.set_xlabel("CPU seconds per answer"); ax.set_ylabel(r"relative error in $\mu$"); ax.legend(fontsize=6)
+    ax.set_title(r"$\mu$ at given $I$", fontsize=8)
+    # The same for the velocity profile: RMS of v/V against the fine reference (continuum) and
+    # the RMS standard error of the DEM's mean profile over the slabs.
+    if "profile_rms_error" in rows[0]:
         for tol in sorted({r["residual_tolerance"] for r in rows}, key=float):
             sel = [r for r in rows if r["residual_tolerance"] == tol]
-            ax.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["relative_error"]), 1e-12) for r in sel], "o-",
-                      ms=3, label="continuum NGF, Newton tol %s" % tol)
-        # DEM points, one series per I (runs at different I answer different questions).
-        for I_txt in sorted({"%.1e" % r["summary"]["inertial_number"] for r in dem if r["mode"] == "rate"}, key=float):
-            pts = [(r["summary"]["cpu_seconds"], r["summary"]["friction_err"] / r["summary"]["friction"]) for r in dem
-                   if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0
-                   and "%.1e" % r["summary"]["inertial_number"] == I_txt]
-            if pts:
-                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "s", mfc="none", label="DEM, I = %s (1 SE)" % I_txt)
-        # DEM error against averaging strain: standard error of 16 batch means of the boundary
-        # friction over the first part of the kept series, at the CPU time that part cost.
-        for r in dem:
-            curve = error_against_cpu(r)
-            if curve:
-                ax.loglog(curve[0], curve[1], "k-", lw=0.6, alpha=0.6)
-        ax.set_xlabel("CPU seconds per answer"); ax.set_ylabel(r"relative error in $\mu$"); ax.legend(fontsize=6)
-        ax.set_title(r"$\mu$ at given $I$", fontsize=8)
-        # The same for the velocity profile: RMS of v/V against the fine reference (continuum) and
-        # the RMS standard error of the DEM's mean profile over the slabs.
-        if "profile_rms_error" in rows[0]:
-            for tol in sorted({r["residual_tolerance"] for r in rows}, key=float):
-                sel = [r for r in rows if r["residual_tolerance"] == tol]
-                ax2.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["profile_rms_error"]), 1e-12) for r in sel],
-                           "o-", ms=3, label="continuum NGF, Newton tol %s" % tol)
-        pts = []
-        for r in dem:
-            if r["mode"] == "rate" and "v_err" in r:
-                H, V = r["summary"]["thickness"], r["summary"]["wall_velocity"]
-                inside = (r["y"] > 0) & (r["y"] < H)
-                pts.append((r["summary"]["cpu_seconds"], np.sqrt(np.mean((r["v_err"][inside] / V) ** 2)),
-                            "%.1e" % r["summary"]["inertial_number"]))
-        for I_txt in sorted({p[2] for p in pts}, key=float):
-            sel = [p for p in pts if p[2] == I_txt]
-            ax2.loglog([p[0] for p in sel], [p[1] for p in sel], "s", mfc="none", label="DEM, I = %s (RMS of 1 SE)" % I_txt)
-        if a.compare:
-            # The continuum's model error against the DEM: below it, refining the grid buys nothing.
-            c = dict(h5py.File(a.compare, "r")["comparison"].attrs)
-            rel = abs(c["friction_model"] - c["friction_reference"]) / c["friction_reference"]
-            ax.axhline(rel, color="r", ls="--", lw=0.8, label="NGF vs DEM (model error, %.1e)" % rel)
-            ax2.axhline(c["profile_rms"], color="r", ls="--", lw=0.8, label="NGF vs DEM (model error, %.1e)" % c["profile_rms"])
-            ax.legend(fontsize=6)
-        ax2.set_xlabel("CPU seconds per answer"); ax2.set_ylabel("RMS error of $v_x/V$"); ax2.legend(fontsize=6)
-        ax2.set_title("velocity profile", fontsize=8)
-        fig.tight_layout(); fig.savefig(out("work_precision.png"), dpi=130); plt.close(fig)
-        written += 1
-    if a.stability:
-        import csv
-        rows = list(csv.DictReader(open(a.stability)))
-        methods = list(dict.fromkeys(r["method"] for r in rows))
-        Is = sorted({float(r["inertial_number"]) for r in rows})
-        code = {"converged": 0, "grid-dependent": 1, "failed": 2}
-        M = np.full((len(methods), len(Is)), np.nan)
-        for r in rows:
-            # "... (32->128)": a quick map's transient rows, checked on the coarser pair of grids
-            M[methods.index(r["method"]), Is.index(float(r["inertial_number"]))] = code[r["outcome"].split(" (")[0]]
-        fig, ax = plt.subplots(figsize=(6, 3))
-        cmap = matplotlib.colors.ListedColormap(["#4c9f70", "#e0a030", "#c0392b"])
-        ax.imshow(M, cmap=cmap, vmin=-0.5, vmax=2.5, aspect="auto")
-        ax.set_xticks(range(len(Is))); ax.set_xticklabels(["%.0e" % i for i in Is])
-        ax.set_yticks(range(len(methods))); ax.set_yticklabels(methods, fontsize=7)
-        ax.set_xlabel("$I$ (RBC, H = 48)")
-        for (i, j), v in np.ndenumerate(M):
-            ax.text(j, i, ["ok", "grid-dep.", "failed"][int(v)], ha="center", va="center", fontsize=7)
-        fig.tight_layout(); fig.savefig(out("stability_map.png"), dpi=130); plt.close(fig)
-        written += 1
-    if a.sweep:
-        import csv
-        rows = [r for r in csv.DictReader(open(a.sweep)) if r["state"] == "steady" and float(r["inertial_number"]) > 0]
-        fig, ax = plt.subplots(figsize=(5, 4))
-        for H in sorted({float(r["layer.thickness"]) for r in rows}):
-            sel = sorted([r for r in rows if float(r["layer.thickness"]) == H], key=lambda r: float(r["friction"]))
-            ax.semilogx([float(r["inertial_number"]) for r in sel], [float(r["friction"]) for r in sel], "o-", ms=3, label="H = %g" % H)
-        ax.semilogx(grid, PAPER["mu_qs"] + PAPER["mu_a"] * grid ** PAPER["mu_b"], "k--", lw=1, label="Eq. 5")
-        ax.set_xlabel("$I$"); ax.set_ylabel(r"$\mu$"); ax.set_xlim(1e-4, 0.3); ax.set_ylim(0.25, 0.42); ax.legend(fontsize=6)
-        ax.set_title("SBC, NGF continuum: thickness dependence (cf. Fig. 8)", fontsize=8)
-        fig.tight_layout(); fig.savefig(out("thickness_dependence.png"), dpi=130); plt.close(fig)
-        written += 1
-    # The DEM's statistical error against CPU time over system size (L at fixed H, I, N) and
-    # averaging strain: one curve per run, the final error as a point labelled with the grains.
+            ax2.loglog([float(r["cpu_seconds"]) for r in sel], [max(float(r["profile_rms_error"]), 1e-12) for r in sel],
+                       "o-", ms=3, label="continuum NGF, Newton tol %s" % tol)
+    pts = []
+    for r in dem:
+        if r["mode"] == "rate" and "v_err" in r:
+            H, V = r["summary"]["thickness"], r["summary"]["wall_velocity"]
+            inside = (r["y"] > 0) & (r["y"] < H)
+            pts.append((r["summary"]["cpu_seconds"], np.sqrt(np.mean((r["v_err"][inside] / V) ** 2)),
+                        "%.1e" % r["summary"]["inertial_number"]))
+    for I_txt in sorted({p[2] for p in pts}, key=float):
+        sel = [p for p in pts if p[2] == I_txt]
+        ax2.loglog([p[0] for p in sel], [p[1] for p in sel], "s", mfc="none", label="DEM, I = %s (RMS of 1 SE)" % I_txt)
+    if compare:
+        # The continuum's model error against the DEM: below it, refining the grid buys nothing.
+        c = dict(h5py.File(compare, "r")["comparison"].attrs)
+        rel = abs(c["friction_model"] - c["friction_reference"]) / c["friction_reference"]
+        ax.axhline(rel, color="r", ls="--", lw=0.8, label="NGF vs DEM (model error, %.1e)" % rel)
+        ax2.axhline(c["profile_rms"], color="r", ls="--", lw=0.8, label="NGF vs DEM (model error, %.1e)" % c["profile_rms"])
+        ax.legend(fontsize=6)
+    ax2.set_xlabel("CPU seconds per answer"); ax2.set_ylabel("RMS error of $v_x/V$"); ax2.legend(fontsize=6)
+    ax2.set_title("velocity profile", fontsize=8)
+    fig.tight_layout(); fig.savefig(out("work_precision.png"), dpi=130); plt.close(fig)
+
+
+def stability_map(stability, out):
+    """Outcome of each continuum method over I (`gouge bench stability` CSV)."""
+    rows = list(csv.DictReader(open(stability)))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    Is = sorted({float(r["inertial_number"]) for r in rows})
+    code = {"converged": 0, "grid-dependent": 1, "failed": 2}
+    M = np.full((len(methods), len(Is)), np.nan)
+    for r in rows:
+        # "... (32->128)": a quick map's transient rows, checked on the coarser pair of grids
+        M[methods.index(r["method"]), Is.index(float(r["inertial_number"]))] = code[r["outcome"].split(" (")[0]]
+    fig, ax = plt.subplots(figsize=(6, 3))
+    cmap = matplotlib.colors.ListedColormap(["#4c9f70", "#e0a030", "#c0392b"])
+    ax.imshow(M, cmap=cmap, vmin=-0.5, vmax=2.5, aspect="auto")
+    ax.set_xticks(range(len(Is))); ax.set_xticklabels(["%.0e" % i for i in Is])
+    ax.set_yticks(range(len(methods))); ax.set_yticklabels(methods, fontsize=7)
+    ax.set_xlabel("$I$ (RBC, H = 48)")
+    for (i, j), v in np.ndenumerate(M):
+        ax.text(j, i, ["ok", "grid-dep.", "failed"][int(v)], ha="center", va="center", fontsize=7)
+    fig.tight_layout(); fig.savefig(out("stability_map.png"), dpi=130); plt.close(fig)
+
+
+def thickness_dependence(sweep, out):
+    """mu(I) of a continuum SBC sweep over layer.thickness (cf. Fig. 8)."""
+    grid = np.logspace(-4, 0, 200)
+    rows = [r for r in csv.DictReader(open(sweep)) if r["state"] == "steady" and float(r["inertial_number"]) > 0]
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for H in sorted({float(r["layer.thickness"]) for r in rows}):
+        sel = sorted([r for r in rows if float(r["layer.thickness"]) == H], key=lambda r: float(r["friction"]))
+        ax.semilogx([float(r["inertial_number"]) for r in sel], [float(r["friction"]) for r in sel], "o-", ms=3, label="H = %g" % H)
+    ax.semilogx(grid, PAPER["mu_qs"] + PAPER["mu_a"] * grid ** PAPER["mu_b"], "k--", lw=1, label="Eq. 5")
+    ax.set_xlabel("$I$"); ax.set_ylabel(r"$\mu$"); ax.set_xlim(1e-4, 0.3); ax.set_ylim(0.25, 0.42); ax.legend(fontsize=6)
+    ax.set_title("SBC, NGF continuum: thickness dependence (cf. Fig. 8)", fontsize=8)
+    fig.tight_layout(); fig.savefig(out("thickness_dependence.png"), dpi=130); plt.close(fig)
+
+
+def dem_error(dem, out):
+    """The DEM's statistical error against CPU time over system size (L at fixed H, I, N) and
+    averaging strain: one curve per run, the final error as a point labelled with the grains; 1 if drawn."""
     groups = {}
     for r in dem:
         if r["mode"] == "rate" and r["summary"].get("friction_err", 0) > 0:
@@ -458,16 +469,21 @@ def main():
         ax.set_title("DEM error against cost: system size (points) and averaging strain (lines)", fontsize=8)
         ax.legend(fontsize=6)
         fig.tight_layout(); fig.savefig(out("dem_error.png"), dpi=130); plt.close(fig)
-        written += 1
+        return 1
+    return 0
 
+
+def thickness_dem(runs, sweep, out):
+    """Fig. 8 from the DEM: I from the wall velocity over H (a) and I_loc from the centre's shear
+    rate (b), SBC runs at two or more H (open: transient), the continuum sweep as lines; 1 if drawn."""
+    grid = np.logspace(-4, 0, 200)
     sbc = [r for r in runs if r["engine"] == "dem" and r["mode"] == "stress" and r["state"] in ("steady", "transient")]
     heights = sorted({float(r["H_nominal"]) for r in sbc})
     if len(heights) >= 2:
         # Fig. 8: I from the wall velocity over H (a) and I_loc from the centre's shear rate (b).
         sweep_rows = []
-        if a.sweep:
-            import csv
-            sweep_rows = [r for r in csv.DictReader(open(a.sweep)) if r["state"] == "steady" and float(r["inertial_number"]) > 0]
+        if sweep:
+                    sweep_rows = [r for r in csv.DictReader(open(sweep)) if r["state"] == "steady" and float(r["inertial_number"]) > 0]
         fig, axes = plt.subplots(1, 2, figsize=(9, 4), sharey=True)
         colours = plt.cm.viridis(np.linspace(0, 0.9, len(heights)))
         for H, c in zip(heights, colours):
@@ -501,8 +517,46 @@ def main():
         axes[0].set_title("DEM SBC, N = %s%s" % (N_txt, " (lines: continuum sweep)" if sweep_rows else ""), fontsize=8)
         axes[1].set_title("local inertial number (cf. Fig. 8b); open symbols: state transient", fontsize=8)
         fig.tight_layout(); fig.savefig(out("thickness_dem.png"), dpi=130); plt.close(fig)
+        return 1
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("files", nargs="+")
+    ap.add_argument("-o", "--output", default="figures")
+    ap.add_argument("--laws")
+    ap.add_argument("--precision", help="CSV of `gouge bench precision --output`")
+    ap.add_argument("--stability", help="CSV of `gouge bench stability --output`")
+    ap.add_argument("--compare", help="comparison file of `gouge compare -o` (model error lines on the work-precision chart)")
+    ap.add_argument("--sweep", help="table.csv of a continuum sweep over layer.thickness (SBC): Fig. 8")
+    a = ap.parse_args()
+    os.makedirs(a.output, exist_ok=True)
+    runs = [read(p) for p in a.files]
+    fitted = laws_from(a.laws)
+    out = lambda n: os.path.join(a.output, n)
+
+    runs, varying = label_runs(runs)
+    swept = ", ".join(short for _, short, _ in varying) or "none"
+    dem = [r for r in runs if r["engine"] == "dem" and r["state"] == "steady"]
+    axis = abscissa(dem, varying)
+    velocity_profiles(runs, out)
+    com_velocity(runs, out)
+    law_figures(dem, fitted, axis, out)
+    porosity_profiles(runs, out)
+    fluctuations(dem, axis, out)
+    written = 6 + porosity_bands(dem, fitted, out)
+    if a.precision:
+        work_precision(a.precision, a.compare, dem, out)
         written += 1
-    import json
+    if a.stability:
+        stability_map(a.stability, out)
+        written += 1
+    if a.sweep:
+        thickness_dependence(a.sweep, out)
+        written += 1
+    written += dem_error(dem, out)
+    written += thickness_dem(runs, a.sweep, out)
     with open(out("figures.json"), "w") as fh:
         json.dump(dict(swept=swept, figures=REPORT), fh, indent=1)
     print("plot: wrote %d figures to %s (swept: %s; what each drew: figures.json)" % (written, a.output, swept))
