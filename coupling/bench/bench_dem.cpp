@@ -199,7 +199,8 @@ void whole_run_rows(const BenchOptions& o) {
   const std::vector<std::pair<std::string, std::string>> variants = {
       {dem::kernel_name(fast), "1"}, {"scalar", "1"}, {dem::kernel_name(fast), "2"}, {dem::kernel_name(fast), "auto"}};
   std::vector<std::vector<double>> rates(variants.size());
-  std::vector<double> plain_rates;
+  std::vector<double> plain_rates, plain_first_rates;
+  std::uint64_t plain_first_steps = 0;
   std::uint64_t steps = 0;
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t v = 0; v < variants.size(); ++v) {
@@ -212,8 +213,16 @@ void whole_run_rows(const BenchOptions& o) {
       rates[v].push_back(n * static_cast<double>(a.steps) / a.seconds);
     }
     dem::ShearRun start = dem::start_shear(scene, sample, 1);
-    const std::uint64_t plain_steps = std::min<std::uint64_t>(steps, o.quick ? 2000 : 20000);
-    plain_rates.push_back(n * static_cast<double>(plain_steps) / bench::run_plain_loop(start.system, plain_steps));
+    // The plain loop over as many steps as the run's strain took, from the state the run starts
+    // its strain at: it sorts no grains, so its memory order decays as the layer mixes, and a
+    // shorter stretch would flatter it (its first steps are printed apart).
+    const std::uint64_t plain_steps = o.quick ? std::min<std::uint64_t>(steps, 2000) : steps;
+    const std::uint64_t first = std::min<std::uint64_t>(plain_steps, o.quick ? 1000 : 20000);
+    const double first_seconds = bench::run_plain_loop(start.system, first);
+    const double rest_seconds = plain_steps > first ? bench::run_plain_loop(start.system, plain_steps - first) : 0.0;
+    plain_rates.push_back(n * static_cast<double>(plain_steps) / (first_seconds + rest_seconds));
+    plain_first_rates.push_back(n * static_cast<double>(first) / first_seconds);
+    plain_first_steps = first;
   }
   auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -234,7 +243,8 @@ void whole_run_rows(const BenchOptions& o) {
   std::printf(
       "\nwhole gouge dem runs (%s, %.0f grains, strain %g = %llu steps; process wall time with the sample read\n"
       "from the cache, the settling under N, the measurements and the result written; auto includes its trial),\n"
-      "against the plain loop (coupling/bench/plain_loop.hpp, steps only, 1 thread) on the same state, medians of\n"
+      "against the plain loop (coupling/bench/plain_loop.hpp, steps only, 1 thread) from the same state for as\n"
+      "many steps as the strain took, medians of\n"
       "%d alternating rounds; plain loop vs engine after 200 steps: max |dy| = %.1e d; 'all steps' counts\n"
       "the %llu steps of the settling under N beside the strain's\n",
       b.name, n, strain, static_cast<unsigned long long>(steps), rounds, worst,
@@ -246,6 +256,9 @@ void whole_run_rows(const BenchOptions& o) {
                 all_steps * median(rates[v]), all_steps * median(rates[v]) / plain_rate);
   }
   std::printf("%-30s %13.3e %11.2f %15.3e %11.2f\n", "plain loop", plain_rate, 1.0, plain_rate, 1.0);
+  const std::string first_label = "plain loop, first " + std::to_string(plain_first_steps) + " steps";
+  std::printf("%-30s %13.3e %11.2f\n", first_label.c_str(), median(plain_first_rates),
+              median(plain_first_rates) / plain_rate);
 }
 
 }  // namespace
