@@ -76,8 +76,9 @@ def targets(rows, whole, previous=None):
     fast = next((v for k, v in whole.items() if k.startswith("gouge dem") and "scalar" not in k and k.endswith("1")),
                 None)
     if fast:
+        at = " at the target, from one run of the table: not clear of it" if 2.0 <= (fast[2] or 0) < 2.05 else ""
         settled = (f"; {fast[2]:.2f}x counting the settling steps too (the process steps them; "
-                   f"{verdict(fast[2] >= 2.0)} by that count)") if fast[2] is not None else ""
+                   f"{verdict(fast[2] >= 2.0)} by that count{at})") if fast[2] is not None else ""
         out.append(f"- The whole `gouge dem` run on one thread against the plain loop's steps, the strain's steps "
                    f"counted: {fast[1]:.2f}x (target >= 2x: {verdict(fast[1] >= 2.0)}){settled}.")
     one = next((v for k, v in whole.items() if k.endswith("threads 1") and "scalar" not in k), None)
