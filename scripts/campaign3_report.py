@@ -575,6 +575,7 @@ def main():
         left = f"{a['state']} ({a['I']:.3g})" if a else "not run"
         right = f"{r['state']} ({r['I']:.3g})" if finished(r) else f"running (strain {r['strain']:.2f})"
         out.append(f"| {r['mu']:.2f} | {r['seed']} | {left} | {right} |")
+    out += [""] + part4_text(plan4, runs4)
     out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
             "|---|---|---|---|"]
@@ -598,6 +599,45 @@ def main():
         ("Part 4, tails, started flowing", plan4, runs4, ["layer.thickness", "loading.stress_ratio", "run.seed"]),
         ("Part 5a, the RBC law at N = 1e-3", plan5a, runs5a, ["loading.inertial_number", "run.seed"]),
         ("Part 5b, the RBC law at L = 96", plan5b, runs5b, ["loading.inertial_number", "run.seed"])])
+
+
+def window_means(path, lo, hi):
+    """I from the top wall's velocity (as strain_windows) and the porosity, averaged over strains [lo, hi)."""
+    with h5py.File(path, "r") as f:
+        s = f["series"]
+        strain, V, H, phi = s["strain"][:], s["top_velocity_x"][:], s["thickness"][:], s["porosity"][:]
+        N = f["summary"].attrs["normal_stress"]
+    inside = (strain >= lo) & (strain < hi)
+    return float(np.mean(V[inside] / H[inside] / np.sqrt(N / (4 / np.pi)))), float(np.mean(phi[inside]))
+
+
+def part4_text(plan, runs):
+    """Part 4's state: runs finished and steady, and the drift of the finished H = 192 runs."""
+    done = {i: r for i, r in runs.items() if finished(r)}
+    steady = [i for i, r in done.items() if r["state"] == "steady"]
+    out = ["### Part 4, tails (data/campaign3/tails)", "",
+           f"{len(done)} of {len(plan)} runs finished, {len(steady)} steady by the steady-state test (each transient "
+           "run's reason and its I over windows of 12 strains: data/campaign3/report.md)."]
+    thick = [(i, r) for i, r in sorted(done.items()) if plan[i]["layer.thickness"] == 192 and r["strain"] >= 60]
+    if thick:
+        parts, flat = [], []
+        for i, r in thick:
+            (I1, phi1), (I2, phi2) = window_means(r["path"], 12, 24), window_means(r["path"], 60, 72)
+            mu = plan[i]["loading.stress_ratio"]
+            parts.append(f"mu = {mu:g}: I {I1:.4g} -> {I2:.4g} ({100 * (I2 / I1 - 1):+.1f}%), "
+                         f"porosity {phi1:.4f} -> {phi2:.4f}")
+            if abs(phi2 - phi1) < 1e-3:
+                flat.append(f"{mu:g}")
+        faster = sum(window_means(r["path"], 60, 72)[0] > window_means(r["path"], 12, 24)[0] for _, r in thick)
+        out += ["", f"At H = 192 (L = 96, 19154 grains), {len(thick)} finished runs of 72 strains at constant stress; "
+                f"I from the top wall's velocity and the porosity, strains 12-24 -> 60-72: " + "; ".join(parts) + ". "
+                f"{faster} of {len(thick)} still speed up; "
+                + (f"at mu = {', '.join(flat)} the porosity changes by less than 0.001 meanwhile, so there the "
+                   "acceleration is not a compaction. " if flat else "")
+                + "No explanation found."]
+    if not steady:
+        out += ["", "No steady run in this part yet: alpha from the H = 192 tails is not measured."]
+    return out
 
 
 def strain_windows(runs, width=12.0):
