@@ -618,7 +618,11 @@ def part4_text(plan, runs):
     out = ["### Part 4, tails (data/campaign3/tails)", "",
            f"{len(done)} of {len(plan)} runs finished, {len(steady)} steady by the steady-state test (each transient "
            "run's reason and its I over windows of 12 strains: data/campaign3/report.md)."]
-    thick = [(i, r) for i, r in sorted(done.items()) if plan[i]["layer.thickness"] == 192 and r["strain"] >= 60]
+    # Runs that went to the 72-strain cap (the windows below need strains 60-72).
+    thick = [(i, r) for i, r in sorted(done.items()) if plan[i]["layer.thickness"] == 192 and r["strain"] >= 71.5]
+    if steady:
+        out += ["", "Steady: " + "; ".join(f"H = {plan[i]['layer.thickness']:g}, mu = {plan[i]['loading.stress_ratio']:g} "
+                                           f"(at strain {done[i]['strain']:.1f})" for i in sorted(steady)) + "."]
     if thick:
         parts, flat = [], []
         for i, r in thick:
@@ -629,14 +633,15 @@ def part4_text(plan, runs):
             if abs(phi2 - phi1) < 1e-3:
                 flat.append(f"{mu:g}")
         faster = sum(window_means(r["path"], 60, 72)[0] > window_means(r["path"], 12, 24)[0] for _, r in thick)
-        out += ["", f"At H = 192 (L = 96, 19154 grains), {len(thick)} finished runs of 72 strains at constant stress; "
+        out += ["", f"At H = 192 (L = 96, 19154 grains), {len(thick)} runs ended transient at the 72-strain cap; "
                 f"I from the top wall's velocity and the porosity, strains 12-24 -> 60-72: " + "; ".join(parts) + ". "
                 f"{faster} of {len(thick)} still speed up; "
                 + (f"at mu = {', '.join(flat)} the porosity changes by less than 0.001 meanwhile, so there the "
                    "acceleration is not a compaction. " if flat else "")
                 + "No explanation found."]
-    if not steady:
-        out += ["", "No steady run in this part yet: alpha from the H = 192 tails is not measured."]
+    if len(steady) < 6:
+        out += ["", f"{len(steady)} steady run(s) in this part so far (the issue asks for >= 6 values of mu at "
+                "H = 192): alpha from the H = 192 tails is not measured yet."]
     return out
 
 
