@@ -94,11 +94,15 @@ RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box,
                       ContactKernel kernel, const double* records, std::uint32_t row_begin, std::uint32_t row_end,
                       double* fx, double* fy, double* torque, ContactRecord* record) {
   if (kernel == ContactKernel::avx512) {
-    KernelInputs in{records, list.row.data(), list.partner.data(), list.spring.data(), box.length, dt};
-    const double* fields[record_field::unused] = {g.x.data(),  g.y.data(),  g.radius.data(), g.inv_contact_mass.data(),
-                                                  g.vx.data(), g.vy.data(), g.omega.data()};
-    std::copy(std::begin(fields), std::end(fields), in.fields);
-    in.grains = g.size();
+    const KernelInputs in{
+        records,
+        list.row.data(),
+        list.partner.data(),
+        list.spring.data(),
+        box.length,
+        dt,
+        {g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(), g.vy.data(), g.omega.data()},
+        g.size()};
     const KernelOutputs out{fx, fy, torque, record ? record->fx.data() : nullptr, record ? record->fy.data() : nullptr};
     const KernelResult r = avx512_contact_entries(law, in, list.start[row_begin], list.start[row_end], out);
     return {r.max_overlap, r.contacts};

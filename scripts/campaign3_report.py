@@ -601,14 +601,19 @@ def main():
         ("Part 5b, the RBC law at L = 96", plan5b, runs5b, ["loading.inertial_number", "run.seed"])])
 
 
-def window_means(path, lo, hi):
-    """I from the top wall's velocity (as strain_windows) and the porosity, averaged over strains [lo, hi)."""
+def window_means(path, windows):
+    """I from the top wall's velocity (as strain_windows) and the porosity, each averaged over
+    every strain window [lo, hi) of `windows`, from one read of the run's series."""
     with h5py.File(path, "r") as f:
         s = f["series"]
         strain, V, H, phi = s["strain"][:], s["top_velocity_x"][:], s["thickness"][:], s["porosity"][:]
         N = f["summary"].attrs["normal_stress"]
-    inside = (strain >= lo) & (strain < hi)
-    return float(np.mean(V[inside] / H[inside] / np.sqrt(N / (4 / np.pi)))), float(np.mean(phi[inside]))
+    inertial = V / H / np.sqrt(N / (4 / np.pi))
+    means = []
+    for lo, hi in windows:
+        inside = (strain >= lo) & (strain < hi)
+        means.append((float(np.mean(inertial[inside])), float(np.mean(phi[inside]))))
+    return means
 
 
 def part4_text(plan, runs):
@@ -624,15 +629,15 @@ def part4_text(plan, runs):
         out += ["", "Steady: " + "; ".join(f"H = {plan[i]['layer.thickness']:g}, mu = {plan[i]['loading.stress_ratio']:g} "
                                            f"(at strain {done[i]['strain']:.1f})" for i in sorted(steady)) + "."]
     if thick:
-        parts, flat = [], []
+        parts, flat, faster = [], [], 0
         for i, r in thick:
-            (I1, phi1), (I2, phi2) = window_means(r["path"], 12, 24), window_means(r["path"], 60, 72)
+            (I1, phi1), (I2, phi2) = window_means(r["path"], [(12, 24), (60, 72)])
             mu = plan[i]["loading.stress_ratio"]
             parts.append(f"mu = {mu:g}: I {I1:.4g} -> {I2:.4g} ({100 * (I2 / I1 - 1):+.1f}%), "
                          f"porosity {phi1:.4f} -> {phi2:.4f}")
+            faster += I2 > I1
             if abs(phi2 - phi1) < 1e-3:
                 flat.append(f"{mu:g}")
-        faster = sum(window_means(r["path"], 60, 72)[0] > window_means(r["path"], 12, 24)[0] for _, r in thick)
         out += ["", f"At H = 192 (L = 96, 19154 grains), {len(thick)} runs ended transient at the 72-strain cap; "
                 f"I from the top wall's velocity and the porosity, strains 12-24 -> 60-72: " + "; ".join(parts) + ". "
                 f"{faster} of {len(thick)} still speed up; "
@@ -653,15 +658,8 @@ def strain_windows(runs, width=12.0):
     for i, r in sorted(runs.items()):
         if not finished(r):
             continue
-        with h5py.File(r["path"], "r") as f:
-            s = f["series"]
-            strain, V, H = s["strain"][:], s["top_velocity_x"][:], s["thickness"][:]
-            N = f["summary"].attrs["normal_stress"]
-        inertial = V / H / np.sqrt(N / (4 / np.pi))
-        cells = []
-        for lo in np.arange(0.0, strain[-1] - 0.5 * width, width):
-            inside = (strain >= lo) & (strain < lo + width)
-            cells.append(f"{np.mean(inertial[inside]):.5f} ({lo:.0f}-{lo + width:.0f})")
+        windows = [(lo, lo + width) for lo in np.arange(0.0, r["strain"] - 0.5 * width, width)]
+        cells = [f"{I:.5f} ({lo:.0f}-{hi:.0f})" for (I, _), (lo, hi) in zip(window_means(r["path"], windows), windows)]
         rows.append(f"- scene{i} ({r['state']}): " + ", ".join(cells))
     return rows
 
