@@ -136,7 +136,7 @@ void advance_one_thread(System& s, std::uint64_t steps) {
     bool records_packed = packed;
     if (finish_drift(s, moved, records)) {
       rebuild_neighbours(s, 1);  // the builder also writes the flat rows
-      records_packed = false;  // a spatial sort relabels the grains
+      records_packed = false;    // a spatial sort relabels the grains
       pass.x_ref = s.list.x_ref.data();
       pass.y_ref = s.list.y_ref.data();
     }
