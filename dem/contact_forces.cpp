@@ -193,6 +193,98 @@ ContactSummary contact_forces_then_move(const LinearSpringDashpot& law, double d
   return sum;
 }
 
+TeamGrains team_grains(const NeighbourList& list, std::size_t free_count) {
+  const std::size_t parts = list.thread_rows.size() - 1;
+  TeamGrains t;
+  t.band_begin.resize(parts);
+  t.own_begin.resize(parts);
+  t.own_end.resize(parts);
+  std::size_t reached = 0;  // one past the largest free grain an earlier member's rows reach
+  for (std::size_t p = 0; p < parts; ++p) {
+    const std::size_t first = list.thread_rows[p], end = list.thread_rows[p + 1];
+    t.band_begin[p] = std::min(first, free_count);
+    t.own_end[p] = std::min(end, free_count);
+    t.own_begin[p] = std::clamp(reached, t.band_begin[p], t.own_end[p]);
+    for (std::uint32_t k = list.start[first]; k < list.start[end]; ++k)
+      if (list.partner[k] < free_count) reached = std::max<std::size_t>(reached, list.partner[k] + 1);
+    reached = std::max(reached, t.own_end[p]);
+  }
+  return t;
+}
+
+namespace {
+
+/// The buffers of parts first .. last summed into grains [lo, hi) in part order, and cleared
+/// (a buffer holds exact zeros where its part's rows do not reach: adding them changes no bit).
+void sum_buffers(Grains& g, ForceWorkspace& ws, std::size_t first, std::size_t last, std::size_t lo, std::size_t hi) {
+  for (std::size_t part = first; part <= last; ++part) {
+    double *bx = ws.fx[part].data(), *by = ws.fy[part].data(), *bt = ws.torque[part].data();
+    for (std::size_t i = lo; i < hi; ++i) {
+      g.fx[i] += bx[i];
+      g.fy[i] += by[i];
+      g.torque[i] += bt[i];
+      bx[i] = by[i] = bt[i] = 0.0;
+    }
+  }
+}
+
+}  // namespace
+
+ContactSummary team_sweep_then_move(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
+                                    NeighbourList& list, ForceWorkspace& ws, int member, const TeamGrains& split,
+                                    double background_damping, const MotionPass* pass, double& moved_sq) {
+  const std::size_t n = g.size();
+  const auto up = static_cast<std::size_t>(member);
+  double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
+  if (member > 0) {
+    for (auto* buffer : {&ws.fx[up], &ws.fy[up], &ws.torque[up]})
+      if (buffer->size() != n) buffer->assign(n, 0.0);
+    fx = ws.fx[up].data();
+    fy = ws.fy[up].data();
+    tq = ws.torque[up].data();
+  }
+  // Chunks as in contact_forces_then_move, their ends at multiples of 256 rows.
+  constexpr std::size_t chunk = 256;
+  const std::size_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
+  ContactSummary sum;
+  moved_sq = 0.0;
+  std::size_t final_up_to = split.own_begin[up];
+  for (std::size_t r0 = b; r0 < e;) {
+    const std::size_t r1 = std::min(e, (r0 / chunk + 1) * chunk);
+    const RowResult r = kernel_rows(law, dt, box, g, list, ws.kernel, ws.records(), static_cast<std::uint32_t>(r0),
+                                    static_cast<std::uint32_t>(r1), fx, fy, tq, nullptr);
+    sum.max_overlap = std::max(sum.max_overlap, r.max_overlap);
+    sum.contacts += r.contacts;
+    // The member's own grains below r1 are final: no row of another member reaches them, and
+    // rows before r1 are the only ones of its own that do.
+    const std::size_t up_to = std::min(r1, split.own_end[up]);
+    if (up_to > final_up_to) {
+      if (member > 0) sum_buffers(g, ws, up, up, final_up_to, up_to);  // only its own buffer holds them
+      if (background_damping > 0.0) damp_range(g, final_up_to, up_to, background_damping);
+      if (pass) moved_sq = std::max(moved_sq, move_grains(g, box, final_up_to, up_to, *pass));
+      final_up_to = up_to;
+    }
+    r0 = r1;
+  }
+  return sum;
+}
+
+double team_band_then_move(Grains& g, const Box& box, ForceWorkspace& ws, int member, const TeamGrains& split,
+                           double background_damping, const MotionPass* pass) {
+  const auto up = static_cast<std::size_t>(member);
+  const std::size_t lo = split.band_begin[up], hi = split.own_begin[up];
+  if (lo >= hi) return 0.0;
+  // Only the rows of members up to this one reach the band.
+  sum_buffers(g, ws, 1, up, lo, hi);
+  if (background_damping > 0.0) damp_range(g, lo, hi, background_damping);
+  return pass ? move_grains(g, box, lo, hi, *pass) : 0.0;
+}
+
+void team_wall_forces(Grains& g, const NeighbourList& list, ForceWorkspace& ws) {
+  const std::size_t parts = list.thread_rows.size() - 1;
+  if (parts > 1) sum_buffers(g, ws, 1, parts - 1, g.free_count, g.size());
+}
+
 std::size_t share_begin(std::size_t n, int parts, int member) {
   if (member <= 0) return 0;
   if (member >= parts) return n;

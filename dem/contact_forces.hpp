@@ -78,6 +78,36 @@ ContactSummary contact_forces_then_move(const LinearSpringDashpot& law, double d
                                         NeighbourList& list, ForceWorkspace& workspace, bool records_packed,
                                         double background_damping, const MotionPass& pass, double& moved_sq);
 
+/// The free grains each member of a team takes in its fused sweep (team_sweep_then_move), from
+/// the list's split (thread_rows): those of its own rows [thread_rows[m], thread_rows[m + 1]),
+/// in two ranges. Its band [band_begin, own_begin) is also reached by an earlier member's rows,
+/// so their forces are final only once the team has met; the rest [own_begin, own_end) only its
+/// own rows reach, so each is final as soon as the member's sweep has passed it. Member 0 has
+/// no band.
+struct TeamGrains {
+  std::vector<std::size_t> band_begin, own_begin, own_end;
+};
+TeamGrains team_grains(const NeighbourList& list, std::size_t free_count);
+
+/// Inside a team (every member calls it; no barrier inside): member m's rows in chunks, member 0
+/// into the grains and the others into their buffers, with the drag (when positive) and, when
+/// `pass` is given, move_grains(*pass) on each of its own grains (TeamGrains) as soon as its
+/// force is final (a buffer's sums moved into the grain first, as team_contact_forces' sums
+/// do). Every grain's record must be current beforehand (avx512 kernel), and every member's
+/// positions final (a barrier). The largest squared move goes to `moved_sq`.
+ContactSummary team_sweep_then_move(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
+                                    NeighbourList& list, ForceWorkspace& workspace, int member, const TeamGrains& split,
+                                    double background_damping, const MotionPass* pass, double& moved_sq);
+
+/// After every member's sweep (a barrier): member m's band takes the buffers' sums, in part
+/// order, then the drag and (when `pass`) its move. Returns the band's largest squared move.
+double team_band_then_move(Grains& grains, const Box& box, ForceWorkspace& workspace, int member,
+                           const TeamGrains& split, double background_damping, const MotionPass* pass);
+
+/// After every member's sweep (a barrier), on one member: the wall grains take the buffers'
+/// sums, in part order (the buffers are all zeros again once the bands are summed too).
+void team_wall_forces(Grains& grains, const NeighbourList& list, ForceWorkspace& workspace);
+
 /// Zero the forces and torques, then add every contact's (Eqs. 1-2). Springs advance by dt.
 ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& grains,
                                       NeighbourList& list, ForceWorkspace& workspace, int threads,

@@ -84,11 +84,10 @@ void compute_forces(System& s, ContactRecord* record) {
   apply_walls(s);
 }
 
-/// The rest of a step's drift once the free grains have moved (their largest squared move
-/// since the last build: `moved_free_sq`): the top wall's first half kick and drift, the wall
-/// grains placed, their forces zeroed and their records packed. True when some grain has moved
-/// more than half the skin, so the list must be rebuilt before the step's forces.
-bool finish_drift(System& s, double moved_free_sq, double* records) {
+/// The rest of a step's drift once the free grains have moved: the top wall's first half kick
+/// and drift, the wall grains placed, their forces zeroed and their records packed. Returns the
+/// wall grains' largest squared move since the last build.
+double walls_drift(System& s, double* records) {
   Grains& g = s.grains;
   const std::size_t n = g.size();
   top_wall_half_kick(s);
@@ -99,8 +98,18 @@ bool finish_drift(System& s, double moved_free_sq, double* records) {
   if (records)
     pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(), g.vy.data(),
                        g.omega.data(), g.free_count, n, records);
-  const double walls = largest_move_sq(s.list, g, s.box, g.free_count, n);
-  return std::max(walls, moved_free_sq) > 0.25 * s.list.skin * s.list.skin;
+  return largest_move_sq(s.list, g, s.box, g.free_count, n);
+}
+
+/// True when some grain has moved more than half the skin since the last build, so the list
+/// must be rebuilt before the step's forces.
+bool list_outrun(const System& s, double moved_sq) { return moved_sq > 0.25 * s.list.skin * s.list.skin; }
+
+/// walls_drift once the free grains have moved (their largest squared move since the last
+/// build: `moved_free_sq`); true when the list must be rebuilt (list_outrun).
+bool finish_drift(System& s, double moved_free_sq, double* records) {
+  const double walls = walls_drift(s, records);
+  return list_outrun(s, std::max(walls, moved_free_sq));
 }
 
 /// The step's end once its forces are final: the force on the top wall and its second half kick.
@@ -161,6 +170,108 @@ void advance_one_thread(System& s, std::uint64_t steps) {
   s.last_contacts = {max_overlap, contacts};
 }
 
+/// advance on a team of `team` threads, one persistent OpenMP team between list builds. Each
+/// member sweeps its rows (list.thread_rows) and moves its own grains inside the sweep as soon
+/// as their forces are final (team_sweep_then_move); at the team's first meeting the members
+/// with a band sum and move it while member 0 takes the wall grains' sums, the step's end and
+/// the walls' drift; at the second every member reads the same largest move and decides alike
+/// whether the list is outrun. Two barriers a step. When it is, the team stops, the list is
+/// rebuilt by a team of its own (rebuild_neighbours), and the team starts again at that step's
+/// forces. The same operations on every grain, in the same order, as steps of step().
+void advance_team(System& s, std::uint64_t steps, int team) {
+  Grains& g = s.grains;
+  const bool packed = s.workspace.kernel == ContactKernel::avx512;
+  double* records = packed ? s.workspace.records() : nullptr;
+  const auto members = static_cast<std::size_t>(team);
+  // Largest squared moves of each member's grains and of the walls, by step parity: a member
+  // still reading step k's while another writes step k + 1's reads the other slot.
+  std::vector<double> moved[2] = {std::vector<double>(members, 0.0), std::vector<double>(members, 0.0)};
+  double walls_moved[2] = {0.0, 0.0};
+  std::vector<double> overlaps(members, 0.0);
+  std::vector<std::size_t> contacts(members, 0);
+  MotionPass pass;
+  pass.h = 0.5 * s.dt;
+  pass.dt = s.dt;
+  pass.zero_forces = true;
+  pass.vector = packed;
+  pass.records = records;
+  std::uint64_t k = 0;     // the step whose forces come next
+  bool at_forces = false;  // step k's kicks and drift are done
+  bool records_current = packed;
+  while (k < steps) {
+    const TeamGrains split = team_grains(s.list, g.free_count);
+    pass.x_ref = s.list.x_ref.data();
+    pass.y_ref = s.list.y_ref.data();
+    std::uint64_t outrun_at = steps;  // the step before whose forces the list is rebuilt
+#pragma omp parallel num_threads(team)
+    {
+      const int me = omp_get_thread_num();
+      const auto mine = static_cast<std::size_t>(me);
+      const std::size_t lo = split.band_begin[mine], hi = split.own_end[mine];
+      std::uint64_t at = k;
+      bool go = true;
+      if (!at_forces) {  // the first step's first half kick and drift
+        MotionPass first = pass;
+        first.finish_previous = false;
+        moved[at % 2][mine] = move_grains(g, s.box, lo, hi, first);
+#pragma omp barrier
+#pragma omp single
+        if (finish_drift(s, *std::max_element(moved[at % 2].begin(), moved[at % 2].end()), records)) outrun_at = at;
+        go = outrun_at != at;         // every member reads it after the single's barrier
+      } else if (!records_current) {  // a rebuild relabelled the grains: every record anew
+        if (packed) {
+          pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(),
+                             g.vy.data(), g.omega.data(), lo, hi, records);
+          if (me == 0)
+            pack_grain_records(g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(),
+                               g.vy.data(), g.omega.data(), g.free_count, g.size(), records);  // the walls'
+        }
+#pragma omp barrier
+      }
+      while (go && at < steps) {
+        const bool move_next = at + 1 < steps;
+        const std::size_t slot = (at + 1) % 2;  // the moves of step at + 1
+        MotionPass next = pass;
+        next.finish_previous = true;
+        const ContactSummary c =
+            team_sweep_then_move(s.law, s.dt, s.box, g, s.list, s.workspace, me, split, s.background_damping,
+                                 move_next ? &next : nullptr, moved[slot][mine]);
+        overlaps[mine] = std::max(overlaps[mine], c.max_overlap);
+        contacts[mine] = c.contacts;
+#pragma omp barrier
+        moved[slot][mine] = std::max(
+            moved[slot][mine],
+            team_band_then_move(g, s.box, s.workspace, me, split, s.background_damping, move_next ? &next : nullptr));
+        if (me == 0) {
+          team_wall_forces(g, s.list, s.workspace);
+          finish_step(s);
+          if (move_next) walls_moved[slot] = walls_drift(s, records);
+        }
+#pragma omp barrier
+        ++at;
+        if (!move_next) {
+          half_kick_range(g, lo, hi, pass.h);  // the last step's second half kick
+          break;
+        }
+        const double largest = std::max(walls_moved[slot], *std::max_element(moved[slot].begin(), moved[slot].end()));
+        if (list_outrun(s, largest)) {
+          if (me == 0) outrun_at = at;
+          break;
+        }
+      }
+    }
+    if (outrun_at == steps) break;
+    rebuild_neighbours(s, team);
+    k = outrun_at;
+    at_forces = true;
+    records_current = false;
+  }
+  double max_overlap = 0.0;
+  std::size_t total = 0;
+  for (std::size_t m = 0; m < members; ++m) total += contacts[m], max_overlap = std::max(max_overlap, overlaps[m]);
+  s.last_contacts = {max_overlap, total};
+}
+
 }  // namespace
 
 void sync_wall_grains(System& s) {
@@ -198,79 +309,11 @@ void advance(System& s, std::uint64_t steps) {
   if (needs_rebuild(s.list, s.grains, s.box) || s.list.thread_rows.size() != static_cast<std::size_t>(team) + 1)
     build_neighbour_list(s.list, s.grains, s.box, team);
   Grains& g = s.grains;
-  std::vector<double> moved(static_cast<std::size_t>(team), 0.0);
-  std::vector<ContactSummary> summaries(static_cast<std::size_t>(team));
-  std::vector<double> overlaps(static_cast<std::size_t>(team), 0.0);
   prepare_workspace(s.workspace, team);
   prepare_records(s.workspace, g.size());
   ensure_flat_rows(s.list);
   if (team == 1) return advance_one_thread(s, steps);
-  const bool packed = s.workspace.kernel == ContactKernel::avx512;
-  // Three barriers a step. Each member moves its share of the free grains, which is inside its
-  // share of the force reduction (free grains come first and are split the same way), so its
-  // half kicks read only forces it summed itself; the member whose share holds the top wall's
-  // grains (the last) finishes the wall's step alone. A grain's second half kick is taken in
-  // the same pass as the next step's first and its drift (move_grains: the same operations, in
-  // the same order). When a step needs a new neighbour list the team stops after its drift, the
-  // list is rebuilt by a team of its own (build_neighbour_list), and the team starts again at
-  // that step's forces.
-  const std::size_t n = g.size();
-  const bool wall_in_last_share = g.top_begin() >= share_begin(n, team, team - 1);
-  std::uint64_t done = 0;
-  bool resume_at_forces = false;
-  while (done < steps) {
-    std::uint64_t stopped_at = steps;  // the step whose list is to be rebuilt, or steps
-#pragma omp parallel num_threads(team)
-    {
-      const int me = omp_get_thread_num();
-      const auto mine = static_cast<std::size_t>(me);
-      const std::size_t free_lo = std::min(g.free_count, share_begin(n, team, me)),
-                        free_hi = std::min(g.free_count, share_begin(n, team, me + 1));
-      const double h = 0.5 * s.dt;
-      double* records = packed ? s.workspace.records() : nullptr;
-      for (std::uint64_t k = done; k < steps; ++k) {
-        if (!(resume_at_forces && k == done)) {
-          MotionPass pass;
-          pass.h = h;
-          pass.dt = s.dt;
-          pass.finish_previous = k > done;
-          pass.zero_forces = true;
-          pass.vector = packed;
-          pass.records = records;
-          pass.x_ref = s.list.x_ref.data();
-          pass.y_ref = s.list.y_ref.data();
-          moved[mine] = move_grains(g, s.box, free_lo, free_hi, pass);
-#pragma omp barrier
-#pragma omp single
-          if (finish_drift(s, *std::max_element(moved.begin(), moved.end()), records)) stopped_at = k;
-          if (stopped_at == k) break;  // every member reads it after the single's barrier
-        }
-        TeamReady ready;
-        ready.records_packed = packed && !(resume_at_forces && k == done);
-        ready.forces_zeroed = true;  // by the pass and the single above
-        const ContactSummary c = team_contact_forces(s.law, s.dt, s.box, g, s.list, s.workspace, me, nullptr, ready);
-        overlaps[mine] = std::max(overlaps[mine], c.max_overlap);
-        summaries[mine].contacts = c.contacts;
-        // The member's share of the forces is final here: the drag (preparation) on its grains.
-        if (s.background_damping > 0.0) apply_background_damping(s, free_lo, free_hi);
-        if (!wall_in_last_share) {
-#pragma omp barrier
-        }
-        if (me == team - 1) finish_step(s);
-        if (k + 1 == steps) half_kick_range(g, free_lo, free_hi, h);  // the last step's second half kick
-      }
-    }
-    if (stopped_at == steps) break;
-    // The step stopped after its drift: its second half kick and the previous one's are done.
-    rebuild_neighbours(s, team);
-    done = stopped_at;
-    resume_at_forces = true;
-  }
-  double max_overlap = 0.0;
-  std::size_t contacts = 0;
-  for (std::size_t m = 0; m < summaries.size(); ++m)
-    contacts += summaries[m].contacts, max_overlap = std::max(max_overlap, overlaps[m]);
-  s.last_contacts = {max_overlap, contacts};
+  advance_team(s, steps, team);
 }
 
 void step(System& s, ContactRecord* record) {

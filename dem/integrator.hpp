@@ -21,9 +21,11 @@ void rebase_top_wall(System& s);
 void initialise_forces(System& s);
 /// Advance by one step.
 void step(System& s, ContactRecord* record = nullptr);
-/// Advance by `steps` steps; with several threads, inside one persistent OpenMP team (no
-/// fork-join per step); on one thread, each grain's kicks and drift taken inside the contact
-/// sweep as soon as its force is final (contact_forces_then_move). Either way the arithmetic of
+/// Advance by `steps` steps, each grain's kicks and drift taken inside the contact sweep as
+/// soon as its force is final: on one thread contact_forces_then_move; with several, inside one
+/// persistent OpenMP team (no fork-join per step, two barriers a step), each member moving the
+/// grains only its rows reach inside its sweep and the rest once the team has met
+/// (team_sweep_then_move). Either way the arithmetic of
 /// `steps` calls of step(), in the same order (the same bits). s.last_contacts then holds the
 /// largest overlap over all the steps.
 void advance(System& s, std::uint64_t steps);

@@ -188,15 +188,21 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
 }
 
 void balance_rows(NeighbourList& list, int threads) {
-  // Balance entries (plus a per-row cost) over threads.
+  // Balance the estimated cost of the rows over threads (row_cost). Which contacts touch is
+  // read from the springs (a touching pair carries one), so the split is a function of the state.
   const std::size_t n = list.start.empty() ? 0 : list.start.size() - 1;
   const int parts = std::max(1, threads);
   list.thread_rows.assign(static_cast<std::size_t>(parts) + 1, 0);
-  const double total = n ? static_cast<double>(list.start[n]) + 0.5 * static_cast<double>(n) : 0.0;
+  std::vector<double> cost_before(n + 1, 0.0);  // of rows [0, i)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t touching = 0;
+    for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) touching += list.spring[k] != 0.0;
+    cost_before[i + 1] = cost_before[i] + row_cost(list.start[i + 1] - list.start[i], touching);
+  }
   std::size_t row = 0;
   for (int p = 1; p < parts; ++p) {
-    const double target = total * p / parts;
-    while (row < n && list.start[row] + 0.5 * static_cast<double>(row) < target) ++row;
+    const double target = cost_before[n] * p / parts;
+    while (row < n && cost_before[row] < target) ++row;
     list.thread_rows[static_cast<std::size_t>(p)] = static_cast<std::uint32_t>(row);
   }
   list.thread_rows[static_cast<std::size_t>(parts)] = static_cast<std::uint32_t>(n);

@@ -20,7 +20,7 @@ struct NeighbourList {
   std::vector<std::uint32_t> row;          ///< i for each entry (the flat form of `start`)
   std::vector<double> spring;              ///< lambda for each entry; 0 when not in contact
   std::vector<double> x_ref, y_ref;        ///< positions at the last build
-  std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance entries over threads
+  std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance the rows' cost over threads
   /// For each part of thread_rows: one past the largest grain its rows touch (the part's own
   /// rows and their partners); a part's force buffer is zero beyond it.
   std::vector<std::uint32_t> thread_reach;
@@ -41,10 +41,19 @@ void ensure_flat_rows(NeighbourList& list);
 bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& box);
 
 /// Rebuild from scratch with a cell grid, keeping the springs of pairs that stay listed,
-/// and split rows into `threads` parts of equal entry count.
+/// and split rows into `threads` parts of equal cost (balance_rows).
 void build_neighbour_list(NeighbourList& list, const Grains& grains, const Box& box, int threads);
 
-/// Split the rows of an existing list into `threads` parts of equal entry count, without
+/// The contact loop's cost of one row, in units of one listed entry: every entry takes a lane of
+/// the kernel's blocks, each touching one also the scatter of its forces and torques, and each
+/// row its row sums. Cycle counts of each member of a team of two on the paper's scene gave
+/// about 8 cycles an entry and 33 more a touching pair; weights 3 and 4 ran equally fast (the
+/// split by entries alone left the member with more touching pairs ~15% longer in the loop).
+inline double row_cost(std::size_t entries, std::size_t touching) {
+  return static_cast<double>(entries) + 3.0 * static_cast<double>(touching) + 0.5;
+}
+
+/// Split the rows of an existing list into `threads` parts of equal cost (row_cost), without
 /// rebuilding: the entries, their springs and the reference positions are left as they are
 /// (a resumed run on another thread count keeps every contact's history).
 void balance_rows(NeighbourList& list, int threads);

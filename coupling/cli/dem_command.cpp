@@ -170,7 +170,7 @@ int run_dem(const DemOptions& o) {
   std::optional<dem::ThreadChoice> auto_threads;
   if (o.resume && std::filesystem::exists(checkpoint)) {
     std::string stored;
-    run = io::load_checkpoint(checkpoint, stored);
+    run = io::load_checkpoint(checkpoint, stored, o.threads);
     // Run-control keys may change on resume (a longer run, another blow-up guard, checkpoint
     // interval or time limit); every key that shaped the stored part must be the same. The
     // continuum's [laws] and [model] do not shape a DEM run: they are not compared (a new

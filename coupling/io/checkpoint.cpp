@@ -172,20 +172,26 @@ std::string framed(const char* magic, std::string payload) {
   return head.str() + payload;
 }
 
-std::string unframe(const std::string& path, const std::string& data, const char* magic) {
+/// The payload of a framed file of `magic` whose version lies in [oldest, checkpoint_version];
+/// its version in `version`.
+std::string unframe(const std::string& path, const std::string& data, const char* magic, std::uint32_t oldest,
+                    std::uint32_t& version) {
   constexpr std::size_t header = 8 + 4 + 8 + 8;
   if (data.size() < header || std::memcmp(data.data(), magic, 8) != 0)
     throw std::runtime_error(path + ": not a gouge checkpoint of this kind");
-  std::uint32_t version;
   std::uint64_t checksum, size;
   std::memcpy(&version, data.data() + 8, 4);
   std::memcpy(&checksum, data.data() + 12, 8);
   std::memcpy(&size, data.data() + 20, 8);
-  if (version != checkpoint_version)
-    throw std::runtime_error(path + ": checkpoint version " + std::to_string(version) +
-                             " was written by a gouge that computes or measures differently; this gouge reads " +
-                             "version " + std::to_string(checkpoint_version) +
-                             " (finish the run with the gouge that started it, or start it again)");
+  if (version < oldest || version > checkpoint_version)
+    throw std::runtime_error(
+        path + ": checkpoint version " + std::to_string(version) +
+        " was written by a gouge that computes or measures differently; this gouge reads " + "version " +
+        std::to_string(checkpoint_version) +
+        (oldest < checkpoint_version
+             ? " (and " + std::to_string(oldest) + " to " + std::to_string(checkpoint_version - 1) + " on one thread)"
+             : std::string()) +
+        " (finish the run with the gouge that started it, or start it again)");
   if (data.size() != header + size) throw std::runtime_error(path + ": checkpoint is truncated");
   if (fnv1a(data.data() + header, size) != checksum) throw std::runtime_error(path + ": checkpoint checksum mismatch");
   return data.substr(header);
@@ -211,9 +217,15 @@ void save_checkpoint(const std::string& path, const dem::ShearRun& run, const st
   write_file_atomically(path, framed(magic_run, std::move(w.str())));
 }
 
-dem::ShearRun load_checkpoint(const std::string& path, std::string& scene_toml) {
+dem::ShearRun load_checkpoint(const std::string& path, std::string& scene_toml, int resume_threads) {
   const std::string data = read_whole(path);
-  const std::string payload = unframe(path, data, magic_run);
+  std::uint32_t version = 0;
+  const std::string payload = unframe(path, data, magic_run, one_thread_checkpoint_version, version);
+  if (version < checkpoint_version && resume_threads != 1)
+    throw std::runtime_error(path + ": checkpoint version " + std::to_string(version) +
+                             " resumes on one thread only (" + "this gouge computes as version " +
+                             std::to_string(version) +
+                             " on one thread, differently on more): resume it with --threads 1");
   Reader r(payload, 0);
   r.get(scene_toml);
   dem::ShearRun run;
@@ -246,7 +258,9 @@ void save_sample(const std::string& path, const dem::System& system) {
 
 dem::System load_sample(const std::string& path) {
   const std::string data = read_whole(path);
-  const std::string payload = unframe(path, data, magic_sample);
+  // A sample is prepared on one thread: any version whose one-thread engine is this one's.
+  std::uint32_t version = 0;
+  const std::string payload = unframe(path, data, magic_sample, one_thread_checkpoint_version, version);
   Reader r(payload, 0);
   dem::System s;
   auto get = [&](auto& v) { r.get(v); };
@@ -268,7 +282,7 @@ std::string sample_cache_path(const dem::SampleSpec& spec, const std::string& ca
   key.put(spec.preshear_inertial_number);
   key.put(spec.preshear_slow_inertial_number);
   key.put(spec.preshear_slow_strain);
-  key.put(checkpoint_version);
+  key.put(one_thread_checkpoint_version);  // the sample is prepared on one thread
   key.put(dem::preparation_version);
   char name[64];
   std::snprintf(name, sizeof name, "sample-%016llx.bin",

@@ -15,12 +15,20 @@ namespace gouge::io {
 
 /// Moves whenever the engine or its measurements change what a resumed run would compute, so a
 /// checkpoint is never continued by a gouge that computes differently. 6: snapshots uniform in
-/// time, the verdict of dem/run_summary.hpp, run.until_steady.
-inline constexpr std::uint32_t checkpoint_version = 6;
+/// time, the verdict of dem/run_summary.hpp, run.until_steady. 7: a team's rows split by their
+/// cost (dem::row_cost), not by their entries: two or more threads sum forces in another order;
+/// one thread computes as in 6.
+inline constexpr std::uint32_t checkpoint_version = 7;
+/// The oldest version whose one-thread engine computes as this one: such a checkpoint resumes
+/// on one thread (and only there), and its cached samples (prepared on one thread) are used.
+inline constexpr std::uint32_t one_thread_checkpoint_version = 6;
 
 void save_checkpoint(const std::string& path, const dem::ShearRun& run, const std::string& scene_toml);
-/// Throws std::runtime_error for a missing, torn, foreign or other-version file.
-dem::ShearRun load_checkpoint(const std::string& path, std::string& scene_toml);
+/// The run stored in `path`, to be continued on `resume_threads` threads (0: not yet known, as
+/// for --threads auto, which is then treated as more than one). Throws std::runtime_error for
+/// a missing, torn or foreign file, and for one whose version computes differently on that
+/// many threads (checkpoint_version; one_thread_checkpoint_version on one thread).
+dem::ShearRun load_checkpoint(const std::string& path, std::string& scene_toml, int resume_threads);
 
 void save_sample(const std::string& path, const dem::System& system);
 dem::System load_sample(const std::string& path);

@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = gouge::fuzzing::write_input(data, size, "run.ckpt");
   std::string toml;
   try {
-    gouge::io::load_checkpoint(path, toml);
+    gouge::io::load_checkpoint(path, toml, 1);
   } catch (const std::runtime_error&) {
   }
   try {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -57,7 +58,7 @@ TEST(Checkpoint, ResumedRunIsBitwiseIdenticalToUnbrokenRun) {
   ASSERT_TRUE(stopper.saved);
   ASSERT_LT(first.strain(), scene.run.strain);
   std::string toml;
-  dem::ShearRun resumed = io::load_checkpoint(stopper.path, toml);
+  dem::ShearRun resumed = io::load_checkpoint(stopper.path, toml, 1);
   EXPECT_EQ(toml, "scene");
   resumed.scene = scene;
   dem::run_shear(resumed, none);
@@ -79,21 +80,53 @@ TEST(Checkpoint, DamagedOrForeignFilesAreRefused) {
   const std::string path = temp_path("damaged.ckpt");
   io::save_checkpoint(path, run, "scene");
   std::string toml;
-  EXPECT_NO_THROW(io::load_checkpoint(path, toml));
+  EXPECT_NO_THROW(io::load_checkpoint(path, toml, 1));
   // Flip one byte in the payload: checksum mismatch.
   {
     std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(100);
     f.put('\x5a');
   }
-  EXPECT_THROW(io::load_checkpoint(path, toml), std::runtime_error);
+  EXPECT_THROW(io::load_checkpoint(path, toml, 1), std::runtime_error);
   // Truncated.
   std::filesystem::resize_file(path, 50);
-  EXPECT_THROW(io::load_checkpoint(path, toml), std::runtime_error);
+  EXPECT_THROW(io::load_checkpoint(path, toml, 1), std::runtime_error);
   // Foreign.
   { std::ofstream(path) << "not a checkpoint"; }
-  EXPECT_THROW(io::load_checkpoint(path, toml), std::runtime_error);
+  EXPECT_THROW(io::load_checkpoint(path, toml, 1), std::runtime_error);
   EXPECT_THROW(io::load_sample(path), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
+/// Rewrites the version field of a framed file (bytes 8-11, outside the payload's checksum).
+void set_version(const std::string& path, std::uint32_t version) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(8);
+  f.write(reinterpret_cast<const char*>(&version), sizeof version);
+}
+
+TEST(Checkpoint, AnOlderVersionResumesOnlyWhereItsEngineComputesAsThisOne) {
+  const dem::DemScene scene = tiny_scene();
+  dem::ShearRun run = dem::start_shear(scene, dem::prepare_sample(scene.sample), 1);
+  const std::string path = temp_path("older.ckpt");
+  io::save_checkpoint(path, run, "scene");
+  std::string toml;
+  for (int threads : {0, 1, 2}) EXPECT_NO_THROW(io::load_checkpoint(path, toml, threads));
+  // The one-thread engine of one_thread_checkpoint_version is this one; more threads are not.
+  set_version(path, io::one_thread_checkpoint_version);
+  EXPECT_NO_THROW(io::load_checkpoint(path, toml, 1));
+  for (int threads : {0, 2}) {
+    try {
+      io::load_checkpoint(path, toml, threads);
+      ADD_FAILURE() << "an older checkpoint resumed on " << threads << " threads";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("--threads 1"), std::string::npos) << e.what();
+    }
+  }
+  set_version(path, io::one_thread_checkpoint_version - 1);
+  EXPECT_THROW(io::load_checkpoint(path, toml, 1), std::runtime_error);
+  set_version(path, io::checkpoint_version + 1);
+  EXPECT_THROW(io::load_checkpoint(path, toml, 1), std::runtime_error);
   std::filesystem::remove(path);
 }
 
@@ -220,7 +253,7 @@ TEST(Checkpoint, ResumeOnAnotherThreadCountKeepsEverySpring) {
   stopper.path = temp_path("threads.ckpt");
   dem::run_shear(run, stopper);
   std::string toml;
-  dem::ShearRun resumed = io::load_checkpoint(stopper.path, toml);
+  dem::ShearRun resumed = io::load_checkpoint(stopper.path, toml, 1);
   const auto stored = dem::testing::springs_of(resumed.system);
   ASSERT_GT(stored.size(), 10u);
   EXPECT_EQ(stored, dem::testing::springs_of(run.system));
