@@ -214,17 +214,22 @@ TeamGrains team_grains(const NeighbourList& list, std::size_t free_count) {
 
 namespace {
 
+/// to[i] += from[i], from[i] = 0 for i in [lo, hi): one field of one buffer (a loop the
+/// compiler vectorises: two arrays it knows apart).
+void add_and_clear(double* __restrict to, double* __restrict from, std::size_t lo, std::size_t hi) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    to[i] += from[i];
+    from[i] = 0.0;
+  }
+}
+
 /// The buffers of parts first .. last summed into grains [lo, hi) in part order, and cleared
 /// (a buffer holds exact zeros where its part's rows do not reach: adding them changes no bit).
 void sum_buffers(Grains& g, ForceWorkspace& ws, std::size_t first, std::size_t last, std::size_t lo, std::size_t hi) {
   for (std::size_t part = first; part <= last; ++part) {
-    double *bx = ws.fx[part].data(), *by = ws.fy[part].data(), *bt = ws.torque[part].data();
-    for (std::size_t i = lo; i < hi; ++i) {
-      g.fx[i] += bx[i];
-      g.fy[i] += by[i];
-      g.torque[i] += bt[i];
-      bx[i] = by[i] = bt[i] = 0.0;
-    }
+    add_and_clear(g.fx.data(), ws.fx[part].data(), lo, hi);
+    add_and_clear(g.fy.data(), ws.fy[part].data(), lo, hi);
+    add_and_clear(g.torque.data(), ws.torque[part].data(), lo, hi);
   }
 }
 
