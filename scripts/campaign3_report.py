@@ -15,7 +15,9 @@ errors explain; intervals are 95%, from the covariance scaled by max(1, chi2/dof
 import itertools
 import math
 import os
+import subprocess
 import sys
+import tempfile
 import tomllib
 
 import matplotlib
@@ -644,10 +646,43 @@ def part4_text(plan, runs):
                 + (f"at mu = {', '.join(flat)} the porosity changes by less than 0.001 meanwhile, so there the "
                    "acceleration is not a compaction. " if flat else "")
                 + "No explanation found."]
-    if len(steady) < 6:
-        out += ["", f"{len(steady)} steady run(s) in this part so far (the issue asks for >= 6 values of mu at "
-                "H = 192): alpha from the H = 192 tails is not measured yet."]
+    for H in (192, 96):
+        at_H = [i for i in sorted(steady) if plan[i]["layer.thickness"] == H]
+        if len(at_H) < 2:
+            out += ["", f"H = {H}: {len(at_H)} steady run(s): no tail scaling fitted (it needs two values of mu)."]
+            continue
+        fit = tail_scaling([done[i]["path"] for i in at_H])
+        mus = ", ".join(f"{plan[i]['loading.stress_ratio']:g}" for i in at_H)
+        lo, hi = fit["tail_friction_excess_range"]
+        out += ["", f"H = {H}: the {fit['tails']} boundary tails (both walls, each fitted with its bulk level) of the "
+                f"{len(at_H)} steady runs at mu = {mus} give alpha = {fit['tail_exponent']:.2f} +- "
+                f"{fit['tail_exponent_err']:.2f} (one standard error; `gouge fit`: {fit['tail_exponent_verdict']}) over "
+                f"mu - mu_qs = {lo:.3f}..{hi:.3f} (mu_qs = 0.258, Eq. 5's value, no RBC run in the set), against the "
+                f"paper's 0.4-0.5; at alpha = 1/2 the amplitude is A = {fit['tail_amplitude_kk']:.2f} +- "
+                f"{fit['tail_amplitude_kk_err']:.2f}. " + ("The range asked for, 0.02..0.1, is not spanned yet: "
+                                                         "the runs at larger mu are not steady." if hi < 0.1 else "")]
+    if len([i for i in steady if plan[i]["layer.thickness"] == 192]) < 6:
+        out += ["", "Fewer than the 6 steady values of mu at H = 192 the issue asks for: alpha above is from what "
+                "is steady so far."]
     return out
+
+
+def tail_scaling(paths):
+    """`gouge fit` over result files: its [fit] table (the tail scaling among it)."""
+    gouge = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build/coupling/gouge")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "fit.toml")
+        # Exit 1 says no law of Eq. 5 / 8 could be fitted (too few runs for them): the file is
+        # still written, with the tails, which are what is read here.
+        done = subprocess.run([gouge, "fit", *paths, "-o", out, "--bootstrap", "0", "--quiet"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode not in (0, 1) or not os.path.exists(out):
+            raise SystemExit(f"gouge fit over {paths} failed: {done.stderr.strip()}")
+        with open(out, "rb") as f:
+            fit = tomllib.load(f)["fit"]
+        if fit.get("tail_scaling_status") != "converged":
+            raise SystemExit(f"gouge fit over {paths}: tail scaling {fit.get('tail_scaling_status')}")
+        return fit
 
 
 def strain_windows(runs, width=12.0):
