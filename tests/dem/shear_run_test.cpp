@@ -153,6 +153,26 @@ TEST(ShearRun, TeamFusedSweepEqualsSingleSteps) {
     }
 }
 
+TEST(ShearRun, TwoThreadsAdvanceEqualsSingleSteps) {
+  // The short case of the test above, for the ThreadSanitizer run (scripts/sanitize.sh runs
+  // the TwoThreads* tests): a team of two, the drag on, a few rebuilds with a spatial sort.
+  DemScene scene = tiny_rbc();
+  scene.sample.layer = {24.0, 16.0};
+  ShearRun a = start_shear(scene, testing::small_layer(24.0, 16.0), 2);
+  a.system.background_damping = 0.05;
+  a.system.sort_every = 1;
+  a.system.list.skin = 0.05;
+  ShearRun b = a;
+  const std::uint64_t builds = a.system.list.builds;
+  for (int k = 0; k < 200; ++k) step(a.system);
+  advance(b.system, 200);
+  EXPECT_GE(b.system.list.builds - builds, 2u) << "no rebuild inside the team's steps";
+  EXPECT_EQ(a.system.grains.x, b.system.grains.x);
+  EXPECT_EQ(a.system.grains.vx, b.system.grains.vx);
+  EXPECT_EQ(a.system.grains.fx, b.system.grains.fx);
+  EXPECT_EQ(a.system.top.y, b.system.top.y);
+}
+
 TEST(ShearRun, StressBelowYieldStopsCleanly) {
   DemScene scene = tiny_rbc();
   scene.loading.inertial_number.reset();
