@@ -646,6 +646,18 @@ def part4_text(plan, runs):
                 + (f"at mu = {', '.join(flat)} the porosity changes by less than 0.001 meanwhile, so there the "
                    "acceleration is not a compaction. " if flat else "")
                 + "No explanation found."]
+    capped = [(i, r) for i, r in sorted(done.items()) if r["state"] == "transient" and r["strain"] >= 71.5]
+    if capped:
+        parts = []
+        for i, r in capped:
+            (rate, rate_err), (V, V_err) = middle_rate_change(r["path"], (12, 24), (60, 72))
+            parts.append(f"H = {plan[i]['layer.thickness']:g}, mu = {plan[i]['loading.stress_ratio']:g}: middle "
+                         f"{rate:+.1f} +- {rate_err:.1f}%, V {V:+.1f} +- {V_err:.1f}%")
+        out += ["", "Where the speed-up lies: the shear rate of the middle half of the layer (|y - H/2| < H/4, a line "
+                "fitted to the mean velocity profile of the snapshots) against the top wall's velocity V, each "
+                "changing from strains 12-24 to 60-72 (errors: the scatter of 4 blocks of 3 strains in each window, "
+                "a rough guide): " + "; ".join(parts) + ". Where the middle's rate changes less than V, the "
+                "rest of the speed-up is in the quarters next to the walls."]
     for H in (192, 96):
         at_H = [i for i in sorted(steady) if plan[i]["layer.thickness"] == H]
         if len(at_H) < 2:
@@ -665,6 +677,33 @@ def part4_text(plan, runs):
         out += ["", "Fewer than the 6 steady values of mu at H = 192 the issue asks for: alpha above is from what "
                 "is steady so far."]
     return out
+
+
+def middle_rate_change(path, first, last, blocks=4):
+    """Percent changes (with errors) of the middle half's shear rate and of the top wall's
+    velocity between two strain windows; each window's value the mean of `blocks` consecutive
+    blocks, its error their standard error."""
+    with h5py.File(path, "r") as f:
+        snap, s = f["snapshots"], f["series"]
+        t, v, y = snap["time"][:], snap["velocity_x"][:], snap["y"][:]
+        time, strain, top = s["time"][:], s["strain"][:], s["top_velocity_x"][:]
+        H = float(np.mean(s["thickness"][:]))
+    at = np.interp(t, time, strain)
+    middle = np.abs(y - H / 2) < H / 4
+
+    def window(lo, hi):
+        rates, speeds = [], []
+        edges = np.linspace(lo, hi, blocks + 1)
+        for a, b in zip(edges[:-1], edges[1:]):
+            inside = (at >= a) & (at < b)
+            rates.append(np.polyfit(y[middle], v[inside].mean(axis=0)[middle], 1)[0])
+            speeds.append(float(np.mean(top[(strain >= a) & (strain < b)])))
+        return [(float(np.mean(x)), float(np.std(x, ddof=1) / np.sqrt(blocks))) for x in (rates, speeds)]
+
+    changes = []
+    for (a, ea), (b, eb) in zip(window(*first), window(*last)):
+        changes.append((100 * (b / a - 1), 100 * (b / a) * math.hypot(ea / a, eb / b)))
+    return changes
 
 
 def tail_scaling(paths):
