@@ -120,18 +120,25 @@ void finish_step(System& s) {
   ++s.step;
 }
 
+/// The motion pass of advance(): half steps of s.dt, forces zeroed for the next sweep, the
+/// vector loops and the kernel's records when `records` is given (the avx512 kernel).
+MotionPass step_pass(const System& s, double* records) {
+  MotionPass pass;
+  pass.h = 0.5 * s.dt;
+  pass.dt = s.dt;
+  pass.zero_forces = true;
+  pass.vector = records != nullptr;
+  pass.records = records;
+  return pass;
+}
+
 /// advance on one thread: each step's forces (with the preparation's drag) and the next step's
 /// kicks and drift in one sweep (contact_forces_then_move), except on the last step.
 void advance_one_thread(System& s, std::uint64_t steps) {
   Grains& g = s.grains;
   const bool packed = s.workspace.kernel == ContactKernel::avx512;
   double* records = packed ? s.workspace.records() : nullptr;
-  MotionPass pass;
-  pass.h = 0.5 * s.dt;
-  pass.dt = s.dt;
-  pass.zero_forces = true;
-  pass.vector = packed;
-  pass.records = records;
+  MotionPass pass = step_pass(s, records);
   double moved = 0.0, max_overlap = 0.0;
   std::size_t contacts = 0;
   bool moved_already = false;  // this step's free-grain move was fused into the last step's forces
@@ -189,12 +196,7 @@ void advance_team(System& s, std::uint64_t steps, int team) {
   double walls_moved[2] = {0.0, 0.0};
   std::vector<double> overlaps(members, 0.0);
   std::vector<std::size_t> contacts(members, 0);
-  MotionPass pass;
-  pass.h = 0.5 * s.dt;
-  pass.dt = s.dt;
-  pass.zero_forces = true;
-  pass.vector = packed;
-  pass.records = records;
+  MotionPass pass = step_pass(s, records);
   std::uint64_t k = 0;     // the step whose forces come next
   bool at_forces = false;  // step k's kicks and drift are done
   bool records_current = packed;
