@@ -33,11 +33,16 @@ def parse_table(text):
         if m:
             scene, grains, one, scalar, _, two, two_one, lammps, ratio, ns = m.groups()
             rows.append({"scene": scene.strip(), "grains": int(grains), "one": float(one), "scalar": float(scalar),
-                         "two": float(two), "two_one": float(two_one),
+                         # from the rates, not the table's rounded column (a 1.897 prints 1.90)
+                         "two": float(two), "two_one": float(two) / float(one),
                          "lammps": float(lammps) if lammps != "n/a" else None,
                          "ratio": float(ratio) if ratio != "n/a" else None, "ns": float(ns)})
-    whole = {m.group(1).strip(): (float(m.group(2)), float(m.group(3)), float(m.group(5)) if m.group(5) else None)
-             for m in map(WHOLE_ROW.match, text.splitlines()) if m}
+    matched = [m for m in map(WHOLE_ROW.match, text.splitlines()) if m]
+    plain = next((float(m.group(2)) for m in matched if m.group(1).strip() == "plain loop"), None)
+    # (rate, rate / plain, all-steps rate / plain): the ratios from the rates, not the rounded columns.
+    whole = {m.group(1).strip(): (float(m.group(2)), float(m.group(2)) / plain if plain else float(m.group(3)),
+                                  (float(m.group(4)) / plain if plain else float(m.group(5))) if m.group(4) else None)
+             for m in matched}
     return rows, whole
 
 
@@ -84,7 +89,7 @@ def targets(rows, whole, previous=None, ceiling=None):
                f"(target within 25%: {verdict(spread <= 0.25)}).")
     paper = next((r for r in rows if r["scene"].startswith("paper")), None)
     if paper:
-        out.append(f"- Two threads on the paper scene: {paper['two_one']:.2f}x one thread "
+        out.append(f"- Two threads on the paper scene: {paper['two_one']:.3f}x one thread "
                    f"(target >= 1.9x: {verdict(paper['two_one'] >= 1.9)}, from one run of the table); on the "
                    "other scenes " + ", ".join(f"{r['two_one']:.2f}x ({r['grains']})" for r in rows if r is not paper)
                    + ".")
