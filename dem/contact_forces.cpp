@@ -113,6 +113,29 @@ RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box,
 
 }  // namespace
 
+namespace {
+
+/// to[i] += from[i], from[i] = 0 for i in [lo, hi): one field of one buffer (a loop the
+/// compiler vectorises: two arrays it knows apart).
+void add_and_clear(double* __restrict to, double* __restrict from, std::size_t lo, std::size_t hi) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    to[i] += from[i];
+    from[i] = 0.0;
+  }
+}
+
+/// The buffers of parts first .. last summed into grains [lo, hi) in part order, and cleared
+/// (a buffer holds exact zeros where its part's rows do not reach: adding them changes no bit).
+void sum_buffers(Grains& g, ForceWorkspace& ws, std::size_t first, std::size_t last, std::size_t lo, std::size_t hi) {
+  for (std::size_t part = first; part <= last; ++part) {
+    add_and_clear(g.fx.data(), ws.fx[part].data(), lo, hi);
+    add_and_clear(g.fy.data(), ws.fy[part].data(), lo, hi);
+    add_and_clear(g.torque.data(), ws.torque[part].data(), lo, hi);
+  }
+}
+
+}  // namespace
+
 ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
                                    NeighbourList& list, ForceWorkspace& ws, int member, ContactRecord* record,
                                    TeamReady ready) {
@@ -152,13 +175,7 @@ ContactSummary team_contact_forces(const LinearSpringDashpot& law, double dt, co
     const auto part = static_cast<std::size_t>(q);
     const std::size_t from = std::max<std::size_t>(lo, list.thread_rows[part]),
                       to = std::min<std::size_t>(hi, list.thread_reach[part]);
-    double *bx = ws.fx[part].data(), *by = ws.fy[part].data(), *bt = ws.torque[part].data();
-    for (std::size_t i = from; i < to; ++i) {
-      g.fx[i] += bx[i];
-      g.fy[i] += by[i];
-      g.torque[i] += bt[i];
-      bx[i] = by[i] = bt[i] = 0.0;
-    }
+    if (from < to) sum_buffers(g, ws, part, part, from, to);
   }
   return {r.max_overlap, r.contacts};
 }
@@ -211,29 +228,6 @@ TeamGrains team_grains(const NeighbourList& list, std::size_t free_count) {
   }
   return t;
 }
-
-namespace {
-
-/// to[i] += from[i], from[i] = 0 for i in [lo, hi): one field of one buffer (a loop the
-/// compiler vectorises: two arrays it knows apart).
-void add_and_clear(double* __restrict to, double* __restrict from, std::size_t lo, std::size_t hi) {
-  for (std::size_t i = lo; i < hi; ++i) {
-    to[i] += from[i];
-    from[i] = 0.0;
-  }
-}
-
-/// The buffers of parts first .. last summed into grains [lo, hi) in part order, and cleared
-/// (a buffer holds exact zeros where its part's rows do not reach: adding them changes no bit).
-void sum_buffers(Grains& g, ForceWorkspace& ws, std::size_t first, std::size_t last, std::size_t lo, std::size_t hi) {
-  for (std::size_t part = first; part <= last; ++part) {
-    add_and_clear(g.fx.data(), ws.fx[part].data(), lo, hi);
-    add_and_clear(g.fy.data(), ws.fy[part].data(), lo, hi);
-    add_and_clear(g.torque.data(), ws.torque[part].data(), lo, hi);
-  }
-}
-
-}  // namespace
 
 ContactSummary team_sweep_then_move(const LinearSpringDashpot& law, double dt, const Box& box, Grains& g,
                                     NeighbourList& list, ForceWorkspace& ws, int member, const TeamGrains& split,
