@@ -283,17 +283,21 @@ void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vec
   out.shear_rate.resize(n);
   out.velocity.resize(n);
   out.porosity.resize(porosity ? n : 0);
+  // Loops of their own, so that all but the velocity's running sum run 8 cells at a time.
+  for (int j = 0; j < n; ++j) out.y[j] = c.centre(j);
+  for (int j = 0; j < n; ++j) out.shear_rate[j] = mu * g[j];
   double face = 0.0;
-  // inertial_number_of's rate scale, hoisted out of the loop (the same division, the same bits).
-  const double inertial_rate = std::sqrt(c.normal_stress / units::grain_density);
   for (int j = 0; j < n; ++j) {
-    out.y[j] = c.centre(j);
-    out.shear_rate[j] = mu * g[j];
     out.velocity[j] = face + 0.5 * h * out.shear_rate[j];
     face += h * out.shear_rate[j];
-    if (porosity) out.porosity[j] = std::abs(out.shear_rate[j]) / inertial_rate;
   }
-  if (porosity) porosity_profile(c.law.dilatancy, out.porosity);  // Eq. 8 of every cell's I, in place
+  if (porosity) {
+    // Each cell's I = |rate| / sqrt(N / rho) (inertial_number_of), by the reciprocal: within an
+    // ulp of the quotient, below the error of Eq. 8's vector power that follows.
+    const double per_rate = 1.0 / std::sqrt(c.normal_stress / units::grain_density);
+    for (int j = 0; j < n; ++j) out.porosity[j] = std::abs(out.shear_rate[j]) * per_rate;
+    porosity_profile(c.law.dilatancy, out.porosity);  // Eq. 8 of every cell's I, in place
+  }
   out.wall_velocity = face;
   out.inertial_number = units::inertial_number(face, c.thickness, c.normal_stress);
 }

@@ -164,8 +164,9 @@ CellStencil<double> cell_stencil(const double* u, const double* up, int j, int n
   return s;
 }
 
-/// Each cell's powers (CellPowers) over the whole column, through pow_each: the same values as
-/// the laws' own std::pow to 1 ulp, at a third of the cost (the powers were a fifth of a start-up).
+/// Each cell's powers (CellPowers) over the whole column, through pow_each: the laws' own
+/// std::pow values to pow_each's bound (a few 1e-16 relative for the I of a flowing cell), at a
+/// tenth of the cost (the powers were a fifth of a start-up).
 void cell_powers(const Problem& p, const double* u) {
   const Column& c = *p.column;
   const int n = c.cells;

@@ -1,10 +1,12 @@
 #pragma once
-// x^p over an array, for the per-cell laws of an output profile (Eq. 8's porosity of every
-// cell): glibc's vector math library (libmvec, _ZGVeN8vv_pow, 8 values at a time) where the CPU
-// has AVX-512F and the build is GCC's, std::pow elsewhere. libmvec's pow is within 1 ulp of the correctly rounded
-// result, as std::pow is (both differ from each other by at most 1 ulp, 2.2e-16 relative;
-// tests/continuum/vector_pow_test.cpp); it costs a third of std::pow per value on this project's
-// reference CPU (`gouge bench continuum`, "+outputs").
+// x^p over an array, for the per-cell laws of a profile (Eq. 8's porosity of every cell, Eq. 5's
+// inverse in a start-up's residual): 2^(p log2 x) through glibc's vector math library (libmvec,
+// _ZGVeN8v_exp2 and _ZGVeN8v_log2, 8 values at a time) where the CPU has AVX-512F and the build
+// is GCC's, std::pow elsewhere. The vector path is within (4 + |p log2 x|) x 2.3e-16 of std::pow
+// relative (tests/continuum/vector_pow_test.cpp: the rounding of p log2 x carried through
+// exp2; 8e-16 at x = 1e-3, 5e-15 at x = 1e-14), where std::pow is within 1 ulp; it costs a
+// fifth of libmvec's pow and a tenth of std::pow per value on this project's reference CPU
+// (`gouge bench continuum`, "+outputs").
 #include <cstddef>
 
 namespace gouge::continuum {

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -18,8 +20,11 @@
 
 #include "continuum/steady_solver.hpp"
 #include "continuum/transient_solver.hpp"
+#include "continuum/vector_pow.hpp"
 #include "coupling/bench/bench.hpp"
 #include "coupling/io/data_files.hpp"
+#include "coupling/io/scene_file.hpp"
+#include "coupling/runs/continuum_run.hpp"
 #include "coupling/runs/continuum_sweep.hpp"
 
 namespace gouge {
@@ -181,6 +186,96 @@ void print_ratio(double scipy_seconds, double gouge_seconds) {
 
 }  // namespace
 
+/// The bench's 256-cell steady SBC problem (bench_column, mu = 0.30) as a scene file's text.
+const char* const command_line_scene =
+    "[layer]\nlength = 48\nthickness = 96\n[loading]\nmode = \"stress\"\nnormal_stress = 1e-4\n"
+    "stress_ratio = 0.30\n[model]\nkind = \"ngf\"\ncells = 256\n";
+
+/// The cpu_seconds `gouge solve` reports for that scene in fresh processes (this binary), each
+/// a first solve in its process; empty when the command fails.
+std::vector<double> fresh_process_cpu_seconds(int processes) {
+  const auto dir = std::filesystem::temp_directory_path() / "gouge-bench-solve";
+  std::filesystem::create_directories(dir);
+  const std::string scene = (dir / "scene.toml").string(), result = (dir / "result.h5").string();
+  std::ofstream(scene) << command_line_scene;
+  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  const std::string cmd = "'" + self + "' solve '" + scene + "' -o '" + result + "' --quiet 2>&1";
+  std::vector<double> out;
+  for (int k = 0; k < processes; ++k) {
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+    if (!pipe) return {};
+    std::string text;
+    char buffer[1024];
+    while (std::fgets(buffer, sizeof buffer, pipe.get())) text += buffer;
+    const std::size_t at = text.find("cpu=");
+    if (at == std::string::npos) return {};
+    out.push_back(std::strtod(text.c_str() + at + 4, nullptr));
+  }
+  return out;
+}
+
+/// The command line's path against the core solve (the 256-cell 'gouge s' of the SBC table),
+/// timed in alternating batches so that a slow spell of the machine hits both: run_continuum
+/// called again in one process (what gouge.solve, a sweep or a fit pays per solve: scene to
+/// column, solve, porosity profile, summary, its own CPU clock), and the cpu_seconds of
+/// `gouge solve` in fresh processes (a first solve in its process each).
+void command_line_rows(bool quick, double& check) {
+  const Scene scene = parse_scene(command_line_scene, {}, "bench scene");
+  const Column c = bench_column(256);
+  SteadyOutputs core;
+  core.porosity = core.branches = false;
+  const double V_core = solve_steady_stress(c, 0.30, ModelSpec{}, nullptr, core).wall_velocity;
+  const double V_scene = run_continuum(scene, std::nullopt, false).profile.wall_velocity;
+  std::vector<double> cores, warms, ratios;
+  for (int r = 0; r < (quick ? 3 : 21); ++r) {
+    cores.push_back(
+        median_seconds([&] { check += solve_steady_stress(c, 0.30, ModelSpec{}, nullptr, core).wall_velocity; }, 1));
+    warms.push_back(median_seconds([&] { check += run_continuum(scene, std::nullopt, false).cpu_seconds; }, 1));
+    ratios.push_back(warms.back() / cores.back());
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double core_seconds = median(cores);
+  std::vector<double> fresh = fresh_process_cpu_seconds(quick ? 3 : 7);
+  std::sort(fresh.begin(), fresh.end());
+  std::printf("\ncommand line's path, steady SBC at 256 cells, against the core solve ('gouge s' above)\n");
+  std::printf("%-62s %10s %9s\n", "", "CPU s", "/ core");
+  std::printf("%-62s %10.3e %9.2f\n", "core solve (alternating with the next row)", core_seconds, 1.0);
+  std::printf("%-62s %10.3e %9.2f   (median of %zu paired ratios)\n", "run_continuum, called again in one process",
+              median(warms), median(ratios), ratios.size());
+  if (fresh.empty()) {
+    std::printf("%-62s %10s\n", "gouge solve in a fresh process (its cpu_seconds)", "failed");
+  } else {
+    const std::string label =
+        "gouge solve in a fresh process (its cpu_seconds), median of " + std::to_string(fresh.size());
+    const double m = fresh[fresh.size() / 2];
+    std::printf("%-62s %10.3e %9.2f   (%.3e .. %.3e)\n", label.c_str(), m, m / core_seconds, fresh.front(),
+                fresh.back());
+  }
+  // The per-cell power of the porosity profile (Eq. 8 over 256 cells of the solve's I), by
+  // pow_each and by std::pow, side by side.
+  const SteadyProfile profile = solve_steady_stress(c, 0.30, ModelSpec{});
+  std::vector<double> inertial(profile.shear_rate.size()), power(inertial.size());
+  for (std::size_t j = 0; j < inertial.size(); ++j)
+    inertial[j] = inertial_number_of(std::abs(profile.shear_rate[j]), c.normal_stress);
+  const double b = c.law.dilatancy.b;
+  const double t_each = median_seconds([&] { pow_each(inertial.data(), b, power.data(), inertial.size()); }, 11);
+  check += power[7];
+  const double t_std = median_seconds(
+      [&] {
+        for (std::size_t j = 0; j < inertial.size(); ++j) power[j] = std::pow(inertial[j], b);
+      },
+      11);
+  check += power[7];
+  std::printf("%-62s %10.3e %9.2f   (std::pow %.3e: %.1fx; %s)\n", "of which I^b over the 256 cells (pow_each)", t_each,
+              t_each / core_seconds, t_std, t_std / t_each,
+              vector_pow_available() ? "vector exp2 and log2" : "std::pow on this CPU/build");
+  if (std::abs(V_scene - V_core) > 1e-12 * V_core)
+    std::printf("(the scene's V %.12g differs from the core problem's %.12g)\n", V_scene, V_core);
+}
+
 int run_continuum_bench(const BenchOptions& o) {
   const auto scipy = o.skip_reference ? std::vector<ScipyRow>{} : scipy_rows(o.quick);
   const bool have_scipy = !scipy.empty();
@@ -322,6 +417,7 @@ int run_continuum_bench(const BenchOptions& o) {
   std::printf("\n");
   if (!have_scipy && !o.skip_reference)
     std::printf("(SciPy not run: needs /usr/bin/python3 with python3-scipy, from the repository root)\n");
+  command_line_rows(o.quick, check);
   if (check == 0.12345) std::printf("\n");
   return 0;
 }
