@@ -278,6 +278,7 @@ void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vec
   out.friction = mu;
   out.thickness = c.thickness;
   out.normal_stress = c.normal_stress;
+  out.cell_width = h;
   out.y.resize(n);
   out.fluidity = g;
   out.shear_rate.resize(n);

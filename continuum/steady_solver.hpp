@@ -35,6 +35,7 @@ struct SteadyProfile {
   int roots = -1;                ///< RBC: number of friction values giving V over (0, mu_max] (-1: not checked)
   std::vector<double> branches;  ///< RBC: those friction values, ascending (closed form)
   std::vector<double> y, fluidity, shear_rate, velocity, porosity;  ///< cell centres
+  double cell_width = 0;  ///< > 0: every cell this high (a steady solve's grid); 0: heights vary (a transient's)
 };
 
 /// What a steady solve computes besides the fluidity, shear-rate and velocity profiles (the

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -38,7 +39,36 @@ double thread_cpu_seconds() {
 
 }  // namespace
 
+namespace {
+
+/// summary_porosity on n cells of height h (edges k h): the cells inside the window whole, as
+/// one plain sum in four partial sums, and the two cut at its ends. The value of the general
+/// path below to round-off (its edges come from the centres), without its running sum of edges.
+double uniform_summary_porosity(const std::vector<double>& porosity, double h, double bottom, double top) {
+  const long n = static_cast<long>(porosity.size());
+  const long first = std::clamp(static_cast<long>(std::floor(bottom / h)), 0L, n);  // the cell holding `bottom`
+  const long end = std::clamp(static_cast<long>(std::ceil(top / h)), 0L, n);        // one past the cell holding `top`
+  if (!(top > bottom) || end <= first) return 0.0;
+  auto inside = [&](long k) {
+    return std::max(0.0, std::min(static_cast<double>(k + 1) * h, top) - std::max(static_cast<double>(k) * h, bottom));
+  };
+  if (end - first == 1) return inside(first) > 0 ? porosity[first] : 0.0;
+  const double low = inside(first), high = inside(end - 1);
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  long k = first + 1;
+  for (; k + 4 <= end - 1; k += 4)
+    s0 += porosity[k], s1 += porosity[k + 1], s2 += porosity[k + 2], s3 += porosity[k + 3];
+  for (; k < end - 1; ++k) s0 += porosity[k];
+  const double whole = static_cast<double>(end - first - 2);
+  const double height = low + high + whole * h;
+  return height > 0 ? (low * porosity[first] + high * porosity[end - 1] + h * ((s0 + s1) + (s2 + s3))) / height : 0.0;
+}
+
+}  // namespace
+
 double summary_porosity(const continuum::SteadyProfile& p, double exclusion) {
+  if (p.cell_width > 0 && p.porosity.size() == p.y.size())
+    return uniform_summary_porosity(p.porosity, p.cell_width, exclusion, p.thickness - exclusion);
   // Cell edges from the centres (edge_0 = 0, edge_{k+1} = 2 y_k - edge_k): a transient's cells
   // have the heights their porosity gives them.
   double sum = 0, height = 0, lower = 0;

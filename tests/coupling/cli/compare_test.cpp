@@ -122,6 +122,39 @@ TEST(ContinuumRun, SummaryPorosityWeighsCellsByHeight) {
   EXPECT_NEAR(summary_porosity(p, 0.5), (0.1 * 0.5 + 0.3 * 2.5) / 3.0, 1e-15);
 }
 
+TEST(ContinuumRun, SummaryPorosityOfEqualCellsAsFromTheirCentres) {
+  // A steady grid (cell_width set) takes the cells inside the window whole and cuts the two at
+  // its ends; without cell_width the same profile takes its edges from the centres. Equal to
+  // round-off (1e-15 relative: a few ulp of sums of 37 terms in another order) for windows
+  // cutting cells anywhere, on an edge, inside one cell, and empty; the exact value of a
+  // window of whole cells; the first and last cell weighed by their cut heights.
+  continuum::SteadyProfile p;
+  p.thickness = 96.0;
+  const int n = 37;
+  p.cell_width = p.thickness / n;
+  for (int k = 0; k < n; ++k) {
+    p.y.push_back((k + 0.5) * p.cell_width);
+    p.porosity.push_back(0.19 + 0.001 * ((k * 7) % 11));
+  }
+  continuum::SteadyProfile from_centres = p;
+  from_centres.cell_width = 0;
+  for (double exclusion : {0.0, 1.0, 6.0, 10.0 * p.cell_width, 4.0 * p.cell_width + 1e-3, 47.0, 47.9, 48.0, 50.0}) {
+    const double a = summary_porosity(p, exclusion), b = summary_porosity(from_centres, exclusion);
+    EXPECT_NEAR(a, b, 1e-15 * b) << "exclusion " << exclusion;
+  }
+  double whole = 0;
+  for (int k = 10; k < n - 10; ++k) whole += p.porosity[k];
+  EXPECT_NEAR(summary_porosity(p, 10.0 * p.cell_width), whole / (n - 20), 1e-15);
+  // 1 at each wall: 1 of cell 0 (of height 2.59) and of cell 36 cut off, 1.59 of each kept.
+  const double kept = p.cell_width - 1.0;
+  double inner = 0;
+  for (int k = 1; k < n - 1; ++k) inner += p.porosity[k] * p.cell_width;
+  EXPECT_NEAR(summary_porosity(p, 1.0), (inner + kept * (p.porosity[0] + p.porosity[n - 1])) / (p.thickness - 2.0),
+              1e-15);
+  EXPECT_EQ(summary_porosity(p, 50.0), 0.0);  // nothing inside: 0, not NaN
+  EXPECT_EQ(summary_porosity(p, 48.0), 0.0);
+}
+
 TEST(ModelAuto, TheWallTailEstimateCountsEachWallAndIgnoresANeumannWallsFluidity) {
   // Two dirichlet walls of equal g_w carry twice the tail share of one; a neumann wall adds
   // nothing, whatever fluidity value it holds (it is not used).
