@@ -22,6 +22,7 @@ struct FitPoints {
   std::vector<double> sbc_mu, sbc_N, sbc_I, sbc_I_err;
   std::vector<double> band_I, inside, outside, banded;
   std::vector<double> tail_mu, tail_length, tail_err, wall_ratio;
+  std::vector<bool> tail_resolved;
   std::size_t tails_resolved = 0;
 };
 
@@ -64,6 +65,7 @@ void add_tails(FitPoints& p, const ResultFile& r) {
     p.tail_mu.push_back(r.get("friction"));
     p.tail_length.push_back(t.length);
     p.tail_err.push_back(t.length_err);
+    p.tail_resolved.push_back(t.resolved);
     if (t.resolved && t.bulk > 0) {
       ++p.tails_resolved;
       p.wall_ratio.push_back(1.0 + t.amplitude / t.bulk);
@@ -148,6 +150,10 @@ FitReport fit_runs(const FitOptions& o) {
     dilatancy = {report.porosity.offset, report.porosity.amplitude, report.porosity.exponent};
   report.tails = fit::fit_tail_scaling(p.tail_mu, p.tail_length, p.tail_err, mu_qs);
   report.tail_count = p.tail_length.size();
+  report.tail_friction = p.tail_mu;
+  report.tail_length = p.tail_length;
+  report.tail_length_err = p.tail_err;
+  report.tail_resolved = p.tail_resolved;
   report.tails_resolved = p.tails_resolved;
   report.tails_at_kk = fit::fit_tail_amplitude(p.tail_mu, p.tail_length, p.tail_err, mu_qs, 0.5);
   const fit::MeanError ratio = fit::mean_with_error(p.wall_ratio);
@@ -287,6 +293,16 @@ void tails_section(std::ostream& t, const FitReport& r) {
   t << "# boundary tails, each fitted with its bulk level (no cut on the length)\ntails = " << r.tail_count
     << "\ntails_resolved = " << r.tails_resolved << "\ntail_scaling_status = \"" << fit::to_string(r.tails.status)
     << "\"\n";
+  // Every fitted tail (each run's bottom then top wall, in the order of the inputs).
+  auto list = [&](const char* key, auto value) {
+    t << key << " = [";
+    for (std::size_t k = 0; k < r.tail_length.size(); ++k) t << (k ? ", " : "") << value(k);
+    t << "]\n";
+  };
+  list("tail_friction", [&](std::size_t k) { return r.tail_friction[k]; });
+  list("tail_length", [&](std::size_t k) { return r.tail_length[k]; });
+  list("tail_length_err", [&](std::size_t k) { return r.tail_length_err[k]; });
+  list("tail_resolved", [&](std::size_t k) { return r.tail_resolved[k] ? "true" : "false"; });
   if (r.tails.status != fit::FitStatus::converged) return;
   t << "tail_exponent = " << r.tails.alpha << "\ntail_exponent_err = " << r.tails.alpha_err
     << "\ntail_amplitude = " << r.tails.prefactor << "\ntail_friction_excess_range = [" << r.tails.excess_min << ", "

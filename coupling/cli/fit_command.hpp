@@ -39,6 +39,9 @@ struct FitReport {
   fit::AmplitudeFit tails_at_kk;  ///< A at Kamrin-Koval's alpha = 1/2
   std::size_t tail_count = 0;     ///< tails fitted (converged), resolved or not
   std::size_t tails_resolved = 0;
+  /// Each fitted tail: its run's friction, decay length and error (1 sigma), resolved or not.
+  std::vector<double> tail_friction, tail_length, tail_length_err;
+  std::vector<bool> tail_resolved;
   double wall_fluidity_ratio = 0, wall_fluidity_ratio_err = 0;
   double band_inertial_limit = 0;
   std::size_t runs = 0, runs_rbc = 0, runs_sbc = 0, skipped = 0;

@@ -50,6 +50,27 @@ TEST(FitFile, TailsAndBandPorosityReachTheModelThroughLaws) {
   std::filesystem::remove(path);
 }
 
+TEST(FitFile, ListsEveryFittedTail) {
+  // One entry per tail (a run's bottom, then top), resolved or not: what a figure of the decay
+  // length against mu - mu_qs plots. Values that print exactly.
+  FitReport r = report_with_tails(0.43);
+  r.tail_count = 2;
+  r.tail_friction = {0.3, 0.3};
+  r.tail_length = {6.25, 8.5};
+  r.tail_length_err = {1.5, 4.25};
+  r.tail_resolved = {true, false};
+  const std::string text = fit_file_text(r);
+  EXPECT_NE(text.find("tail_friction = [0.3, 0.3]\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("tail_length = [6.25, 8.5]\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("tail_length_err = [1.5, 4.25]\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("tail_resolved = [true, false]\n"), std::string::npos) << text;
+  // The file still reads as a fit file (two tails give no [model]: it needs three).
+  const std::string path = write_temp(text, "gouge_fit_file_test_tails.toml");
+  Scene scene = parse_scene("");
+  EXPECT_NO_THROW(apply_fit_file(scene, path));
+  std::filesystem::remove(path);
+}
+
 TEST(FitFile, AnUnresolvedExponentFallsBackToKamrinKovalsAmplitude) {
   // alpha <= 0 (no mu dependence) is outside the model's (0, 2] and not resolved: the file
   // carries A at alpha = 1/2 instead, and the wall ratio.
