@@ -21,6 +21,7 @@ import tempfile
 import tomllib
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -618,61 +619,120 @@ def window_means(path, windows):
     return means
 
 
+def at_cap(plan, i, r):
+    """A finished run that ran to its scene's strain cap (run.max_strain)."""
+    return r["strain"] >= float(plan[i].get("run.max_strain", 36)) - 0.5
+
+
+def part4_drift_text(plan, done):
+    """The H = 192 runs that ran to their cap: I and porosity from strains 12-24 to the last 12."""
+    thick = [(i, r) for i, r in sorted(done.items()) if plan[i]["layer.thickness"] == 192 and at_cap(plan, i, r)]
+    if not thick:
+        return []
+    parts, flat, faster = [], [], 0
+    for i, r in thick:
+        end = r["strain"]
+        (I1, phi1), (I2, phi2) = window_means(r["path"], [(12, 24), (end - 12, end)])
+        mu = plan[i]["loading.stress_ratio"]
+        parts.append(f"mu = {mu:g} ({r['state']}, strain {end:.0f}): I {I1:.4g} -> {I2:.4g} ({100 * (I2 / I1 - 1):+.1f}%), "
+                     f"porosity {phi1:.4f} -> {phi2:.4f}")
+        faster += I2 > I1
+        if abs(phi2 - phi1) < 1e-3:
+            flat.append(f"{mu:g}")
+    return ["", f"At H = 192 (L = 96, 19154 grains), {len(thick)} runs went to their strain cap (run.max_strain); "
+            "I from the top wall's velocity and the porosity, strains 12-24 -> the last 12: " + "; ".join(parts) + ". "
+            f"{faster} of {len(thick)} speed up meanwhile; "
+            + (f"at mu = {', '.join(flat)} the porosity changes by less than 0.001, so there the acceleration is not "
+               "a compaction. " if flat else "") + "No explanation found."]
+
+
+def part4_speedup_text(plan, done):
+    """Where the capped transient runs speed up: the middle half's shear rate against V."""
+    capped = [(i, r) for i, r in sorted(done.items()) if r["state"] == "transient" and at_cap(plan, i, r)]
+    if not capped:
+        return []
+    parts = []
+    for i, r in capped:
+        end = r["strain"]
+        (rate, rate_err), (V, V_err) = middle_rate_change(r["path"], (12, 24), (end - 12, end))
+        parts.append(f"H = {plan[i]['layer.thickness']:g}, mu = {plan[i]['loading.stress_ratio']:g} (to strain "
+                     f"{end:.0f}): middle {rate:+.1f} +- {rate_err:.1f}%, V {V:+.1f} +- {V_err:.1f}%")
+    return ["", "Where the speed-up lies: the shear rate of the middle half of the layer (|y - H/2| < H/4, a line "
+            "fitted to the mean velocity profile of the snapshots) against the top wall's velocity V, each changing "
+            "from strains 12-24 to the last 12 (errors: the scatter of 4 blocks of 3 strains in each window, a rough "
+            "guide): " + "; ".join(parts) + ". Where the middle's rate changes less than V, the rest of the speed-up "
+            "is in the quarters next to the walls."]
+
+
+def part4_alpha_text(H, at_H, fit, plan):
+    mus = ", ".join(f"{plan[i]['loading.stress_ratio']:g}" for i in at_H)
+    lo, hi = fit["tail_friction_excess_range"]
+    return ["", f"H = {H}: the {fit['tails']} boundary tails (both walls, each fitted with its bulk level) of the "
+            f"{len(at_H)} steady runs at mu = {mus} give alpha = {fit['tail_exponent']:.2f} +- "
+            f"{fit['tail_exponent_err']:.2f} (one standard error; `gouge fit`: {fit['tail_exponent_verdict']}) over "
+            f"mu - mu_qs = {lo:.3f}..{hi:.3f} (mu_qs = 0.258, Eq. 5's value, no RBC run in the set), against the "
+            f"paper's 0.4-0.5; at alpha = 1/2 the amplitude is A = {fit['tail_amplitude_kk']:.2f} +- "
+            f"{fit['tail_amplitude_kk_err']:.2f}. " + ("The range asked for, 0.02..0.1, is not spanned yet: the runs "
+                                                     "at larger mu are not steady." if hi < 0.1 else "")]
+
+
+def figure_tails(fits):
+    """Decay length against mu - mu_qs, per thickness: each steady run's two tails (resolved
+    filled, unresolved hollow), the fitted xi = A (mu - mu_qs)^-alpha and, dotted, alpha = 1/2
+    (Kamrin-Koval's, within the paper's 0.4-0.5) with its amplitude fitted to the same tails.
+    Transient runs are not in it."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    grid = np.geomspace(0.015, 0.12, 50)
+    for (H, fit), colour in zip(sorted(fits.items()), ("C0", "C3")):
+        x = np.array(fit["tail_friction"]) - 0.258
+        xi, err, ok = np.array(fit["tail_length"]), np.array(fit["tail_length_err"]), np.array(fit["tail_resolved"])
+        jitter = np.where(np.arange(len(x)) % 2 == 0, 0.985, 1.015)  # bottom / top wall side by side
+        for mask, face, what in ((ok, colour, "resolved"), (~ok, "white", "not resolved")):
+            if mask.any():
+                ax.errorbar(x[mask] * jitter[mask], xi[mask], yerr=err[mask], fmt="o", color=colour, mfc=face,
+                            capsize=2, label=f"H = {H}, {what} ({mask.sum()})")
+        ax.plot(grid, fit["tail_amplitude"] * grid ** -fit["tail_exponent"], "-", color=colour, lw=1,
+                label=f"H = {H} fit: alpha = {fit['tail_exponent']:.2f} ± {fit['tail_exponent_err']:.2f}")
+        ax.plot(grid, fit["tail_amplitude_kk"] * grid ** -0.5, ":", color=colour, lw=1,
+                label=f"H = {H}, alpha = 1/2: A = {fit['tail_amplitude_kk']:.2f}")
+    ax.axvspan(0.02, 0.1, color="0.93", zorder=0, label="mu - mu_qs asked for, 0.02..0.1")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("mu - mu_qs (mu_qs = 0.258)")
+    ax.set_ylabel("tail decay length xi (d)")
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+        axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.set_yticks([3, 5, 10, 20])
+    ax.set_xticks([0.02, 0.03, 0.05, 0.1])
+    ax.set_title("Boundary tails of the steady SBC runs (part 4; 1 sigma)", fontsize=9)
+    ax.legend(fontsize=6.5, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(f"{FIGURES}/tails_alpha.png", dpi=120)
+    plt.close(fig)
+
+
 def part4_text(plan, runs):
-    """Part 4's state: runs finished and steady, and the drift of the finished H = 192 runs."""
+    """Part 4's state: runs finished and steady, the drift of the capped runs, alpha per thickness."""
     done = {i: r for i, r in runs.items() if finished(r)}
     steady = [i for i, r in done.items() if r["state"] == "steady"]
-    out = ["### Part 4, tails (data/campaign3/tails)", "",
+    out = ["### Part 4, tails (data/campaign3/tails; figure docs/figures/campaign3/tails_alpha.png)", "",
            f"{len(done)} of {len(plan)} runs finished, {len(steady)} steady by the steady-state test (each transient "
            "run's reason and its I over windows of 12 strains: data/campaign3/report.md)."]
-    # Runs that went to the 72-strain cap (the windows below need strains 60-72).
-    thick = [(i, r) for i, r in sorted(done.items()) if plan[i]["layer.thickness"] == 192 and r["strain"] >= 71.5]
     if steady:
         out += ["", "Steady: " + "; ".join(f"H = {plan[i]['layer.thickness']:g}, mu = {plan[i]['loading.stress_ratio']:g} "
                                            f"(at strain {done[i]['strain']:.1f})" for i in sorted(steady)) + "."]
-    if thick:
-        parts, flat, faster = [], [], 0
-        for i, r in thick:
-            (I1, phi1), (I2, phi2) = window_means(r["path"], [(12, 24), (60, 72)])
-            mu = plan[i]["loading.stress_ratio"]
-            parts.append(f"mu = {mu:g}: I {I1:.4g} -> {I2:.4g} ({100 * (I2 / I1 - 1):+.1f}%), "
-                         f"porosity {phi1:.4f} -> {phi2:.4f}")
-            faster += I2 > I1
-            if abs(phi2 - phi1) < 1e-3:
-                flat.append(f"{mu:g}")
-        out += ["", f"At H = 192 (L = 96, 19154 grains), {len(thick)} runs ended transient at the 72-strain cap; "
-                f"I from the top wall's velocity and the porosity, strains 12-24 -> 60-72: " + "; ".join(parts) + ". "
-                f"{faster} of {len(thick)} still speed up; "
-                + (f"at mu = {', '.join(flat)} the porosity changes by less than 0.001 meanwhile, so there the "
-                   "acceleration is not a compaction. " if flat else "")
-                + "No explanation found."]
-    capped = [(i, r) for i, r in sorted(done.items()) if r["state"] == "transient" and r["strain"] >= 71.5]
-    if capped:
-        parts = []
-        for i, r in capped:
-            (rate, rate_err), (V, V_err) = middle_rate_change(r["path"], (12, 24), (60, 72))
-            parts.append(f"H = {plan[i]['layer.thickness']:g}, mu = {plan[i]['loading.stress_ratio']:g}: middle "
-                         f"{rate:+.1f} +- {rate_err:.1f}%, V {V:+.1f} +- {V_err:.1f}%")
-        out += ["", "Where the speed-up lies: the shear rate of the middle half of the layer (|y - H/2| < H/4, a line "
-                "fitted to the mean velocity profile of the snapshots) against the top wall's velocity V, each "
-                "changing from strains 12-24 to 60-72 (errors: the scatter of 4 blocks of 3 strains in each window, "
-                "a rough guide): " + "; ".join(parts) + ". Where the middle's rate changes less than V, the "
-                "rest of the speed-up is in the quarters next to the walls."]
+    out += part4_drift_text(plan, done) + part4_speedup_text(plan, done)
+    fits = {}
     for H in (192, 96):
         at_H = [i for i in sorted(steady) if plan[i]["layer.thickness"] == H]
         if len(at_H) < 2:
             out += ["", f"H = {H}: {len(at_H)} steady run(s): no tail scaling fitted (it needs two values of mu)."]
             continue
-        fit = tail_scaling([done[i]["path"] for i in at_H])
-        mus = ", ".join(f"{plan[i]['loading.stress_ratio']:g}" for i in at_H)
-        lo, hi = fit["tail_friction_excess_range"]
-        out += ["", f"H = {H}: the {fit['tails']} boundary tails (both walls, each fitted with its bulk level) of the "
-                f"{len(at_H)} steady runs at mu = {mus} give alpha = {fit['tail_exponent']:.2f} +- "
-                f"{fit['tail_exponent_err']:.2f} (one standard error; `gouge fit`: {fit['tail_exponent_verdict']}) over "
-                f"mu - mu_qs = {lo:.3f}..{hi:.3f} (mu_qs = 0.258, Eq. 5's value, no RBC run in the set), against the "
-                f"paper's 0.4-0.5; at alpha = 1/2 the amplitude is A = {fit['tail_amplitude_kk']:.2f} +- "
-                f"{fit['tail_amplitude_kk_err']:.2f}. " + ("The range asked for, 0.02..0.1, is not spanned yet: "
-                                                         "the runs at larger mu are not steady." if hi < 0.1 else "")]
+        fits[H] = tail_scaling([done[i]["path"] for i in at_H])
+        out += part4_alpha_text(H, at_H, fits[H], plan)
+    if fits:
+        figure_tails(fits)
     if len([i for i in steady if plan[i]["layer.thickness"] == 192]) < 6:
         out += ["", "Fewer than the 6 steady values of mu at H = 192 the issue asks for: alpha above is from what "
                 "is steady so far."]
