@@ -113,6 +113,71 @@ __attribute__((target("avx512f"))) inline void load_transposed(const double* rec
   }
 }
 
+/// What a block of lanes needs from its grains, its geometry up to 1 / distance and its
+/// effective mass: the long chains of the block (loads, square root, divisions). The kernel computes the next block's
+/// front before it finishes the current one, so that this chain runs while the current block's
+/// forces are scattered (one entry at a time, with branches the CPU cannot predict).
+struct Front {
+  __m512d vxi, vxj, vyi, vyj, wi, wj, m_eff, ri, rj, dx, dy, dist, inv_dist;
+  __mmask8 valid, touch;
+};
+
+__attribute__((target("avx512f,avx512dq"))) inline Front front_of(const KernelInputs& in, std::uint32_t base,
+                                                                  std::uint32_t end) {
+  Front f;
+  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const unsigned count = end - base < lanes ? end - base : lanes;
+  f.valid = static_cast<__mmask8>(count == lanes ? 0xFF : (1u << count) - 1u);
+  const std::uint32_t* index_i = in.row + base;
+  const std::uint32_t* index_j = in.partner + base;
+  std::uint32_t tail_i[lanes], tail_j[lanes];
+  if (count < lanes) {  // pad the tail with the first entry's grains (read, never written)
+    for (unsigned l = 0; l < lanes; ++l) {
+      tail_i[l] = in.row[base + (l < count ? l : 0)];
+      tail_j[l] = in.partner[base + (l < count ? l : 0)];
+    }
+    index_i = tail_i;
+    index_j = tail_j;
+  }
+  __m512d gi[record_field::size], gj[record_field::size];
+  const std::uint32_t first_row = index_i[0];
+  if (count == lanes && index_i[lanes - 1] - first_row < lanes && first_row + lanes <= in.grains) {
+    // Rows within 8 consecutive grains (rows are sorted): lane l takes grain first_row + offset_l.
+    const __m512i offset = _mm512_cvtepu32_epi64(_mm256_sub_epi32(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index_i)), _mm256_set1_epi32(static_cast<int>(first_row))));
+    for (unsigned fd = 0; fd < record_field::unused; ++fd)
+      gi[fd] = _mm512_permutexvar_pd(offset, _mm512_loadu_pd(in.fields[fd] + first_row));
+    gi[record_field::unused] = zero;
+  } else {
+    load_transposed(in.records, index_i, gi);
+  }
+  load_transposed(in.records, index_j, gj);
+  const __m512d length = _mm512_set1_pd(in.box_length);
+  const __m512d half_length = _mm512_set1_pd(0.5 * in.box_length);
+  const __m512d minus_half_length = _mm512_set1_pd(-(0.5 * in.box_length));
+  // Minimum image: dx > L/2 -> dx - L, else dx < -L/2 -> dx + L (the tests on the raw dx).
+  __m512d dx = _mm512_sub_pd(gj[record_field::x], gi[record_field::x]);
+  const __mmask8 wrap_down = _mm512_cmp_pd_mask(dx, half_length, _CMP_GT_OQ);
+  const __mmask8 wrap_up = _mm512_cmp_pd_mask(dx, minus_half_length, _CMP_LT_OQ);
+  dx = _mm512_mask_sub_pd(dx, wrap_down, dx, length);
+  f.dx = _mm512_mask_add_pd(dx, wrap_up, dx, length);
+  f.dy = _mm512_sub_pd(gj[record_field::y], gi[record_field::y]);
+  f.ri = gi[record_field::radius];
+  f.rj = gj[record_field::radius];
+  const __m512d reach = _mm512_add_pd(f.ri, f.rj);
+  const __m512d dist_sq = _mm512_add_pd(_mm512_mul_pd(f.dx, f.dx), _mm512_mul_pd(f.dy, f.dy));
+  // Touching unless dist_sq >= reach^2 (a NaN distance counts as touching, as in the scalar loop).
+  f.touch = _mm512_mask_cmp_pd_mask(f.valid, dist_sq, _mm512_mul_pd(reach, reach), _CMP_NGE_UQ);
+  // Every lane's square root and quotient (used only where it touches: the same values).
+  f.dist = _mm512_sqrt_pd(dist_sq);
+  f.inv_dist = _mm512_div_pd(one, f.dist);
+  f.vxi = gi[record_field::vx], f.vxj = gj[record_field::vx];
+  f.vyi = gi[record_field::vy], f.vyj = gj[record_field::vy];
+  f.wi = gi[record_field::omega], f.wj = gj[record_field::omega];
+  f.m_eff = _mm512_div_pd(one, _mm512_add_pd(gi[record_field::inv_contact_mass], gj[record_field::inv_contact_mass]));
+  return f;
+}
+
 }  // namespace
 
 // Every operation below mirrors one of contact_forces.cpp's scalar loop and contact_law.hpp,
@@ -121,11 +186,8 @@ __attribute__((target("avx512f,avx512dq"))) KernelResult avx512_contact_entries(
                                                                                 const KernelInputs& in,
                                                                                 std::uint32_t begin, std::uint32_t end,
                                                                                 const KernelOutputs& out) {
-  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5);
+  const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
   const __m512d sign = _mm512_set1_pd(-0.0);
-  const __m512d length = _mm512_set1_pd(in.box_length);
-  const __m512d half_length = _mm512_set1_pd(0.5 * in.box_length);
-  const __m512d minus_half_length = _mm512_set1_pd(-(0.5 * in.box_length));
   const __m512d kn = _mm512_set1_pd(law.kn), kt = _mm512_set1_pd(law.kt), gamma_n = _mm512_set1_pd(law.gamma_n),
                 gamma_t = _mm512_set1_pd(law.gamma_t), mu_g = _mm512_set1_pd(law.mu_g), dt = _mm512_set1_pd(in.dt);
   const bool stiff_tangent = law.kt > 0.0;
@@ -133,57 +195,18 @@ __attribute__((target("avx512f,avx512dq"))) KernelResult avx512_contact_entries(
   RowSums row;
   __m512d max_ratio = zero;
   std::size_t contacts = 0;
-  std::uint32_t tail_i[lanes], tail_j[lanes];
+  Front current = begin < end ? front_of(in, begin, end) : Front{};
   for (std::uint32_t base = begin; base < end; base += lanes) {
-    const unsigned count = end - base < lanes ? end - base : lanes;
-    const __mmask8 valid = static_cast<__mmask8>(count == lanes ? 0xFF : (1u << count) - 1u);
-    const std::uint32_t* index_i = in.row + base;
-    const std::uint32_t* index_j = in.partner + base;
-    if (count < lanes) {  // pad the tail with the first entry's grains (read, never written)
-      for (unsigned l = 0; l < lanes; ++l) {
-        tail_i[l] = in.row[base + (l < count ? l : 0)];
-        tail_j[l] = in.partner[base + (l < count ? l : 0)];
-      }
-      index_i = tail_i;
-      index_j = tail_j;
-    }
-    __m512d gi[record_field::size], gj[record_field::size];
-    const std::uint32_t first_row = index_i[0];
-    if (count == lanes && index_i[lanes - 1] - first_row < lanes && first_row + lanes <= in.grains) {
-      // Rows within 8 consecutive grains (rows are sorted): lane l takes grain first_row + offset_l.
-      const __m512i offset =
-          _mm512_cvtepu32_epi64(_mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index_i)),
-                                                 _mm256_set1_epi32(static_cast<int>(first_row))));
-      for (unsigned f = 0; f < record_field::unused; ++f)
-        gi[f] = _mm512_permutexvar_pd(offset, _mm512_loadu_pd(in.fields[f] + first_row));
-      gi[record_field::unused] = zero;
-    } else {
-      load_transposed(in.records, index_i, gi);
-    }
-    load_transposed(in.records, index_j, gj);
-    const __m512d xi = gi[record_field::x], xj = gj[record_field::x];
-    const __m512d yi = gi[record_field::y], yj = gj[record_field::y];
-    const __m512d ri = gi[record_field::radius], rj = gj[record_field::radius];
-    // Minimum image: dx > L/2 -> dx - L, else dx < -L/2 -> dx + L (the tests on the raw dx).
-    __m512d dx = _mm512_sub_pd(xj, xi);
-    const __mmask8 wrap_down = _mm512_cmp_pd_mask(dx, half_length, _CMP_GT_OQ);
-    const __mmask8 wrap_up = _mm512_cmp_pd_mask(dx, minus_half_length, _CMP_LT_OQ);
-    dx = _mm512_mask_sub_pd(dx, wrap_down, dx, length);
-    dx = _mm512_mask_add_pd(dx, wrap_up, dx, length);
-    const __m512d dy = _mm512_sub_pd(yj, yi);
+    const Front f = current;
+    if (base + lanes < end) current = front_of(in, base + lanes, end);  // the next block's chain, now
+    const __mmask8 valid = f.valid, touch = f.touch;
+    const __m512d ri = f.ri, rj = f.rj, dx = f.dx, dy = f.dy;
     const __m512d reach = _mm512_add_pd(ri, rj);
-    const __m512d dist_sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-    // Touching unless dist_sq >= reach^2 (a NaN distance counts as touching, as in the scalar loop).
-    const __mmask8 touch = _mm512_mask_cmp_pd_mask(valid, dist_sq, _mm512_mul_pd(reach, reach), _CMP_NGE_UQ);
     __m512d new_spring = zero, record_x = zero, record_y = zero;
     if (touch) {
-      const __m512d vxi = gi[record_field::vx], vxj = gj[record_field::vx];
-      const __m512d vyi = gi[record_field::vy], vyj = gj[record_field::vy];
-      const __m512d wi = gi[record_field::omega], wj = gj[record_field::omega];
-      const __m512d icm_i = gi[record_field::inv_contact_mass], icm_j = gj[record_field::inv_contact_mass];
+      const __m512d vxi = f.vxi, vxj = f.vxj, vyi = f.vyi, vyj = f.vyj, wi = f.wi, wj = f.wj;
+      const __m512d m_eff = f.m_eff, dist = f.dist, inv_dist = f.inv_dist;
       const __m512d spring = _mm512_mask_loadu_pd(zero, valid, in.spring + base);
-      const __m512d dist = _mm512_sqrt_pd(dist_sq);
-      const __m512d inv_dist = _mm512_div_pd(one, dist);
       const __m512d nx = _mm512_mul_pd(dx, inv_dist), ny = _mm512_mul_pd(dy, inv_dist);
       const __m512d overlap = _mm512_sub_pd(reach, dist);
       const __m512d dvx = _mm512_sub_pd(vxj, vxi), dvy = _mm512_sub_pd(vyj, vyi);
@@ -193,7 +216,6 @@ __attribute__((target("avx512f,avx512dq"))) KernelResult avx512_contact_entries(
       const __m512d tangential_speed =
           _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(_mm512_xor_pd(dvx, sign), ny), _mm512_mul_pd(dvy, nx)),
                         _mm512_add_pd(_mm512_mul_pd(arm_i, wi), _mm512_mul_pd(arm_j, wj)));
-      const __m512d m_eff = _mm512_div_pd(one, _mm512_add_pd(icm_i, icm_j));
       // Eq. 1, clamped at zero unless attraction is allowed.
       const __m512d raw_normal =
           _mm512_sub_pd(_mm512_mul_pd(kn, overlap), _mm512_mul_pd(_mm512_mul_pd(gamma_n, m_eff), normal_speed));
