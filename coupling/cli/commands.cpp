@@ -90,6 +90,8 @@ int run_command_line(int argc, char** argv) {
                    "laws: Eq. 5, 8, c_N and the tails; ngf: the nonlocal model (A, each wall's fluidity ratio) "
                    "fitted to the runs' velocity profiles and mu or I (the shear rate compared)")
       ->capture_default_str();
+  fit_cmd->add_flag("--include-transient", fit.include_transient,
+                    "also fit runs that ended transient (counted in the fit file as runs_transient_included)");
   fit_cmd
       ->add_option("--bootstrap", fit.bootstrap,
                    "bootstrap resamples over replicate groups, beside the covariance intervals (0: none)")

@@ -84,13 +84,17 @@ void add_band(FitPoints& p, const ResultFile& r) {
 
 }  // namespace
 
-std::vector<ResultFile> read_steady_dem_runs(const std::vector<std::string>& inputs, std::size_t& skipped) {
+std::vector<ResultFile> read_steady_dem_runs(const std::vector<std::string>& inputs, std::size_t& skipped,
+                                             bool transient, std::size_t* transient_taken) {
   std::vector<ResultFile> out;
   for (const auto& path : inputs) {
     ResultFile r = read_result(path);
     if (r.engine != "dem")
       throw std::invalid_argument(path + ": a " + r.engine + " result; gouge fit takes DEM results");
-    if (r.state != "steady") {
+    if (transient && r.state == "transient") {
+      std::fprintf(stderr, "gouge fit: taking %s though it is transient (--include-transient)\n", path.c_str());
+      if (transient_taken) ++*transient_taken;
+    } else if (r.state != "steady") {
       std::fprintf(stderr, "gouge fit: skipping %s (state %s)\n", path.c_str(), r.state.c_str());
       ++skipped;
       continue;
@@ -105,7 +109,8 @@ namespace {
 FitPoints collect(const FitOptions& o, FitReport& report) {
   FitPoints p;
   std::map<std::string, std::size_t> groups;
-  for (const ResultFile& r : read_steady_dem_runs(o.inputs, report.skipped)) {
+  for (const ResultFile& r :
+       read_steady_dem_runs(o.inputs, report.skipped, o.include_transient, &report.transient_included)) {
     ++report.runs;
     (r.scene.dem.loading.mode == dem::LoadingMode::rate ? report.runs_rbc : report.runs_sbc)++;
     const std::size_t group = groups.emplace(physical_scene(r.scene), groups.size()).first->second;
@@ -270,7 +275,10 @@ void paper_section(std::ostream& t, const FitReport& r) {
 void fit_section(std::ostream& t, const FitReport& r) {
   auto status = [](const fit::PowerLawFit& f) { return f.status == fit::FitStatus::converged ? f.chi2_dof : 0.0; };
   t << "\n[fit]\nruns = " << r.runs << "\nruns_rbc = " << r.runs_rbc << "\nruns_sbc = " << r.runs_sbc
-    << "\nruns_skipped_not_steady = " << r.skipped << "\n# Eq. 5 over the RBC runs, Eq. 8 over RBC and SBC runs\n"
+    << "\nruns_skipped_not_steady = " << r.skipped
+    << "\n# runs taken though transient (--include-transient): not steady by the steady-state test\n"
+    << "runs_transient_included = " << r.transient_included
+    << "\n# Eq. 5 over the RBC runs, Eq. 8 over RBC and SBC runs\n"
     << "points_friction = " << r.friction.points << "\npoints_porosity = " << r.porosity.points
     << "\nchi2_dof = " << status(r.friction) << "\nchi2_dof_porosity = " << status(r.porosity)
     << "\nmisfit_scale_friction = " << r.friction.misfit_scale
@@ -371,8 +379,10 @@ int run_fit(const FitOptions& o) {
   if (o.model != "laws") throw std::invalid_argument("--model = " + o.model + ": allowed laws or ngf");
   const FitReport r = fit_runs(o);
   io::write_file_atomically(o.output, fit_file_text(r));
-  std::printf("fit %s: runs=%zu (%zu RBC, %zu SBC; %zu not steady, skipped) mu: %s", o.output.c_str(), r.runs,
-              r.runs_rbc, r.runs_sbc, r.skipped, fit::to_string(r.friction.status));
+  std::printf("fit %s: runs=%zu (%zu RBC, %zu SBC; %zu not steady, skipped", o.output.c_str(), r.runs, r.runs_rbc,
+              r.runs_sbc, r.skipped);
+  if (r.transient_included > 0) std::printf("; %zu transient taken", r.transient_included);
+  std::printf(") mu: %s", fit::to_string(r.friction.status));
   if (r.friction.status == fit::FitStatus::converged)
     std::printf(" mu_qs=%.4f a=%.3f b=%.3f chi2/dof=%.2f (intervals x%.2f)", r.friction.offset, r.friction.amplitude,
                 r.friction.exponent, r.friction.chi2_dof, r.friction.misfit_scale);

@@ -27,6 +27,10 @@ struct FitOptions {
   /// laws: Eq. 5, 8, 6, 12 and the tails (this file); ngf: the nonlocal model fitted to the
   /// profiles (fit_ngf_command.hpp).
   std::string model = "laws";
+  /// Also take runs that ended transient (state "transient": not steady by the steady-state
+  /// test); the fit file counts them (runs_transient_included). Stopped, failed and running
+  /// runs are always skipped.
+  bool include_transient = false;
 };
 
 struct FitReport {
@@ -45,13 +49,17 @@ struct FitReport {
   double wall_fluidity_ratio = 0, wall_fluidity_ratio_err = 0;
   double band_inertial_limit = 0;
   std::size_t runs = 0, runs_rbc = 0, runs_sbc = 0, skipped = 0;
+  std::size_t transient_included = 0;  ///< of `runs`, those not steady (FitOptions::include_transient)
   fit::SampleScatter friction_scatter, porosity_scatter;  ///< from replicate runs (seeds)
   double inertial_min = 0, inertial_max = 0;
 };
 
 /// The steady DEM runs among `inputs` (others are named on stderr and counted in `skipped`);
 /// throws std::invalid_argument for a file that is not a DEM result.
-std::vector<ResultFile> read_steady_dem_runs(const std::vector<std::string>& inputs, std::size_t& skipped);
+/// The DEM results among `inputs` that are steady (with `transient`, also those that ended
+/// transient, counted in `transient_taken`); the others skipped and counted.
+std::vector<ResultFile> read_steady_dem_runs(const std::vector<std::string>& inputs, std::size_t& skipped,
+                                             bool transient = false, std::size_t* transient_taken = nullptr);
 
 FitReport fit_runs(const FitOptions& options);
 std::string fit_file_text(const FitReport& report);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 
+#include "coupling/cli/fit_command.hpp"
 #include "coupling/io/hdf5_io.hpp"
 #include "coupling/runs/dem_result.hpp"
 #include "dem/preparation.hpp"
@@ -181,6 +182,39 @@ TEST(RunVerdict, AStoredRunJudgedAgainKeepsItsNumbersAndRelabelsAnOldVerdict) {
   EXPECT_EQ(io::read_double_attribute(g, "friction_samples"), s.friction.samples);
   EXPECT_EQ(io::read_double_attribute(g, "profiles_transient_strain"), s.transient_strain);
   std::filesystem::remove(path);
+}
+
+TEST(RunVerdict, GougeFitTakesATransientRunOnlyWhenAskedAndCountsIt) {
+  // One stored run three times over: as written (transient, 3 strains), relabelled steady, and
+  // relabelled stopped. The fit's inputs: the steady one; with --include-transient also the
+  // transient one, counted; the stopped one never.
+  dem::ShearRun run = dem::start_shear(small_rbc(3), small_sample(), 1);
+  dem::RunObserver none;
+  dem::run_shear(run, none);
+  const dem::RunSummary s = dem::summarise(run);
+  ASSERT_EQ(std::string(dem::to_string(s.state)), "transient");
+  const std::vector<std::string> states = {"transient", "steady", "stopped"};
+  std::vector<std::string> paths;
+  for (const auto& state : states) {
+    paths.push_back(testing::temp_file("fit_input_" + state + ".h5"));
+    io::write_dem_result(paths.back(), "[run]\nstrain = 3\n", run, s);
+    io::H5Handle file = io::open_file_for_update(paths.back());
+    io::H5Handle g = io::open_group(file, "summary");
+    io::write_attribute(g, "state", state);
+  }
+  std::size_t skipped = 0, taken = 0;
+  const std::vector<ResultFile> steady_only = read_steady_dem_runs(paths, skipped);
+  ASSERT_EQ(steady_only.size(), 1u);
+  EXPECT_EQ(steady_only[0].state, "steady");
+  EXPECT_EQ(skipped, 2u);
+  skipped = 0;
+  const std::vector<ResultFile> with_transient = read_steady_dem_runs(paths, skipped, true, &taken);
+  ASSERT_EQ(with_transient.size(), 2u);
+  EXPECT_EQ(with_transient[0].state, "transient");
+  EXPECT_EQ(with_transient[1].state, "steady");
+  EXPECT_EQ(skipped, 1u);
+  EXPECT_EQ(taken, 1u);
+  for (const auto& p : paths) std::filesystem::remove(p);
 }
 
 }  // namespace
