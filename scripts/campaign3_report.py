@@ -676,25 +676,43 @@ def part4_alpha_text(H, at_H, fit, plan):
                                                      "at larger mu are not steady." if hi < 0.1 else "")]
 
 
-def figure_tails(fits):
+def figure_tails(fits, transient_fits, combined_fits):
     """Decay length against mu - mu_qs, per thickness: each steady run's two tails (resolved
     filled, unresolved hollow), the fitted xi = A (mu - mu_qs)^-alpha and, dotted, alpha = 1/2
-    (Kamrin-Koval's, within the paper's 0.4-0.5) with its amplitude fitted to the same tails.
-    Transient runs are not in it."""
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    (Kamrin-Koval's, within the paper's 0.4-0.5) with its amplitude fitted to the same tails;
+    the tails of the runs transient at their strain cap as hollow squares, and, dashed, the fit
+    over steady and transient runs together (a second estimate, never mixed into the first)."""
+    fig, ax = plt.subplots(figsize=(9.6, 4.6))
     grid = np.geomspace(0.015, 0.12, 50)
+
+    def bars(xi, err):  # on a log axis: a lower bar below zero drawn down to the axis' floor
+        xi, err = np.asarray(xi), np.asarray(err)
+        return [np.minimum(err, xi - 1.5), err]
+
     for (H, fit), colour in zip(sorted(fits.items()), ("C0", "C3")):
         x = np.array(fit["tail_friction"]) - 0.258
         xi, err, ok = np.array(fit["tail_length"]), np.array(fit["tail_length_err"]), np.array(fit["tail_resolved"])
         jitter = np.where(np.arange(len(x)) % 2 == 0, 0.985, 1.015)  # bottom / top wall side by side
         for mask, face, what in ((ok, colour, "resolved"), (~ok, "white", "not resolved")):
             if mask.any():
-                ax.errorbar(x[mask] * jitter[mask], xi[mask], yerr=err[mask], fmt="o", color=colour, mfc=face,
+                ax.errorbar(x[mask] * jitter[mask], xi[mask], yerr=bars(xi[mask], err[mask]), fmt="o", color=colour,
+                            mfc=face,
                             capsize=2, label=f"H = {H}, {what} ({mask.sum()})")
         ax.plot(grid, fit["tail_amplitude"] * grid ** -fit["tail_exponent"], "-", color=colour, lw=1,
                 label=f"H = {H} fit: alpha = {fit['tail_exponent']:.2f} ± {fit['tail_exponent_err']:.2f}")
         ax.plot(grid, fit["tail_amplitude_kk"] * grid ** -0.5, ":", color=colour, lw=1,
                 label=f"H = {H}, alpha = 1/2: A = {fit['tail_amplitude_kk']:.2f}")
+        if H in transient_fits:
+            t = transient_fits[H]
+            tx = np.array(t["tail_friction"]) - 0.258
+            tj = np.where(np.arange(len(tx)) % 2 == 0, 0.985, 1.015)
+            ax.errorbar(tx * tj, t["tail_length"], yerr=bars(t["tail_length"], t["tail_length_err"]), fmt="s",
+                        color=colour, mfc="white",
+                        capsize=2, alpha=0.7, label=f"H = {H}, runs transient at their cap ({len(tx)} tails)")
+            c = combined_fits[H]
+            ax.plot(grid, c["tail_amplitude"] * grid ** -c["tail_exponent"], "--", color=colour, lw=1,
+                    label=f"H = {H}, steady and transient: alpha = {c['tail_exponent']:.2f} ± "
+                          f"{c['tail_exponent_err']:.2f}")
     ax.axvspan(0.02, 0.1, color="0.93", zorder=0, label="mu - mu_qs asked for, 0.02..0.1")
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -703,10 +721,11 @@ def figure_tails(fits):
     for axis in (ax.xaxis, ax.yaxis):
         axis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
         axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-    ax.set_yticks([3, 5, 10, 20])
+    ax.set_yticks([2, 3, 5, 10, 20, 40])
     ax.set_xticks([0.02, 0.03, 0.05, 0.1])
-    ax.set_title("Boundary tails of the steady SBC runs (part 4; 1 sigma)", fontsize=9)
-    ax.legend(fontsize=6.5, loc="upper right")
+    ax.set_title("Boundary tails of the SBC runs of part 4 (1 sigma)", fontsize=9)
+    ax.set_ylim(1.5, 45)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(f"{FIGURES}/tails_alpha.png", dpi=120)
     plt.close(fig)
@@ -723,7 +742,7 @@ def part4_text(plan, runs):
         out += ["", "Steady: " + "; ".join(f"H = {plan[i]['layer.thickness']:g}, mu = {plan[i]['loading.stress_ratio']:g} "
                                            f"(at strain {done[i]['strain']:.1f})" for i in sorted(steady)) + "."]
     out += part4_drift_text(plan, done) + part4_speedup_text(plan, done)
-    fits = {}
+    fits, transient_fits, combined_fits = {}, {}, {}
     for H in (192, 96):
         at_H = [i for i in sorted(steady) if plan[i]["layer.thickness"] == H]
         if len(at_H) < 2:
@@ -731,8 +750,21 @@ def part4_text(plan, runs):
             continue
         fits[H] = tail_scaling([done[i]["path"] for i in at_H])
         out += part4_alpha_text(H, at_H, fits[H], plan)
+        capped = [i for i, r in sorted(done.items())
+                  if plan[i]["layer.thickness"] == H and r["state"] == "transient" and at_cap(plan, i, r)]
+        if capped:
+            transient_fits[H] = tail_scaling([done[i]["path"] for i in capped], transient=True)
+            combined_fits[H] = c = tail_scaling([done[i]["path"] for i in at_H + capped], transient=True)
+            lo, hi = c["tail_friction_excess_range"]
+            mus = ", ".join(f"{plan[i]['loading.stress_ratio']:g} (strain {done[i]['strain']:.0f})" for i in capped)
+            out += ["", f"H = {H}, a second estimate that also takes the {len(capped)} runs transient at their strain "
+                    f"cap (mu = {mus}; not steady by the test, their profiles from the part of each run after its "
+                    f"start-up cut): {c['tails']} tails give alpha = {c['tail_exponent']:.2f} +- "
+                    f"{c['tail_exponent_err']:.2f} (`gouge fit --include-transient`: {c['tail_exponent_verdict']}) "
+                    f"over mu - mu_qs = {lo:.3f}..{hi:.3f}; A at alpha = 1/2: {c['tail_amplitude_kk']:.2f} +- "
+                    f"{c['tail_amplitude_kk_err']:.2f}. Not a steady-state result: these runs still speed up."]
     if fits:
-        figure_tails(fits)
+        figure_tails(fits, transient_fits, combined_fits)
     if len([i for i in steady if plan[i]["layer.thickness"] == 192]) < 6:
         out += ["", "Fewer than the 6 steady values of mu at H = 192 the issue asks for: alpha above is from what "
                 "is steady so far."]
@@ -766,14 +798,16 @@ def middle_rate_change(path, first, last, blocks=4):
     return changes
 
 
-def tail_scaling(paths):
-    """`gouge fit` over result files: its [fit] table (the tail scaling among it)."""
+def tail_scaling(paths, transient=False):
+    """`gouge fit` over result files: its [fit] table (the tail scaling among it); with
+    `transient`, runs that ended transient are taken too (--include-transient)."""
     gouge = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build/coupling/gouge")
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "fit.toml")
         # Exit 1 says no law of Eq. 5 / 8 could be fitted (too few runs for them): the file is
         # still written, with the tails, which are what is read here.
-        done = subprocess.run([gouge, "fit", *paths, "-o", out, "--bootstrap", "0", "--quiet"],
+        extra = ["--include-transient"] if transient else []
+        done = subprocess.run([gouge, "fit", *paths, "-o", out, "--bootstrap", "0", "--quiet", *extra],
                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if done.returncode not in (0, 1) or not os.path.exists(out):
             raise SystemExit(f"gouge fit over {paths} failed: {done.stderr.strip()}")
