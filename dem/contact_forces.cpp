@@ -102,7 +102,8 @@ RowResult kernel_rows(const LinearSpringDashpot& law, double dt, const Box& box,
         box.length,
         dt,
         {g.x.data(), g.y.data(), g.radius.data(), g.inv_contact_mass.data(), g.vx.data(), g.vy.data(), g.omega.data()},
-        g.size()};
+        g.size(),
+        list.pair_mass.data()};
     const KernelOutputs out{fx, fy, torque, record ? record->fx.data() : nullptr, record ? record->fy.data() : nullptr};
     const KernelResult r = avx512_contact_entries(law, in, list.start[row_begin], list.start[row_end], out);
     return {r.max_overlap, r.contacts};
@@ -323,6 +324,7 @@ ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt,
     if (ws.kernel == ContactKernel::avx512) {
       prepare_records(ws, n);
       ensure_flat_rows(list);
+      ensure_pair_masses(list, g);
       pack_records(g, 0, n, ws.records());
     }
     const RowResult r = kernel_rows(law, dt, box, g, list, ws.kernel, ws.records(), 0, static_cast<std::uint32_t>(n),
@@ -333,6 +335,7 @@ ContactSummary compute_contact_forces(const LinearSpringDashpot& law, double dt,
   prepare_workspace(ws, parts);
   prepare_records(ws, n);
   ensure_flat_rows(list);
+  ensure_pair_masses(list, g);
   const TeamReady ready{false, true};  // zeroed above
 #pragma omp parallel num_threads(parts)
   {

@@ -113,8 +113,8 @@ __attribute__((target("avx512f"))) inline void load_transposed(const double* rec
   }
 }
 
-/// What a block of lanes needs from its grains, its geometry up to 1 / distance and its
-/// effective mass: the long chains of the block (loads, square root, divisions). The kernel computes the next block's
+/// What a block of lanes needs from its grains and the list (its effective masses), and its
+/// geometry up to 1 / distance: the long chains of the block (loads, square root, division). The kernel computes the next block's
 /// front before it finishes the current one, so that this chain runs while the current block's
 /// forces are scattered (one entry at a time, with branches the CPU cannot predict).
 struct Front {
@@ -174,7 +174,7 @@ __attribute__((target("avx512f,avx512dq"))) inline Front front_of(const KernelIn
   f.vxi = gi[record_field::vx], f.vxj = gj[record_field::vx];
   f.vyi = gi[record_field::vy], f.vyj = gj[record_field::vy];
   f.wi = gi[record_field::omega], f.wj = gj[record_field::omega];
-  f.m_eff = _mm512_div_pd(one, _mm512_add_pd(gi[record_field::inv_contact_mass], gj[record_field::inv_contact_mass]));
+  f.m_eff = _mm512_mask_loadu_pd(zero, f.valid, in.pair_mass + base);  // 1 / (1/m_i + 1/m_j), from the build
   return f;
 }
 

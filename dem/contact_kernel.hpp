@@ -54,6 +54,7 @@ struct KernelInputs {
   /// records and their transposition.
   const double* fields[record_field::unused] = {};
   std::size_t grains = 0;
+  const double* pair_mass = nullptr;  ///< each entry's effective mass (NeighbourList::pair_mass)
 };
 struct KernelOutputs {
   double *fx, *fy, *torque;       ///< accumulated into (not zeroed)

@@ -314,6 +314,7 @@ void advance(System& s, std::uint64_t steps) {
   prepare_workspace(s.workspace, team);
   prepare_records(s.workspace, g.size());
   ensure_flat_rows(s.list);
+  ensure_pair_masses(s.list, g);
   if (team == 1) return advance_one_thread(s, steps);
   advance_team(s, steps, team);
 }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "dem/contact_law.hpp"
+
 namespace gouge::dem {
 
 bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& box) {
@@ -46,6 +48,15 @@ void ensure_flat_rows(NeighbourList& list) {
   list.row.resize(list.partner.size());
   for (std::uint32_t i = 0; i + 1 < list.start.size(); ++i)
     std::fill(list.row.begin() + list.start[i], list.row.begin() + list.start[i + 1], i);
+}
+
+void ensure_pair_masses(NeighbourList& list, const Grains& g) {
+  if (list.pair_mass.size() == list.partner.size() && list.pair_mass_build == list.builds) return;
+  const double* icm = g.inv_contact_mass.data();
+  list.pair_mass.resize(list.partner.size());
+  for (std::size_t k = 0; k < list.partner.size(); ++k)
+    list.pair_mass[k] = effective_mass(icm[list.row[k]], icm[list.partner[k]]);
+  list.pair_mass_build = list.builds;
 }
 
 namespace {
@@ -183,6 +194,7 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
   list.x_ref = g.x;
   list.y_ref = g.y;
   ++list.builds;
+  ensure_pair_masses(list, g);
 
   balance_rows(list, threads);
 }

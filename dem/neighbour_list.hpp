@@ -19,6 +19,11 @@ struct NeighbourList {
   std::vector<std::uint32_t> partner;      ///< j for each entry (j > i)
   std::vector<std::uint32_t> row;          ///< i for each entry (the flat form of `start`)
   std::vector<double> spring;              ///< lambda for each entry; 0 when not in contact
+  /// Each entry's effective mass 1 / (1/m_i + 1/m_j) (inverse contact masses: a wall's grains
+  /// move with their wall), computed at the build as the contact law computes it: the avx512
+  /// kernel reads it instead of dividing every step. Not stored in checkpoints.
+  std::vector<double> pair_mass;
+  std::uint64_t pair_mass_build = 0;  ///< the build pair_mass belongs to
   std::vector<double> x_ref, y_ref;        ///< positions at the last build
   std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance the rows' cost over threads
   /// For each part of thread_rows: one past the largest grain its rows touch (the part's own
@@ -36,6 +41,10 @@ inline double largest_move_sq(const NeighbourList& list, const Grains& grains, c
 /// Fill `row` from `start`, and `thread_reach` from thread_rows, when they do not match the
 /// entries (a list built elsewhere, or read from a checkpoint, which stores only the rows).
 void ensure_flat_rows(NeighbourList& list);
+
+/// Fill `pair_mass` for the current entries when it is not this build's (a list read from a
+/// checkpoint); needs the flat rows (ensure_flat_rows).
+void ensure_pair_masses(NeighbourList& list, const Grains& grains);
 
 /// True when some grain has moved more than skin/2 since the last build (or none was made).
 bool needs_rebuild(const NeighbourList& list, const Grains& grains, const Box& box);
