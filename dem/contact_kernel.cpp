@@ -114,9 +114,9 @@ __attribute__((target("avx512f"))) inline void load_transposed(const double* rec
 }
 
 /// What a block of lanes needs from its grains and the list (its effective masses), and its
-/// geometry up to 1 / distance: the long chains of the block (loads, square root, division). The kernel computes the next block's
-/// front before it finishes the current one, so that this chain runs while the current block's
-/// forces are scattered (one entry at a time, with branches the CPU cannot predict).
+/// geometry up to 1 / distance: the long chains of the block (loads, square root, division). The kernel computes the
+/// next block's front before it finishes the current one, so that this chain runs while the current block's forces are
+/// scattered (one entry at a time, with branches the CPU cannot predict).
 struct Front {
   __m512d vxi, vxj, vyi, vyj, wi, wj, m_eff, ri, rj, dx, dy, dist, inv_dist;
   __mmask8 valid, touch;

@@ -14,16 +14,16 @@
 namespace gouge::dem {
 
 struct NeighbourList {
-  double skin = 0.3;                       ///< extra distance beyond contact, d
-  std::vector<std::uint32_t> start;        ///< row starts, size n + 1
-  std::vector<std::uint32_t> partner;      ///< j for each entry (j > i)
-  std::vector<std::uint32_t> row;          ///< i for each entry (the flat form of `start`)
-  std::vector<double> spring;              ///< lambda for each entry; 0 when not in contact
+  double skin = 0.3;                   ///< extra distance beyond contact, d
+  std::vector<std::uint32_t> start;    ///< row starts, size n + 1
+  std::vector<std::uint32_t> partner;  ///< j for each entry (j > i)
+  std::vector<std::uint32_t> row;      ///< i for each entry (the flat form of `start`)
+  std::vector<double> spring;          ///< lambda for each entry; 0 when not in contact
   /// Each entry's effective mass 1 / (1/m_i + 1/m_j) (inverse contact masses: a wall's grains
   /// move with their wall), computed at the build as the contact law computes it: the avx512
   /// kernel reads it instead of dividing every step. Not stored in checkpoints.
   std::vector<double> pair_mass;
-  std::uint64_t pair_mass_build = 0;  ///< the build pair_mass belongs to
+  std::uint64_t pair_mass_build = 0;       ///< the build pair_mass belongs to
   std::vector<double> x_ref, y_ref;        ///< positions at the last build
   std::vector<std::uint32_t> thread_rows;  ///< row boundaries that balance the rows' cost over threads
   /// For each part of thread_rows: one past the largest grain its rows touch (the part's own
