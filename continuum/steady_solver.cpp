@@ -284,7 +284,7 @@ void fill_profile(SteadyProfile& out, const Column& c, double mu, const std::vec
   out.shear_rate.resize(n);
   out.velocity.resize(n);
   out.porosity.resize(porosity ? n : 0);
-  // Loops of their own, so that all but the velocity's running sum run 8 cells at a time.
+  // Loops of their own, so that all but the velocity's running sum vectorise.
   for (int j = 0; j < n; ++j) out.y[j] = c.centre(j);
   for (int j = 0; j < n; ++j) out.shear_rate[j] = mu * g[j];
   double face = 0.0;

@@ -165,8 +165,8 @@ CellStencil<double> cell_stencil(const double* u, const double* up, int j, int n
 }
 
 /// Each cell's powers (CellPowers) over the whole column, through pow_each: the laws' own
-/// std::pow values to pow_each's bound (a few 1e-16 relative for the I of a flowing cell), at a
-/// tenth of the cost (the powers were a fifth of a start-up).
+/// std::pow values to pow_each's bound (a few 1e-16 relative for the I of a flowing cell), at
+/// 1/7.5-1/11 of the cost (the powers were a fifth of a start-up).
 void cell_powers(const Problem& p, const double* u) {
   const Column& c = *p.column;
   const int n = c.cells;

@@ -24,9 +24,8 @@ void pow_scalar(const double* x, double exponent, double* out, std::size_t n) {
 }
 
 #ifdef GOUGE_VECTOR_POW
-/// x^p = 2^(p log2 x), 8 values at a time: 4.5x cheaper than libmvec's pow on the reference
-/// CPU (0.45 against 2.0 us for 256 values). Its error is the rounding of p log2 x carried
-/// through exp2: about |p log2 x| x 2^-53 relative (8e-16 at I = 1e-3, 5e-15 at I = 1e-14,
+/// x^p = 2^(p log2 x), 8 values at a time. Its error is the rounding of p log2
+/// x carried through exp2: about |p log2 x| x 2^-53 relative (8e-16 at I = 1e-3, 5e-15 at I = 1e-14,
 /// tests/continuum/vector_pow_test.cpp), where pow is within 1 ulp; a porosity or an inertial
 /// number is not known to within 1e-14 anyway. 0^p = 0 and (+inf)^p = inf for p > 0, NaN stays
 /// NaN; p = 0 (0 x inf) takes std::pow.
