@@ -164,8 +164,9 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
   const int parts = threads > 1 && n >= parallel_build_grains ? threads : 1;
   std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(parts));
   std::vector<std::uint32_t> start(n + 1, 0), partner, row;
-  std::vector<double> spring;
+  std::vector<double> spring, mass = std::move(list.pair_mass);
   const bool carry = list.start.size() == n + 1;
+  const double* icm = g.inv_contact_mass.data();
   // Rows are found by every member for its share of the grains, then laid end to end: the
   // list is the same for any number of members.
 #pragma omp parallel num_threads(parts) if (parts > 1)
@@ -181,10 +182,12 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
       partner.resize(start[n]);
       row.resize(start[n]);
       spring.assign(start[n], 0.0);
+      mass.resize(start[n]);
     }
     std::copy(found[me].begin(), found[me].end(), partner.begin() + start[lo]);
     for (std::size_t i = lo; i < hi; ++i)
       std::fill(row.begin() + start[i], row.begin() + start[i + 1], static_cast<std::uint32_t>(i));
+    for (std::uint32_t k = start[lo]; k < start[hi]; ++k) mass[k] = effective_mass(icm[row[k]], icm[partner[k]]);
     if (carry) carry_springs(list, spring, start, partner, lo, hi);
   }
   list.start = std::move(start);
@@ -193,29 +196,66 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
   list.spring = std::move(spring);
   list.x_ref = g.x;
   list.y_ref = g.y;
-  ++list.builds;
-  ensure_pair_masses(list, g);
+  list.pair_mass = std::move(mass);  // as ensure_pair_masses computes them
+  list.pair_mass_build = ++list.builds;
 
   balance_rows(list, threads);
 }
 
 void balance_rows(NeighbourList& list, int threads) {
-  // Balance the estimated cost of the rows over threads (row_cost). Which contacts touch is
-  // read from the springs (a touching pair carries one), so the split is a function of the state.
+  // Balance the estimated cost of the rows over threads (row_cost), members after the first
+  // also paying buffer_sum_cost a listed row. Which contacts touch is read from the springs (a
+  // touching pair carries one), so the split is a function of the state.
   const std::size_t n = list.start.empty() ? 0 : list.start.size() - 1;
   const int parts = std::max(1, threads);
   list.thread_rows.assign(static_cast<std::size_t>(parts) + 1, 0);
-  std::vector<double> cost_before(n + 1, 0.0);  // of rows [0, i)
+  // Costs of rows [0, i): to the first member (cost_before) and to the others (paid_before).
+  std::vector<double> cost_before(n + 1, 0.0), paid_before(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t touching = 0;
     for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) touching += list.spring[k] != 0.0;
-    cost_before[i + 1] = cost_before[i] + row_cost(list.start[i + 1] - list.start[i], touching);
+    const std::size_t entries = list.start[i + 1] - list.start[i];
+    cost_before[i + 1] = cost_before[i] + row_cost(entries, touching);
+    paid_before[i + 1] = paid_before[i] + row_cost(entries, touching) + (entries > 0 ? buffer_sum_cost : 0.0);
   }
-  std::size_t row = 0;
-  for (int p = 1; p < parts; ++p) {
-    const double target = cost_before[n] * p / parts;
-    while (row < n && cost_before[row] < target) ++row;
-    list.thread_rows[static_cast<std::size_t>(p)] = static_cast<std::uint32_t>(row);
+  // Each member before the last takes rows until its cost reaches `share`; `share` is bisected
+  // until the last member's remainder matches it. Returns that remainder.
+  auto split = [&](double share) {
+    std::size_t row = 0;
+    for (int p = 1; p < parts; ++p) {
+      const std::vector<double>& before = p == 1 ? cost_before : paid_before;  // member p - 1's
+      const double goal = before[row] + share;
+      const auto first = before.begin() + static_cast<std::ptrdiff_t>(row);
+      const auto end = before.begin() + static_cast<std::ptrdiff_t>(n);  // at most every row
+      row = static_cast<std::size_t>(std::lower_bound(first, end, goal) - before.begin());
+      list.thread_rows[static_cast<std::size_t>(p)] = static_cast<std::uint32_t>(row);
+    }
+    const std::size_t last = list.thread_rows[static_cast<std::size_t>(parts) - 1];
+    return paid_before[n] - paid_before[last];
+  };
+  // The costliest member of the split at `share` (rows [thread_rows[p], thread_rows[p + 1])).
+  auto costliest = [&](double share) {
+    split(share);
+    list.thread_rows[static_cast<std::size_t>(parts)] = static_cast<std::uint32_t>(n);
+    double most = 0.0;
+    for (int p = 0; p < parts; ++p) {
+      const std::size_t a = list.thread_rows[static_cast<std::size_t>(p)],
+                        b = list.thread_rows[static_cast<std::size_t>(p) + 1];
+      most = std::max(most, p == 0 ? cost_before[b] - cost_before[a] : paid_before[b] - paid_before[a]);
+    }
+    return most;
+  };
+  if (parts > 1) {
+    double low = 0.0, high = cost_before[n];
+    for (int iteration = 0; iteration < 60 && high - low > 1e-9 * (1.0 + cost_before[n]); ++iteration) {
+      const double share = 0.5 * (low + high);
+      (split(share) > share ? low : high) = share;
+    }
+    // Either side of the last row to move: the one whose costliest member costs less.
+    if (costliest(low) > costliest(high))
+      split(high);
+    else
+      split(low);
   }
   list.thread_rows[static_cast<std::size_t>(parts)] = static_cast<std::uint32_t>(n);
   compute_thread_reach(list);

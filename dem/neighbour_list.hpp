@@ -62,6 +62,13 @@ inline double row_cost(std::size_t entries, std::size_t touching) {
   return static_cast<double>(entries) + 3.0 * static_cast<double>(touching) + 0.5;
 }
 
+/// What a member after the first pays for each of its listed rows beyond row_cost, in the same
+/// units: it scatters into its own force buffer and adds that buffer to the grains' forces as
+/// its rows finish (team_sweep_then_move). Each member's time in its sweeps, two threads on the
+/// paper's scene: without it the second member took 3-5% longer (two runs); with 0.3 the two
+/// were within 0.7-2.2% either way (three runs), with 0.6 the first took 8-10% longer.
+inline constexpr double buffer_sum_cost = 0.3;
+
 /// Split the rows of an existing list into `threads` parts of equal cost (row_cost), without
 /// rebuilding: the entries, their springs and the reference positions are left as they are
 /// (a resumed run on another thread count keeps every contact's history).

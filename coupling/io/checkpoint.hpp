@@ -17,8 +17,9 @@ namespace gouge::io {
 /// checkpoint is never continued by a gouge that computes differently. 6: snapshots uniform in
 /// time, the verdict of dem/run_summary.hpp, run.until_steady. 7: a team's rows split by their
 /// cost (dem::row_cost), not by their entries: two or more threads sum forces in another order;
-/// one thread computes as in 6.
-inline constexpr std::uint32_t checkpoint_version = 7;
+/// one thread computes as in 6. 8: members after a team's first also pay for summing their
+/// force buffers (dem::buffer_sum_cost) in that split; one thread computes as in 6.
+inline constexpr std::uint32_t checkpoint_version = 8;
 /// The oldest version whose one-thread engine computes as this one: such a checkpoint resumes
 /// on one thread (and only there), and its cached samples (prepared on one thread) are used.
 inline constexpr std::uint32_t one_thread_checkpoint_version = 6;

@@ -190,11 +190,52 @@ TEST(NeighbourList, ARebuildOnTwoThreadsIsTheRebuildOnOne) {
   EXPECT_EQ(one.partner, two.partner);
   EXPECT_EQ(one.row, two.row);
   EXPECT_EQ(one.spring, two.spring);
+  // Each entry's effective mass made at the build, by every member for its rows, as the
+  // kernel's fallback computes it for a list read from a checkpoint (bitwise: one division).
+  EXPECT_EQ(one.pair_mass, two.pair_mass);
+  ASSERT_EQ(one.pair_mass.size(), one.partner.size());
+  for (std::size_t k = 0; k < one.partner.size(); ++k)
+    ASSERT_EQ(one.pair_mass[k],
+              effective_mass(s.grains.inv_contact_mass[one.row[k]], s.grains.inv_contact_mass[one.partner[k]]));
   std::size_t kept = 0;
   for (double lambda : one.spring) kept += lambda != 0.0;
   EXPECT_GT(kept, one.spring.size() / 4) << "springs of pairs still listed are carried over";
   for (std::uint32_t i = 0; i < s.grains.size(); ++i)
     for (std::uint32_t k = one.start[i]; k < one.start[i + 1]; ++k) ASSERT_EQ(one.row[k], i);
+}
+
+TEST(NeighbourList, ATeamsSplitGivesEveryMemberTheSameCost) {
+  // Rows of random length, half the entries touching: every member's cost (row_cost, and
+  // buffer_sum_cost a listed row after the first member) within one row's cost of the others
+  // on two members, two rows' on three (rows are not divided; each member before the last
+  // ends at a row's end).
+  std::mt19937_64 rng(4);
+  NeighbourList list;
+  list.start.push_back(0);
+  for (int i = 0; i < 5000; ++i) {
+    const auto entries = static_cast<std::uint32_t>(rng() % 8);
+    for (std::uint32_t k = 0; k < entries; ++k) list.spring.push_back(rng() % 2 ? 0.1 : 0.0);
+    list.partner.resize(list.spring.size(), 0);
+    list.start.push_back(list.start.back() + entries);
+  }
+  const double largest_row = row_cost(7, 7) + buffer_sum_cost;
+  for (int parts : {2, 3}) {
+    balance_rows(list, parts);
+    ASSERT_EQ(list.thread_rows.size(), static_cast<std::size_t>(parts) + 1);
+    ASSERT_EQ(list.thread_rows.front(), 0u);
+    ASSERT_EQ(list.thread_rows.back(), 5000u);
+    std::vector<double> cost(static_cast<std::size_t>(parts), 0.0);
+    for (int p = 0; p < parts; ++p)
+      for (std::uint32_t i = list.thread_rows[p]; i < list.thread_rows[p + 1]; ++i) {
+        std::size_t touching = 0;
+        for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) touching += list.spring[k] != 0.0;
+        const std::uint32_t entries = list.start[i + 1] - list.start[i];
+        cost[p] += row_cost(entries, touching) + (p > 0 && entries > 0 ? buffer_sum_cost : 0.0);
+      }
+    const auto [low, high] = std::minmax_element(cost.begin(), cost.end());
+    EXPECT_LE(*high - *low, (parts - 1) * largest_row) << parts << " members";
+    EXPECT_GT(*low, 0.9 * (cost[0] + cost[1]) / 2) << parts << " members";
+  }
 }
 
 TEST(NeighbourList, SpringsSurviveRebuilds) {

@@ -40,11 +40,12 @@ std::uint64_t sheared_checksum(const SampleSpec& spec, const System& prepared, i
   return state_checksum(run.system);
 }
 
-// Recorded with checkpoint_version 7 (the engine of preparation_version 3). The one-thread
-// checksum is version 6's (io::one_thread_checkpoint_version): only a team's split changed.
-constexpr std::uint32_t recorded_version = 7;
+// Recorded with checkpoint_version 8 (the engine of preparation_version 3). The one-thread
+// checksum is version 6's (io::one_thread_checkpoint_version): only a team's split changed
+// in 7 and 8.
+constexpr std::uint32_t recorded_version = 8;
 constexpr std::uint64_t recorded_one_thread = 0xe0c0a929c517b51aULL;
-constexpr std::uint64_t recorded_two_threads = 0xd14da4a802806b83ULL;
+constexpr std::uint64_t recorded_two_threads = 0x85f9d1ef18bd99d2ULL;
 
 TEST(EngineVersion, AShearedStateChangesOnlyWithTheCheckpointVersion) {
   SampleSpec spec;
@@ -55,7 +56,7 @@ TEST(EngineVersion, AShearedStateChangesOnlyWithTheCheckpointVersion) {
   EXPECT_EQ(io::checkpoint_version, recorded_version)
       << "record this engine's checksums: " << std::hex << one << " " << two;
   EXPECT_EQ(one, recorded_one_thread) << "one thread: the engine computes differently from the one that wrote "
-                                         "version-6 and 7 checkpoints: raise checkpoint_version and "
+                                         "version-6 to 8 checkpoints: raise checkpoint_version and "
                                          "one_thread_checkpoint_version, and record "
                                       << std::hex << one;
   EXPECT_EQ(two, recorded_two_threads) << "two threads: raise checkpoint_version and record " << std::hex << two;
