@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace gouge::continuum {
 
@@ -41,17 +42,22 @@ const char* to_string(WallKind kind) {
 }
 
 namespace {
-void require(bool ok, const std::string& key, double value, const std::string& range) {
+// Keys and ranges as views (a key may come in two parts, a wall's prefix and its name): a
+// model that passes builds no message (sweeps validate every point).
+void require(bool ok, std::string_view prefix, std::string_view key, double value, std::string_view range) {
   if (ok && !std::isnan(value)) return;
   std::ostringstream msg;
-  msg << key << " = " << value << ": allowed range " << range;
+  msg << prefix << key << " = " << value << ": allowed range " << range;
   throw std::invalid_argument(msg.str());
 }
-void validate_wall(const WallCondition& w, const std::string& prefix) {
-  require(w.fluidity >= 0, prefix + "wall_fluidity", w.fluidity, ">= 0");
-  if (w.wall_friction) require(*w.wall_friction > 0, prefix + "wall_friction", *w.wall_friction, "> 0");
-  if (w.fluidity_ratio) require(*w.fluidity_ratio >= 0, prefix + "wall_fluidity_ratio", *w.fluidity_ratio, ">= 0");
-  require(w.robin_length > 0, prefix + "robin_length", w.robin_length, "> 0");
+void require(bool ok, std::string_view key, double value, std::string_view range) {
+  require(ok, {}, key, value, range);
+}
+void validate_wall(const WallCondition& w, std::string_view prefix) {
+  require(w.fluidity >= 0, prefix, "wall_fluidity", w.fluidity, ">= 0");
+  if (w.wall_friction) require(*w.wall_friction > 0, prefix, "wall_friction", *w.wall_friction, "> 0");
+  if (w.fluidity_ratio) require(*w.fluidity_ratio >= 0, prefix, "wall_fluidity_ratio", *w.fluidity_ratio, ">= 0");
+  require(w.robin_length > 0, prefix, "robin_length", w.robin_length, "> 0");
 }
 }  // namespace
 

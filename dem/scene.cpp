@@ -4,18 +4,20 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "common/units.hpp"
 
 namespace gouge::dem {
 
 namespace {
-[[noreturn]] void refuse(const std::string& key, double value, const std::string& range) {
+[[noreturn]] void refuse(std::string_view key, double value, std::string_view range) {
   std::ostringstream msg;
   msg << key << " = " << value << ": allowed range " << range;
   throw std::invalid_argument(msg.str());
 }
-void require(bool ok, const std::string& key, double value, const std::string& range) {
+// Keys and ranges as views: a scene that passes builds no message (sweeps validate every point).
+void require(bool ok, std::string_view key, double value, std::string_view range) {
   if (!ok || std::isnan(value)) refuse(key, value, range);
 }
 }  // namespace
@@ -58,11 +60,13 @@ void validate(const DemScene& scene) {
   const auto& walls = scene.sample.walls;
   if (!walls.touching) {
     const double widest = leak_free_wall_spacing(sizes);
-    std::ostringstream range;
-    range << "[0.5, " << widest
-          << "] or \"touching\" (wider gaps between wall grains let grains of d_min = " << sizes.smallest()
-          << " leak out)";
-    require(walls.spacing >= 0.5 && walls.spacing <= widest, "walls.spacing", walls.spacing, range.str());
+    if (!(walls.spacing >= 0.5 && walls.spacing <= widest)) {
+      std::ostringstream range;
+      range << "[0.5, " << widest
+            << "] or \"touching\" (wider gaps between wall grains let grains of d_min = " << sizes.smallest()
+            << " leak out)";
+      refuse("walls.spacing", walls.spacing, range.str());
+    }
   }
   require(scene.sample.preparation_stress > 0 && scene.sample.preparation_stress <= 1e-2, "layer.preparation_stress",
           scene.sample.preparation_stress, "(0, 1e-2]");
@@ -128,10 +132,10 @@ void validate(const DemScene& scene) {
   require(run.trajectory_every >= 0, "run.trajectory_every", run.trajectory_every, ">= 0 (0: none)");
   const double smallest_mass = units::disk_mass(sizes.smallest());
   const double bound = stable_time_step(law, smallest_mass);
-  if (run.time_step != 0.0) {
+  if (run.time_step != 0.0 && !(run.time_step > 0 && run.time_step <= bound)) {
     std::ostringstream range;
     range << "(0, " << bound << "] (velocity-Verlet stability bound for d_min = " << sizes.smallest() << ")";
-    require(run.time_step > 0 && run.time_step <= bound, "run.time_step", run.time_step, range.str());
+    refuse("run.time_step", run.time_step, range.str());
   }
 }
 

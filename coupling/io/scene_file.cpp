@@ -143,9 +143,12 @@ void apply_override(toml::table& root, const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw std::invalid_argument("--set " + assignment + ": expected key=value, e.g. loading.normal_stress=1e-3");
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  std::vector<std::string> parts;  // the path split at its dots, as std::getline would
+  for (std::size_t from = 0; from < path.size();) {
+    const std::size_t dot = std::min(path.find('.', from), path.size());
+    parts.push_back(path.substr(from, dot - from));
+    from = dot + 1;
+  }
   toml::table* table = &root;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
     toml::node* node = table->get(parts[k]);

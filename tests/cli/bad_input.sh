@@ -47,6 +47,9 @@ expect 0 "quartz" "$gouge" units --quiet
 # Non-finite values are refused naming the key, and a leaking wall spacing names its range.
 expect 2 "grains.size_width = inf: expected a finite number" "$gouge" dem "$dir/sbc.toml" --set grains.size_width=inf
 expect 2 "walls.spacing = 1.7: allowed range [0.5, 1.52]" "$gouge" dem "$dir/sbc.toml" --set walls.spacing=1.7
+# Messages built only when a value fails (a passing scene builds none): the bound's and a wall key's
+expect 2 "run.time_step = 5: allowed range (0, 0.823232] (velocity-Verlet stability bound" "$gouge" dem "$dir/sbc.toml" --set run.time_step=5
+expect 2 "model.bottom.wall_fluidity = -1: allowed range >= 0" "$gouge" solve "$dir/sbc.toml" -o "$dir/w.h5" --set model.bottom.wall_fluidity=-1
 # A damaged file on which the HDF5 library itself crashes (found by fuzz_result) is refused by name.
 damaged=$(ls "$(dirname "$0")"/../fuzz/corpus/result/hdf5-crash-*.h5 | head -1)
 expect 2 "a damaged HDF5 file" "$gouge" fit "$damaged"
