@@ -15,9 +15,7 @@ errors explain; intervals are 95%, from the covariance scaled by max(1, chi2/dof
 import itertools
 import math
 import os
-import subprocess
 import sys
-import tempfile
 import tomllib
 
 import matplotlib
@@ -29,6 +27,7 @@ import numpy as np  # noqa: E402
 import h5py  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from campaign3_rbc_law import part5_text, run_gouge_fit  # noqa: E402
 from doc_section import replace_section  # noqa: E402
 from sbc_campaign import PAPER_CN, PAPER_EQ5, fit_c_n, load, planned, scene_number  # noqa: E402
 
@@ -580,6 +579,7 @@ def main():
         right = f"{r['state']} ({r['I']:.3g})" if finished(r) else f"running (strain {r['strain']:.2f})"
         out.append(f"| {r['mu']:.2f} | {r['seed']} | {left} | {right} |")
     out += [""] + part4_text(plan4, runs4)
+    out += [""] + part5_text(plan5a, runs5a, plan5b, runs5b, f"{FIGURES}/rbc_law.png")
     out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
             "|---|---|---|---|"]
@@ -802,21 +802,12 @@ def middle_rate_change(path, first, last, blocks=4):
 def tail_scaling(paths, transient=False):
     """`gouge fit` over result files: its [fit] table (the tail scaling among it); with
     `transient`, runs that ended transient are taken too (--include-transient)."""
-    gouge = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build/coupling/gouge")
-    with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "fit.toml")
-        # Exit 1 says no law of Eq. 5 / 8 could be fitted (too few runs for them): the file is
-        # still written, with the tails, which are what is read here.
-        extra = ["--include-transient"] if transient else []
-        done = subprocess.run([gouge, "fit", *paths, "-o", out, "--bootstrap", "0", "--quiet", *extra],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        if done.returncode not in (0, 1) or not os.path.exists(out):
-            raise SystemExit(f"gouge fit over {paths} failed: {done.stderr.strip()}")
-        with open(out, "rb") as f:
-            fit = tomllib.load(f)["fit"]
-        if fit.get("tail_scaling_status") != "converged":
-            raise SystemExit(f"gouge fit over {paths}: tail scaling {fit.get('tail_scaling_status')}")
-        return fit
+    # Exit 1 says no law of Eq. 5 / 8 could be fitted (too few runs for them): the file is
+    # still written, with the tails, which are what is read here.
+    fit = run_gouge_fit(paths, ["--include-transient"] if transient else [])["fit"]
+    if fit.get("tail_scaling_status") != "converged":
+        raise SystemExit(f"gouge fit over {paths}: tail scaling {fit.get('tail_scaling_status')}")
+    return fit
 
 
 def strain_windows(runs, width=12.0):
