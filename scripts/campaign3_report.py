@@ -491,6 +491,68 @@ def part1_text(p1, diffs):
     return out
 
 
+def c_n_text(cn_rows, transient_rows):
+    """The c_N section: per-N fits, the model-free ratios, the transient runs."""
+    out = ["", "### c_N per N against the same-N RBC law (figure docs/figures/campaign3/c_N_per_N.png)", "",
+           f"Eq. 6 as gouge fits it, I = I0(mu) (1 + c_N N^{SBC_EXPONENT} / (mu - mu_qs(N))), I0 the inverse of "
+            "the same-N law above, over the steady SBC runs at mu = 0.29 .. 0.36 (I within the RBC runs' range). "
+            "Interval: 95% of 1000 draws, each refitting the RBC law to the RBC runs' mu drawn from their errors and "
+            "drawing each SBC I from its error (scaled by sqrt(chi2/dof) where that exceeds 1); beside it the interval "
+            "with the RBC law held fixed.", "",
+            "| N | SBC runs (source) | c_N | 95% interval | RBC law fixed | chi2/dof | sign |", "|---|---|---|---|---|---|---|"]
+    for row in cn_rows:
+        if "c" not in row:
+            out.append(f"| {row['N']:g} | {row['points']} | not fitted (fewer than 2 steady SBC runs) | | | | |")
+            continue
+        out.append(f"| {row['N']:g} | {row['used']} ({', '.join(row['sources'])}) | {row['c']:+.3f} | "
+                   f"[{row['ci'][0]:+.3f}, {row['ci'][1]:+.3f}] | [{row['ci_fixed'][0]:+.3f}, {row['ci_fixed'][1]:+.3f}] "
+                   f"| {row['chi2']:.2f} | {sign_text(row)} |")
+    out += ["", "Model-free, point by point: I_SBC / I_RBC(mu, N) - 1, the SBC run's I over the same-N RBC law's I at "
+            "its stress ratio (> 0: SBC flows faster than RBC at equal mu and N), with the same draws' 95% interval:",
+            "", "| N | mu | seed | I (SBC) | I_SBC / I_RBC - 1 | 95% interval |", "|---|---|---|---|---|---|"]
+    for row in cn_rows:
+        for m, i, r, lo, hi, seed in row.get("per_mu", []):
+            out.append(f"| {row['N']:g} | {m:.2f} | {seed} | {i:.4g} | {r:+.3f} | [{lo:+.3f}, {hi:+.3f}] |")
+    out += transient_sbc_text(transient_rows)
+    out += ["", f"Paper: c_N = {PAPER_CN[0]} ± {PAPER_CN[1]}, one value for every N. The earlier SBC runs at "
+            "H = 96 (data/sbc_H96, one seed each, the earlier preparation) are not used: 19 of their 20 are "
+            "transient by the steady-state test."]
+    return out
+
+
+def fig4_text(h96, h48, runs3, plan3b, runs3b):
+    """Part 3 and 3b: the fraction stopped at H = 96 and the runs started flowing."""
+    out = ["", "### Fig. 4 at H = 96 from dense samples (part 3; figure docs/figures/campaign3/fig4_fraction_stopped.png)",
+            "", "SBC from rest, N = 1e-3; a run stops when I stays below 1e-5 for the stop window, else it runs "
+            "36 strains. Fraction stopped with its 95% Wilson interval:", "",
+            "| mu | H = 96 dense: stopped / samples | 95% interval | I of the flowing runs | "
+            "H = 48, earlier preparation: stopped / samples |", "|---|---|---|---|---|"]
+    h48_by_mu = {r["mu"]: r for r in h48}
+    for r in h96:
+        other = h48_by_mu.get(r["mu"])
+        flowing = ", ".join(f"{i:.3g}" for i in r["I"]) or "-"
+        out.append(f"| {r['mu']:.2f} | {r['stopped']} / {r['n']} | [{r['ci'][0]:.2f}, {r['ci'][1]:.2f}] | {flowing} | "
+                   + (f"{other['stopped']} / {other['n']} |" if other else "not run |"))
+    flowing = [r for r in runs3.values() if finished(r) and r["state"] != "stopped"]
+    if flowing:
+        reasons = sorted({r["result"].summary.get("state_reason", "").split(" (")[0] for r in flowing
+                          if r["state"] == "transient"})
+        lo, hi = min(r["strain"] for r in flowing), max(r["strain"] for r in flowing)
+        span = f"{lo:.1f} strains each" if f"{lo:.1f}" == f"{hi:.1f}" else f"{lo:.1f} to {hi:.1f} strains"
+        out += ["", f"The {len(flowing)} runs that did not stop ran {span}; {sum(r['state'] == 'transient' for r in flowing)} "
+                "of them are transient by the steady-state test (" + "; ".join(reasons) + ")."]
+    out += ["", f"Part 3b, the same scenes started flowing (I = 1e-2) for seeds 1 and 2: "
+            f"{sum(finished(r) for r in runs3b.values())} of {len(plan3b)} runs finished. Does the answer depend on the "
+            "start?", "", "| mu | seed | from rest: state (I) | from I = 1e-2: state (I) |", "|---|---|---|---|"]
+    rest = {(r["mu"], r["seed"]): r for r in runs3.values() if finished(r)}
+    for r in sorted((r for r in runs3b.values()), key=lambda q: (q["mu"], q["seed"])):
+        a = rest.get((r["mu"], r["seed"]))
+        left = f"{a['state']} ({a['I']:.3g})" if a else "not run"
+        right = f"{r['state']} ({r['I']:.3g})" if finished(r) else f"running (strain {r['strain']:.2f})"
+        out.append(f"| {r['mu']:.2f} | {r['seed']} | {left} | {right} |")
+    return out
+
+
 def main():
     os.makedirs(FIGURES, exist_ok=True)
     plan1, runs1 = load_part(PART1)
@@ -526,58 +588,8 @@ def main():
     out += ["", "### Eq. 8 at equal N (part 1; figure docs/figures/campaign3/eq8_equal_N.png)", "",
             "The porosity of the same runs (the layer's, walls excluded), fitted the same way:", ""]
     out += part1_text(p8, matched_differences(p8))
-    out += ["", "### c_N per N against the same-N RBC law (figure docs/figures/campaign3/c_N_per_N.png)", "",
-            f"Eq. 6 as gouge fits it, I = I0(mu) (1 + c_N N^{SBC_EXPONENT} / (mu - mu_qs(N))), I0 the inverse of "
-            "the same-N law above, over the steady SBC runs at mu = 0.29 .. 0.36 (I within the RBC runs' range). "
-            "Interval: 95% of 1000 draws, each refitting the RBC law to the RBC runs' mu drawn from their errors and "
-            "drawing each SBC I from its error (scaled by sqrt(chi2/dof) where that exceeds 1); beside it the interval "
-            "with the RBC law held fixed.", "",
-            "| N | SBC runs (source) | c_N | 95% interval | RBC law fixed | chi2/dof | sign |", "|---|---|---|---|---|---|---|"]
-    for row in cn_rows:
-        if "c" not in row:
-            out.append(f"| {row['N']:g} | {row['points']} | not fitted (fewer than 2 steady SBC runs) | | | | |")
-            continue
-        out.append(f"| {row['N']:g} | {row['used']} ({', '.join(row['sources'])}) | {row['c']:+.3f} | "
-                   f"[{row['ci'][0]:+.3f}, {row['ci'][1]:+.3f}] | [{row['ci_fixed'][0]:+.3f}, {row['ci_fixed'][1]:+.3f}] "
-                   f"| {row['chi2']:.2f} | {sign_text(row)} |")
-    out += ["", "Model-free, point by point: I_SBC / I_RBC(mu, N) - 1, the SBC run's I over the same-N RBC law's I at "
-            "its stress ratio (> 0: SBC flows faster than RBC at equal mu and N), with the same draws' 95% interval:",
-            "", "| N | mu | seed | I (SBC) | I_SBC / I_RBC - 1 | 95% interval |", "|---|---|---|---|---|---|"]
-    for row in cn_rows:
-        for m, i, r, lo, hi, seed in row.get("per_mu", []):
-            out.append(f"| {row['N']:g} | {m:.2f} | {seed} | {i:.4g} | {r:+.3f} | [{lo:+.3f}, {hi:+.3f}] |")
-    out += transient_sbc_text(transient_rows)
-    out += ["", f"Paper: c_N = {PAPER_CN[0]} ± {PAPER_CN[1]}, one value for every N. The earlier SBC runs at "
-            "H = 96 (data/sbc_H96, one seed each, the earlier preparation) are not used: 19 of their 20 are "
-            "transient by the steady-state test.", "",
-            "### Fig. 4 at H = 96 from dense samples (part 3; figure docs/figures/campaign3/fig4_fraction_stopped.png)",
-            "", "SBC from rest, N = 1e-3; a run stops when I stays below 1e-5 for the stop window, else it runs "
-            "36 strains. Fraction stopped with its 95% Wilson interval:", "",
-            "| mu | H = 96 dense: stopped / samples | 95% interval | I of the flowing runs | "
-            "H = 48, earlier preparation: stopped / samples |", "|---|---|---|---|---|"]
-    h48_by_mu = {r["mu"]: r for r in h48}
-    for r in h96:
-        other = h48_by_mu.get(r["mu"])
-        flowing = ", ".join(f"{i:.3g}" for i in r["I"]) or "-"
-        out.append(f"| {r['mu']:.2f} | {r['stopped']} / {r['n']} | [{r['ci'][0]:.2f}, {r['ci'][1]:.2f}] | {flowing} | "
-                   + (f"{other['stopped']} / {other['n']} |" if other else "not run |"))
-    flowing = [r for r in runs3.values() if finished(r) and r["state"] != "stopped"]
-    if flowing:
-        reasons = sorted({r["result"].summary.get("state_reason", "").split(" (")[0] for r in flowing
-                          if r["state"] == "transient"})
-        lo, hi = min(r["strain"] for r in flowing), max(r["strain"] for r in flowing)
-        span = f"{lo:.1f} strains each" if f"{lo:.1f}" == f"{hi:.1f}" else f"{lo:.1f} to {hi:.1f} strains"
-        out += ["", f"The {len(flowing)} runs that did not stop ran {span}; {sum(r['state'] == 'transient' for r in flowing)} "
-                "of them are transient by the steady-state test (" + "; ".join(reasons) + ")."]
-    out += ["", f"Part 3b, the same scenes started flowing (I = 1e-2) for seeds 1 and 2: "
-            f"{sum(finished(r) for r in runs3b.values())} of {len(plan3b)} runs finished. Does the answer depend on the "
-            "start?", "", "| mu | seed | from rest: state (I) | from I = 1e-2: state (I) |", "|---|---|---|---|"]
-    rest = {(r["mu"], r["seed"]): r for r in runs3.values() if finished(r)}
-    for r in sorted((r for r in runs3b.values()), key=lambda q: (q["mu"], q["seed"])):
-        a = rest.get((r["mu"], r["seed"]))
-        left = f"{a['state']} ({a['I']:.3g})" if a else "not run"
-        right = f"{r['state']} ({r['I']:.3g})" if finished(r) else f"running (strain {r['strain']:.2f})"
-        out.append(f"| {r['mu']:.2f} | {r['seed']} | {left} | {right} |")
+    out += c_n_text(cn_rows, transient_rows)
+    out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
     out += [""] + part5_text(plan5a, runs5a, plan5b, runs5b, f"{FIGURES}/rbc_law.png")
     out += ["", "### Cost and what still runs", "",
