@@ -43,6 +43,11 @@ def parse_table(text):
     whole = {m.group(1).strip(): (float(m.group(2)), float(m.group(2)) / plain if plain else float(m.group(3)),
                                   (float(m.group(4)) / plain if plain else float(m.group(5))) if m.group(4) else None)
              for m in matched}
+    # Two one-thread copies of a scene stepped at once, against one alone (the two cores' ceiling).
+    copies = re.search(r"^(.+?): two one-thread copies stepped at once ([\d.]+)x one alone", text, re.M)
+    for row in rows:
+        if copies and row["scene"] == copies.group(1).strip():
+            row["copies"] = float(copies.group(2))
     return rows, whole
 
 
@@ -100,6 +105,11 @@ def targets(rows, whole, previous=None, ceiling=None):
                            f"{old['two_one']:.2f}x there, one thread {old['one']:.3e} and two {old['two']:.3e} "
                            f"particle-steps/s, against {paper['one']:.3e} and {paper['two']:.3e} here (since then "
                            "one thread, and each member of a team, moves each grain inside its contact sweep).")
+        if "copies" in paper:
+            c = paper["copies"]
+            out.append(f"  In the same run two one-thread copies of the paper scene stepped at once gave {c:.3f}x one "
+                       f"alone (median of the rounds' ratios): the most a team of two can gain on this machine; two "
+                       f"threads reached {100 * paper['two_one'] / c:.0f}% of it.")
         if ceiling:
             listed = ", ".join(f"{c[0]:.3f}x ({c[2]} pairs, {c[1]})" for c in ceiling)
             worst = max(c[0] for c in ceiling)

@@ -4,6 +4,7 @@
 // thread with and without the spatial sort of grains and on 2 threads; then LAMMPS
 // (gran/hooke/history, fix rigid top wall, the same grains) on the same state, and the ratio.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/units.hpp"
@@ -99,6 +101,32 @@ double time_steps(dem::ShearRun run, int threads, std::uint64_t steps, dem::Cont
   dem::advance(run.system, steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return seconds / static_cast<double>(steps);
+}
+
+/// What both cores give on independent work: two one-thread copies of `run` stepped at once
+/// (each on its own thread, timed over the same stretch after its warm-up), their summed
+/// particle-steps/s. Against one copy alone this is the most a team of two could gain on this
+/// machine: the cores share the caches, the memory and (in a virtual machine) the host.
+double two_copies_rate(const dem::ShearRun& run, std::uint64_t steps, dem::ContactKernel kernel) {
+  std::atomic<int> warmed{0};
+  double seconds[2] = {0.0, 0.0};
+  auto copy_steps = [&](int k) {
+    dem::ShearRun copy = run;
+    dem::use_threads(copy.system, 1);
+    copy.system.workspace.kernel = kernel;
+    dem::initialise_forces(copy.system);
+    dem::advance(copy.system, steps / 5);
+    ++warmed;
+    while (warmed.load() < 2) std::this_thread::yield();  // both start their timed steps together
+    const auto t0 = std::chrono::steady_clock::now();
+    dem::advance(copy.system, steps);
+    seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  std::thread other(copy_steps, 1);
+  copy_steps(0);
+  other.join();
+  const double work = static_cast<double>(run.system.grains.free_count * steps);
+  return work / seconds[0] + work / seconds[1];
 }
 
 /// Write the prepared, sheared state as a LAMMPS data file + input; return particle-steps/s.
@@ -277,6 +305,10 @@ int run_dem_bench(const BenchOptions& o) {
       o.quick ? 1 : 5, dem::kernel_name(fast).c_str());
   std::printf("%-16s %6s %11s %11s %7s %11s %7s %11s %9s %9s\n", "scene", "grains", "1 thread", "scalar", "1t/sc",
               "2 threads", "2/1", "LAMMPS 1c", "gouge/L", "ns/p-step");
+  struct {
+    std::string scene;
+    double copies = 0.0, two_one = 0.0;
+  } ceiling;
   for (const auto& b : scenes) {
     const dem::DemScene scene = bench_scene(b);
     dem::ShearRun run = dem::start_shear(scene, tiled(prepared(scene), b.tiles), 1);
@@ -287,11 +319,13 @@ int run_dem_bench(const BenchOptions& o) {
     // The machine is shared: alternate the variants and LAMMPS five times and quote medians,
     // so that a slow spell hits all of them alike.
     const int rounds = o.quick ? 1 : 5;
-    std::vector<double> ones, scalars, twos, refs;
+    std::vector<double> ones, scalars, twos, refs, copies;
+    const bool paper = std::string(b.name).rfind("paper", 0) == 0;  // the scene of the two-thread target
     for (int r = 0; r < rounds; ++r) {
       ones.push_back(n / time_steps(run, 1, b.steps, fast));
       scalars.push_back(n / time_steps(run, 1, b.steps, dem::ContactKernel::scalar));
       twos.push_back(n / time_steps(run, 2, b.steps, fast));
+      if (paper) copies.push_back(two_copies_rate(run, b.steps, fast) / ones.back());
       if (lammps)
         refs.push_back(
             lammps_rate(run, b.steps, (std::filesystem::temp_directory_path() / "gouge-bench-lammps").string()));
@@ -307,8 +341,16 @@ int run_dem_bench(const BenchOptions& o) {
       std::printf("%11.3e %9.2f %9.1f\n", ref, one / ref, 1e9 / one);
     else
       std::printf("%11s %9s %9.1f\n", "n/a", "n/a", 1e9 / one);
+    if (!copies.empty()) ceiling = {b.name, median(copies), two / one};
     std::fflush(stdout);
   }
+  if (!ceiling.scene.empty())
+    std::printf(
+        "%s: two one-thread copies stepped at once %.3fx one alone (the ratio in each round, median of %d,\n"
+        "each round's beside its one-thread run): the most a team of two can gain here; two threads on one run\n"
+        "reached %.3fx, %.0f%% of it\n",
+        ceiling.scene.c_str(), ceiling.copies, o.quick ? 1 : 5, ceiling.two_one,
+        100.0 * ceiling.two_one / ceiling.copies);
   if (!lammps && !o.skip_reference) std::printf("(LAMMPS not found: `scripts/setup.sh --bench` installs it)\n");
   whole_run_rows(o);
   return 0;
