@@ -337,16 +337,31 @@ ThreadChoice fastest_thread_count(const System& s, int max_threads, std::uint64_
       trial_steps
           ? trial_steps
           : std::max<std::uint64_t>(50, static_cast<std::uint64_t>(2e6 / std::max<std::size_t>(1, s.grains.size())));
+  // The counts take turns over a few rounds, their times summed: on cores busy with other work
+  // a team's speed swings (its members must run at once), and one stretch of it alone chose
+  // two threads 1.5-1.9x faster than one where whole runs on two were 4.7x slower.
+  constexpr std::uint64_t rounds = 4;
+  const std::uint64_t per_round = std::max<std::uint64_t>(1, choice.trial_steps / rounds);
+  std::vector<System> trials;
+  for (int t = 1; t <= top; ++t) {
+    trials.push_back(s);
+    trials.back().threads = t;
+    balance_rows(trials.back().list, t);
+    advance(trials.back(), choice.trial_steps / 5);  // warm-up: caches, the team, a rebuild
+  }
+  std::vector<double> seconds(static_cast<std::size_t>(top), 0.0);
+  for (std::uint64_t r = 0; r < rounds; ++r)
+    for (int t = 1; t <= top; ++t) {
+      const auto t0 = std::chrono::steady_clock::now();
+      advance(trials[static_cast<std::size_t>(t - 1)], per_round);
+      seconds[static_cast<std::size_t>(t - 1)] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  choice.trial_steps = per_round * rounds;
   double best = 0.0;
   for (int t = 1; t <= top; ++t) {
-    System trial = s;
-    trial.threads = t;
-    balance_rows(trial.list, t);
-    advance(trial, choice.trial_steps / 5);  // warm-up: caches, the team, a rebuild
-    const auto t0 = std::chrono::steady_clock::now();
-    advance(trial, choice.trial_steps);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double rate = static_cast<double>(s.grains.free_count * choice.trial_steps) / std::max(seconds, 1e-9);
+    const double rate = static_cast<double>(s.grains.free_count * choice.trial_steps) /
+                        std::max(seconds[static_cast<std::size_t>(t - 1)], 1e-9);
     choice.rates.push_back(rate);
     // A count must beat the best so far by 5% to be chosen: ties go to fewer threads.
     if (rate > 1.05 * best) best = rate, choice.threads = t;
