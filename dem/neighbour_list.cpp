@@ -50,12 +50,19 @@ void ensure_flat_rows(NeighbourList& list) {
     std::fill(list.row.begin() + list.start[i], list.row.begin() + list.start[i + 1], i);
 }
 
+namespace {
+/// Each entry k in [first, last) its pair's effective mass, from the flat rows.
+void fill_pair_masses(double* mass, const std::uint32_t* row, const std::uint32_t* partner, const Grains& g,
+                      std::size_t first, std::size_t last) {
+  const double* icm = g.inv_contact_mass.data();
+  for (std::size_t k = first; k < last; ++k) mass[k] = effective_mass(icm[row[k]], icm[partner[k]]);
+}
+}  // namespace
+
 void ensure_pair_masses(NeighbourList& list, const Grains& g) {
   if (list.pair_mass.size() == list.partner.size() && list.pair_mass_build == list.builds) return;
-  const double* icm = g.inv_contact_mass.data();
   list.pair_mass.resize(list.partner.size());
-  for (std::size_t k = 0; k < list.partner.size(); ++k)
-    list.pair_mass[k] = effective_mass(icm[list.row[k]], icm[list.partner[k]]);
+  fill_pair_masses(list.pair_mass.data(), list.row.data(), list.partner.data(), g, 0, list.partner.size());
   list.pair_mass_build = list.builds;
 }
 
@@ -166,7 +173,6 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
   std::vector<std::uint32_t> start(n + 1, 0), partner, row;
   std::vector<double> spring, mass = std::move(list.pair_mass);
   const bool carry = list.start.size() == n + 1;
-  const double* icm = g.inv_contact_mass.data();
   // Rows are found by every member for its share of the grains, then laid end to end: the
   // list is the same for any number of members.
 #pragma omp parallel num_threads(parts) if (parts > 1)
@@ -187,7 +193,7 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
     std::copy(found[me].begin(), found[me].end(), partner.begin() + start[lo]);
     for (std::size_t i = lo; i < hi; ++i)
       std::fill(row.begin() + start[i], row.begin() + start[i + 1], static_cast<std::uint32_t>(i));
-    for (std::uint32_t k = start[lo]; k < start[hi]; ++k) mass[k] = effective_mass(icm[row[k]], icm[partner[k]]);
+    fill_pair_masses(mass.data(), row.data(), partner.data(), g, start[lo], start[hi]);
     if (carry) carry_springs(list, spring, start, partner, lo, hi);
   }
   list.start = std::move(start);
@@ -196,7 +202,7 @@ void build_neighbour_list(NeighbourList& list, const Grains& g, const Box& box, 
   list.spring = std::move(spring);
   list.x_ref = g.x;
   list.y_ref = g.y;
-  list.pair_mass = std::move(mass);  // as ensure_pair_masses computes them
+  list.pair_mass = std::move(mass);  // by fill_pair_masses, as ensure_pair_masses
   list.pair_mass_build = ++list.builds;
 
   balance_rows(list, threads);
@@ -215,8 +221,9 @@ void balance_rows(NeighbourList& list, int threads) {
     std::size_t touching = 0;
     for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) touching += list.spring[k] != 0.0;
     const std::size_t entries = list.start[i + 1] - list.start[i];
-    cost_before[i + 1] = cost_before[i] + row_cost(entries, touching);
-    paid_before[i + 1] = paid_before[i] + row_cost(entries, touching) + (entries > 0 ? buffer_sum_cost : 0.0);
+    const double cost = row_cost(entries, touching);
+    cost_before[i + 1] = cost_before[i] + cost;
+    paid_before[i + 1] = paid_before[i] + cost + (entries > 0 ? buffer_sum_cost : 0.0);
   }
   // Each member before the last takes rows until its cost reaches `share`; `share` is bisected
   // until the last member's remainder matches it. Returns that remainder.

@@ -91,12 +91,18 @@ dem::System prepared(const dem::DemScene& scene) {
   return s;
 }
 
-/// Seconds per step after a warm-up, for a given thread count and contact kernel.
-double time_steps(dem::ShearRun run, int threads, std::uint64_t steps, dem::ContactKernel kernel) {
+/// A copy of `run` on `threads` threads and `kernel`, warmed up by a fifth of `steps`.
+dem::ShearRun warmed_copy(dem::ShearRun run, int threads, std::uint64_t steps, dem::ContactKernel kernel) {
   dem::use_threads(run.system, threads);
   run.system.workspace.kernel = kernel;
   dem::initialise_forces(run.system);
   dem::advance(run.system, steps / 5);
+  return run;
+}
+
+/// Seconds per step after a warm-up, for a given thread count and contact kernel.
+double time_steps(const dem::ShearRun& original, int threads, std::uint64_t steps, dem::ContactKernel kernel) {
+  dem::ShearRun run = warmed_copy(original, threads, steps, kernel);
   const auto t0 = std::chrono::steady_clock::now();
   dem::advance(run.system, steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -111,11 +117,7 @@ double two_copies_rate(const dem::ShearRun& run, std::uint64_t steps, dem::Conta
   std::atomic<int> warmed{0};
   double seconds[2] = {0.0, 0.0};
   auto copy_steps = [&](int k) {
-    dem::ShearRun copy = run;
-    dem::use_threads(copy.system, 1);
-    copy.system.workspace.kernel = kernel;
-    dem::initialise_forces(copy.system);
-    dem::advance(copy.system, steps / 5);
+    dem::ShearRun copy = warmed_copy(run, 1, steps, kernel);
     ++warmed;
     while (warmed.load() < 2) std::this_thread::yield();  // both start their timed steps together
     const auto t0 = std::chrono::steady_clock::now();
