@@ -247,7 +247,7 @@ ContactSummary team_sweep_then_move(const LinearSpringDashpot& law, double dt, c
   constexpr std::size_t chunk = 256;
   const std::size_t b = list.thread_rows[up], e = list.thread_rows[up + 1];
   ContactSummary sum;
-  moved_sq = 0.0;
+  double moved = 0.0;  // kept here, stored once: moved_sq's line is shared with the other members'
   std::size_t final_up_to = split.own_begin[up];
   for (std::size_t r0 = b; r0 < e;) {
     const std::size_t r1 = std::min(e, (r0 / chunk + 1) * chunk);
@@ -261,11 +261,12 @@ ContactSummary team_sweep_then_move(const LinearSpringDashpot& law, double dt, c
     if (up_to > final_up_to) {
       if (member > 0) sum_buffers(g, ws, up, up, final_up_to, up_to);  // only its own buffer holds them
       if (background_damping > 0.0) damp_range(g, final_up_to, up_to, background_damping);
-      if (pass) moved_sq = std::max(moved_sq, move_grains(g, box, final_up_to, up_to, *pass));
+      if (pass) moved = std::max(moved, move_grains(g, box, final_up_to, up_to, *pass));
       final_up_to = up_to;
     }
     r0 = r1;
   }
+  moved_sq = moved;
   return sum;
 }
 

@@ -3,6 +3,9 @@
 // every error, its own and SciPy's, against one reference per problem: the closed form for the
 // steady problems (the error is then the grid's, the same for both codes at the same cells), a
 // tight-tolerance gouge integration for the start-up (the error is then the integrator's).
+#include <sys/mman.h>
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "continuum/steady_solver.hpp"
@@ -214,6 +218,60 @@ std::vector<double> fresh_process_cpu_seconds(int processes) {
   return out;
 }
 
+/// Minor page faults of the calling thread so far.
+long thread_minor_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_THREAD, &usage);
+  return usage.ru_minflt;
+}
+
+/// CPU seconds per page of the first write to each of `pages` pages of a fresh anonymous
+/// mapping (the kernel's fault and, in a virtual machine, the host's share of it).
+double first_touch_seconds(std::size_t pages) {
+  const std::size_t page = 4096;
+  void* memory = mmap(nullptr, pages * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (memory == MAP_FAILED) return NAN;
+  auto* bytes = static_cast<volatile char*>(memory);
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  for (std::size_t k = 0; k < pages; ++k) bytes[k * page] = 1;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  munmap(memory, pages * page);
+  return (static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t1.tv_nsec - t0.tv_nsec)) /
+         static_cast<double>(pages);
+}
+
+/// What a first solve pays that a later one does not, in rows against the core solve: the
+/// solve on a thread new to this process (its workspace made, its memory new to the process;
+/// the code already run), the first write to a fresh page, and a read of the thread's CPU
+/// clock (run_continuum reads it twice: its cpu_seconds).
+void cold_path_rows(const Scene& scene, double core_seconds, double& check) {
+  double seconds = NAN;
+  long faults = 0;
+  std::thread([&] {
+    const long f0 = thread_minor_faults();
+    const ContinuumRun run = run_continuum(scene, std::nullopt, false);
+    faults = thread_minor_faults() - f0;
+    seconds = run.cpu_seconds;
+  }).join();
+  check += seconds;
+  std::printf("%-62s %10.3e %9.2f   (%ld minor page faults; one thread)\n",
+              "run_continuum on a new thread (workspace, memory new; code run)", seconds, seconds / core_seconds,
+              faults);
+  const double touch = first_touch_seconds(64);
+  std::printf("%-62s %10.3e %9.2f   (64 pages of a new mapping)\n", "first write to a page new to the process", touch,
+              touch / core_seconds);
+  const double clock_read = median_seconds(
+      [&] {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        check += 1e-30 * static_cast<double>(t.tv_nsec);
+      },
+      11);
+  std::printf("%-62s %10.3e %9.2f   (a system call; run_continuum makes two)\n", "a read of the thread's CPU clock",
+              clock_read, clock_read / core_seconds);
+}
+
 /// The command line's path against the core solve (the 256-cell 'gouge s' of the SBC table),
 /// timed in alternating batches so that a slow spell of the machine hits both: run_continuum
 /// called again in one process (what gouge.solve, a sweep or a fit pays per solve: scene to
@@ -272,6 +330,7 @@ void command_line_rows(bool quick, double& check) {
   std::printf("%-62s %10.3e %9.2f   (std::pow %.3e: %.1fx; %s)\n", "of which I^b over the 256 cells (pow_each)", t_each,
               t_each / core_seconds, t_std, t_std / t_each,
               vector_pow_available() ? "vector exp2 and log2" : "std::pow on this CPU/build");
+  cold_path_rows(scene, core_seconds, check);
   if (std::abs(V_scene - V_core) > 1e-12 * V_core)
     std::printf("(the scene's V %.12g differs from the core problem's %.12g)\n", V_scene, V_core);
 }
