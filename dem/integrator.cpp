@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -197,6 +198,14 @@ void advance_team(System& s, std::uint64_t steps, int team) {
   std::vector<double> overlaps(members, 0.0);
   std::vector<std::size_t> contacts(members, 0);
   MotionPass pass = step_pass(s, records);
+  if (s.time_team) s.team_times.member.resize(std::max(s.team_times.member.size(), members));
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point& mark) {  // seconds since `mark`, which moves to now
+    const Clock::time_point now = Clock::now();
+    const double seconds = std::chrono::duration<double>(now - mark).count();
+    mark = now;
+    return seconds;
+  };
   std::uint64_t k = 0;     // the step whose forces come next
   bool at_forces = false;  // step k's kicks and drift are done
   bool records_current = packed;
@@ -230,6 +239,8 @@ void advance_team(System& s, std::uint64_t steps, int team) {
         }
 #pragma omp barrier
       }
+      std::array<double, 4> phases{};  // this member's TeamTimes, summed locally
+      Clock::time_point mark = s.time_team ? Clock::now() : Clock::time_point{};
       while (go && at < steps) {
         const bool move_next = at + 1 < steps;
         const std::size_t slot = (at + 1) % 2;  // the moves of step at + 1
@@ -240,7 +251,9 @@ void advance_team(System& s, std::uint64_t steps, int team) {
                                  move_next ? &next : nullptr, moved[slot][mine]);
         overlaps[mine] = std::max(overlaps[mine], c.max_overlap);
         contacts[mine] = c.contacts;
+        if (s.time_team) phases[0] += since(mark);
 #pragma omp barrier
+        if (s.time_team) phases[1] += since(mark);
         moved[slot][mine] = std::max(
             moved[slot][mine],
             team_band_then_move(g, s.box, s.workspace, me, split, s.background_damping, move_next ? &next : nullptr));
@@ -249,7 +262,9 @@ void advance_team(System& s, std::uint64_t steps, int team) {
           finish_step(s);
           if (move_next) walls_moved[slot] = walls_drift(s, records);
         }
+        if (s.time_team) phases[2] += since(mark);
 #pragma omp barrier
+        if (s.time_team) phases[3] += since(mark);
         ++at;
         if (!move_next) {
           half_kick_range(g, lo, hi, pass.h);  // the last step's second half kick
@@ -261,9 +276,13 @@ void advance_team(System& s, std::uint64_t steps, int team) {
           break;
         }
       }
+      if (s.time_team)
+        for (std::size_t p = 0; p < phases.size(); ++p) s.team_times.member[mine][p] += phases[p];
     }
     if (outrun_at == steps) break;
+    Clock::time_point mark = Clock::now();
     rebuild_neighbours(s, team);
+    if (s.time_team) s.team_times.rebuild += since(mark);
     k = outrun_at;
     at_forces = true;
     records_current = false;

@@ -1,6 +1,7 @@
 #pragma once
 // The complete state of a shear cell: grains, walls, loading, contact histories, clock.
 // Everything a checkpoint must hold lives here (plus the run's measurement accumulators).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,15 @@ struct TopWall {
   double contact_fx = 0.0, contact_fy = 0.0;  ///< force from contacts with the layer
 };
 
+/// Where a team's members spent advance()'s steps, summed, when System::time_team is set (a
+/// diagnosis for the benchmark: a steady clock read at each phase's end by each member): per
+/// member, seconds in its sweeps, at the first barrier, in its band and the walls, at the
+/// second barrier; and seconds in the list's rebuilds between the team's stretches.
+struct TeamTimes {
+  std::vector<std::array<double, 4>> member;
+  double rebuild = 0.0;
+};
+
 struct System {
   Grains grains;
   Box box;
@@ -50,6 +60,8 @@ struct System {
   /// Not a scene key: the default is always used (the benchmark compares it with 0).
   std::uint64_t sort_every = 20;
   ContactSummary last_contacts;
+  bool time_team = false;  ///< sum a team's phases into team_times (a diagnosis; not checkpointed)
+  TeamTimes team_times;
 
   double thickness() const { return top.y - bottom_y; }
 };

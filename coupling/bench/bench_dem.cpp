@@ -100,13 +100,33 @@ dem::ShearRun warmed_copy(dem::ShearRun run, int threads, std::uint64_t steps, d
   return run;
 }
 
-/// Seconds per step after a warm-up, for a given thread count and contact kernel.
-double time_steps(const dem::ShearRun& original, int threads, std::uint64_t steps, dem::ContactKernel kernel) {
+/// Seconds per step after a warm-up, for a given thread count and contact kernel; a team's
+/// phases added to `team` when given (dem::TeamTimes, timed in the same steps).
+double time_steps(const dem::ShearRun& original, int threads, std::uint64_t steps, dem::ContactKernel kernel,
+                  dem::TeamTimes* team = nullptr) {
   dem::ShearRun run = warmed_copy(original, threads, steps, kernel);
+  run.system.time_team = team != nullptr;
+  run.system.team_times = team ? *team : dem::TeamTimes{};
   const auto t0 = std::chrono::steady_clock::now();
   dem::advance(run.system, steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (team) *team = run.system.team_times;
   return seconds / static_cast<double>(steps);
+}
+
+/// The members' shares of their time in each phase of a team's steps, and the rebuilds'.
+void print_team_times(const std::string& scene, const dem::TeamTimes& t, int rounds) {
+  std::printf("%s, two threads, where each member's time went (summed over the %d rounds' timed steps):\n",
+              scene.c_str(), rounds);
+  static const char* const names[4] = {"sweep", "1st barrier", "band, walls", "2nd barrier"};
+  for (std::size_t m = 0; m < t.member.size(); ++m) {
+    double total = 0.0;
+    for (double x : t.member[m]) total += x;
+    std::printf("  member %zu: %.3f s;", m, total);
+    for (std::size_t p = 0; p < 4; ++p) std::printf(" %s %.1f%%", names[p], 100.0 * t.member[m][p] / total);
+    std::printf("\n");
+  }
+  std::printf("  the list's rebuilds between the team's stretches: %.3f s\n", t.rebuild);
 }
 
 /// What both cores give on independent work: two one-thread copies of `run` stepped at once
@@ -310,6 +330,7 @@ int run_dem_bench(const BenchOptions& o) {
   struct {
     std::string scene;
     double copies = 0.0, two_one = 0.0;
+    dem::TeamTimes team;
   } ceiling;
   for (const auto& b : scenes) {
     const dem::DemScene scene = bench_scene(b);
@@ -323,10 +344,11 @@ int run_dem_bench(const BenchOptions& o) {
     const int rounds = o.quick ? 1 : 5;
     std::vector<double> ones, scalars, twos, refs, copies;
     const bool paper = std::string(b.name).rfind("paper", 0) == 0;  // the scene of the two-thread target
+    dem::TeamTimes team_times;
     for (int r = 0; r < rounds; ++r) {
       ones.push_back(n / time_steps(run, 1, b.steps, fast));
       scalars.push_back(n / time_steps(run, 1, b.steps, dem::ContactKernel::scalar));
-      twos.push_back(n / time_steps(run, 2, b.steps, fast));
+      twos.push_back(n / time_steps(run, 2, b.steps, fast, paper ? &team_times : nullptr));
       if (paper) copies.push_back(two_copies_rate(run, b.steps, fast) / ones.back());
       if (lammps)
         refs.push_back(
@@ -343,7 +365,7 @@ int run_dem_bench(const BenchOptions& o) {
       std::printf("%11.3e %9.2f %9.1f\n", ref, one / ref, 1e9 / one);
     else
       std::printf("%11s %9s %9.1f\n", "n/a", "n/a", 1e9 / one);
-    if (!copies.empty()) ceiling = {b.name, median(copies), two / one};
+    if (!copies.empty()) ceiling = {b.name, median(copies), two / one, team_times};
     std::fflush(stdout);
   }
   if (!ceiling.scene.empty())
@@ -353,6 +375,7 @@ int run_dem_bench(const BenchOptions& o) {
         "reached %.3fx, %.0f%% of it\n",
         ceiling.scene.c_str(), ceiling.copies, o.quick ? 1 : 5, ceiling.two_one,
         100.0 * ceiling.two_one / ceiling.copies);
+  if (!ceiling.scene.empty()) print_team_times(ceiling.scene, ceiling.team, o.quick ? 1 : 5);
   if (!lammps && !o.skip_reference) std::printf("(LAMMPS not found: `scripts/setup.sh --bench` installs it)\n");
   whole_run_rows(o);
   return 0;

@@ -81,6 +81,25 @@ TEST(ShearRun, PersistentTeamStepsEqualSingleSteps) {
   EXPECT_EQ(a.system.top.y, b.system.top.y);
 }
 
+TEST(ShearRun, TimingATeamLeavesItsStepsAsTheyWere) {
+  // System::time_team only reads a clock around the team's phases: the same bits as without,
+  // and every member's sweeps and barriers timed (the benchmark's diagnosis).
+  DemScene scene = tiny_rbc();
+  ShearRun a = start_shear(scene, testing::small_layer(), 2), b = start_shear(scene, testing::small_layer(), 2);
+  b.system.time_team = true;
+  advance(a.system, 300);
+  advance(b.system, 300);
+  EXPECT_EQ(a.system.grains.x, b.system.grains.x);
+  EXPECT_EQ(a.system.grains.vx, b.system.grains.vx);
+  EXPECT_EQ(a.system.list.spring, b.system.list.spring);
+  EXPECT_TRUE(a.system.team_times.member.empty());
+  ASSERT_EQ(b.system.team_times.member.size(), 2u);
+  for (const auto& phases : b.system.team_times.member) {
+    EXPECT_GT(phases[0], 0.0);  // the sweeps
+    for (double seconds : phases) EXPECT_GE(seconds, 0.0);
+  }
+}
+
 TEST(ShearRun, OneThreadFusedSweepEqualsSingleSteps) {
   // On one thread advance() moves each grain inside the contact sweep as soon as its force is
   // final (contact_forces_then_move); step() computes all forces, then moves. The same
