@@ -141,14 +141,19 @@ MACHINES = [("data/bench/dem.txt", "data/bench/two_cores.txt"),
             ("data/bench/dem_epyc.txt", "data/bench/two_cores_epyc.txt")]
 
 
-def team_speedup(text):
-    """[(median, 'min-max', rounds)] of one one-thread process / one two-thread process."""
+def ratio_rows(text, label):
+    """[(median, 'min-max', rounds)] of scripts/two_cores.sh's rows that start with `label`."""
     found = []
     for line in text.splitlines():
-        m = re.match(r"^one alone / one two-thread process\s+(\d+)\s+([\d.]+) \(([\d.]+-[\d.]+)\)$", line)
+        m = re.match(r"^" + re.escape(label) + r"\s+(\d+)\s+([\d.]+) \(([\d.]+-[\d.]+)\)$", line)
         if m:
             found.append((float(m.group(2)), m.group(3), int(m.group(1))))
     return found
+
+
+def team_speedup(text):
+    """One one-thread process's time over one two-thread process's."""
+    return ratio_rows(text, "one alone / one two-thread process")
 
 
 def machine_section(bench_name, cores_name, previous):
@@ -171,6 +176,11 @@ def machine_section(bench_name, cores_name, previous):
         listed = ", ".join(f"{t[0]:.3f}x ({t[2]} rounds, {t[1]})" for t in team)
         checked.append(f"Whole processes on this machine ({cores_name}, in turn with the pairs above): one two-thread "
                        f"`gouge dem` process ran {listed} faster than one one-thread process.")
+    pinned = ratio_rows(cores, "slower pinned core / faster pinned core")
+    if pinned:
+        listed = ", ".join(f"{t[0]:.3f}x ({t[2]} rounds, {t[1]})" for t in pinned)
+        checked.append(f"A one-thread process pinned to each core in turn: the slower core took {listed} the faster's "
+                       "time (a team, split by a fixed cost model, runs at its slower member's pace).")
     return ["`" + bench_name + "`:", "", "```", bench.rstrip(), "```", "",
             "Against the targets" + (f" (each run of the table on its own; {len(runs)} runs)" if len(runs) > 1 else "")
             + ":", *checked, ""]
