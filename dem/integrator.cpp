@@ -280,7 +280,7 @@ void advance_team(System& s, std::uint64_t steps, int team) {
         for (std::size_t p = 0; p < phases.size(); ++p) s.team_times.member[mine][p] += phases[p];
     }
     if (outrun_at == steps) break;
-    Clock::time_point mark = Clock::now();
+    Clock::time_point mark = s.time_team ? Clock::now() : Clock::time_point{};
     rebuild_neighbours(s, team);
     if (s.time_team) s.team_times.rebuild += since(mark);
     k = outrun_at;

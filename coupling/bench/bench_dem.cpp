@@ -122,6 +122,7 @@ void print_team_times(const std::string& scene, const dem::TeamTimes& t, int rou
   for (std::size_t m = 0; m < t.member.size(); ++m) {
     double total = 0.0;
     for (double x : t.member[m]) total += x;
+    if (!(total > 0.0)) continue;  // no steps timed
     std::printf("  member %zu: %.3f s;", m, total);
     for (std::size_t p = 0; p < 4; ++p) std::printf(" %s %.1f%%", names[p], 100.0 * t.member[m][p] / total);
     std::printf("\n");
