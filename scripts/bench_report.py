@@ -68,16 +68,6 @@ def split_runs(text):
     return ["\n".join(r) for r in runs]
 
 
-def two_core_ceiling(text):
-    """[(median ratio, 'min-max', pairs)] from data/bench/two_cores.txt's 'side by side' rows."""
-    found = []
-    for line in text.splitlines():
-        m = re.match(r"^two processes side by side / one alone\s+(\d+)\s+([\d.]+) \(([\d.]+-[\d.]+)\)$", line)
-        if m:
-            found.append((float(m.group(2)), m.group(3), int(m.group(1))))
-    return found
-
-
 def targets(rows, whole, previous=None, ceiling=None):
     out = []
     with_lammps = [r for r in rows if r["ratio"] is not None]
@@ -149,6 +139,11 @@ def ratio_rows(text, label):
         if m:
             found.append((float(m.group(2)), m.group(3), int(m.group(1))))
     return found
+
+
+def two_core_ceiling(text):
+    """Two one-thread processes side by side: their time over one alone's."""
+    return ratio_rows(text, "two processes side by side / one alone")
 
 
 def team_speedup(text):
