@@ -31,7 +31,7 @@ seconds() {  # wall seconds of the command given
   t0=$(date +%s.%N)
   "$@"
   t1=$(date +%s.%N)
-  echo "$t1 - $t0" | bc
+  awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }'
 }
 pair() { run b 1 & run c 1; wait; }
 pinned() { taskset -c "$1" "$gouge" dem "$work/scene.toml" -o "$work/core$1.h5" --threads 1 > /dev/null 2>&1; }
