@@ -37,15 +37,18 @@ namespace {
 
 using namespace continuum;
 
+/// CPU seconds of the calling thread so far.
+double thread_cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 template <class F>
 double median_seconds(F&& f, int repeat) {
   // CPU time of this thread, as SciPy's side takes process_time(); each sample times a batch
   // of calls long enough (>= 1 ms) that the clock's own cost does not count.
-  auto cpu = [] {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-  };
+  const auto cpu = thread_cpu_now;
   const double probe0 = cpu();
   f();
   const double once = std::max(cpu() - probe0, 1e-7);
@@ -232,13 +235,11 @@ double first_touch_seconds(std::size_t pages) {
   void* memory = mmap(nullptr, pages * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (memory == MAP_FAILED) return NAN;
   auto* bytes = static_cast<volatile char*>(memory);
-  timespec t0{}, t1{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  const double t0 = thread_cpu_now();
   for (std::size_t k = 0; k < pages; ++k) bytes[k * page] = 1;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  const double seconds = thread_cpu_now() - t0;
   munmap(memory, pages * page);
-  return (static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t1.tv_nsec - t0.tv_nsec)) /
-         static_cast<double>(pages);
+  return seconds / static_cast<double>(pages);
 }
 
 /// What a first solve pays that a later one does not, in rows against the core solve: the
@@ -261,13 +262,7 @@ void cold_path_rows(const Scene& scene, double core_seconds, double& check) {
   const double touch = first_touch_seconds(64);
   std::printf("%-62s %10.3e %9.2f   (64 pages of a new mapping)\n", "first write to a page new to the process", touch,
               touch / core_seconds);
-  const double clock_read = median_seconds(
-      [&] {
-        timespec t{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-        check += 1e-30 * static_cast<double>(t.tv_nsec);
-      },
-      11);
+  const double clock_read = median_seconds([&] { check += 1e-30 * thread_cpu_now(); }, 11);
   std::printf("%-62s %10.3e %9.2f   (a system call; run_continuum makes two)\n", "a read of the thread's CPU clock",
               clock_read, clock_read / core_seconds);
 }
