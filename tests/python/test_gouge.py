@@ -115,8 +115,23 @@ def test_bad_types_and_models_raise():
         gouge.sweep({"loading": {"mode": "stress"}}, {"loading.stress_ratio": [0.3, -1.0]})
 
 
+def long_transient_scene(at_least=0.15):
+    # A transient solve long enough to watch from another thread on this machine: the cells are
+    # doubled until one solve takes `at_least` seconds (a warm solve of 256 cells can take 20 ms,
+    # a first one 0.2 s, so a fixed size is too short on some machines and too long on others).
+    cells = 256
+    while True:
+        scene = dict(RBC, model={"cells": cells})
+        start = time.perf_counter()
+        gouge.solve(scene, transient=True)
+        if time.perf_counter() - start >= at_least or cells >= 1 << 16:
+            return scene
+        cells *= 2
+
+
 def test_solve_releases_the_gil():
     # While one solve runs in C++, a Python thread keeps ticking only if the GIL was released.
+    scene = long_transient_scene()
     ticks = []
     done = threading.Event()
 
@@ -125,7 +140,6 @@ def test_solve_releases_the_gil():
             ticks.append(time.perf_counter())
             time.sleep(1e-3)
 
-    scene = dict(RBC, model={"cells": 256})
     thread = threading.Thread(target=ticker)
     thread.start()
     time.sleep(0.01)
@@ -135,8 +149,9 @@ def test_solve_releases_the_gil():
     done.set()
     thread.join()
     during = [t for t in ticks if start < t < end]
-    # The transient takes ~0.1 s: >= 10 ticks of 1 ms even on a busy core; a held GIL gives 0-1.
-    assert end - start > 0.02
+    # The solve was sized to take >= 0.15 s: >= 10 ticks of 1 ms even on a busy core (a tick may
+    # take several ms when the solve holds the only free core); a held GIL gives 0-1.
+    assert end - start > 0.05, f"the sized solve took only {end - start:.3f} s"
     assert len(during) >= 10, f"{len(during)} ticks during a {end - start:.3f} s solve"
 
 
@@ -144,17 +159,18 @@ def test_two_threads_solve_at_once():
     # A long transient solve runs in one thread; 20 ms into it a short steady solve starts in
     # another. With the GIL released the short one finishes while the long one still runs;
     # with it held, the second thread could not even start its call before the first ended.
+    long_scene = long_transient_scene()
     spans = {}
 
-    def work(name, transient):
+    def work(name, scene, transient):
         t0 = time.perf_counter()
-        gouge.solve(dict(RBC, model={"cells": 256}), transient=transient)
+        gouge.solve(scene, transient=transient)
         spans[name] = (t0, time.perf_counter())
 
-    long_solve = threading.Thread(target=work, args=("long", True))
+    long_solve = threading.Thread(target=work, args=("long", long_scene, True))
     long_solve.start()
     time.sleep(0.02)
-    work("short", False)
+    work("short", dict(RBC, model={"cells": 256}), False)
     long_solve.join()
     (l0, l1), (s0, s1) = spans["long"], spans["short"]
     assert l0 < s0 and s1 < l1, f"long {l1 - l0:.3f} s, short from {s0 - l0:.3f} to {s1 - l0:.3f} s"
