@@ -28,7 +28,9 @@ add_library(gouge_coupling
   cli/fit_command.cpp
   cli/fit_ngf_command.cpp
   cli/judge_command.cpp
+  cli/plot_command.cpp
   cli/progress.cpp
+  cli/solve_command.cpp
   cli/stop_signals.cpp
   cli/sweep_command.cpp
   cli/sweep_plan.cpp
