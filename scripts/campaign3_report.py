@@ -28,6 +28,7 @@ import h5py  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from campaign3_rbc_law import part5_text, run_gouge_fit  # noqa: E402
+from campaign3_tails_start import part4c_text  # noqa: E402
 from doc_section import replace_section  # noqa: E402
 from sbc_campaign import PAPER_CN, PAPER_EQ5, fit_c_n, load, planned, scene_number  # noqa: E402
 
@@ -39,6 +40,7 @@ PART2_REST = "data/campaign3/sbc_small_N_rest"
 PART3 = "data/campaign3/yield_H96"
 PART3B = "data/campaign3/yield_H96_fast"
 PART4 = "data/campaign3/tails"  # its sweep file: tails_flowing.toml
+PART4C = "data/campaign3/tails_start"
 PART5A = "data/campaign3/rbc_law"
 PART5B = "data/campaign3/rbc_law_L96"
 REFERENCE_N = 1e-3
@@ -563,6 +565,7 @@ def main():
     plan3, runs3 = load_part(PART3)
     plan3b, runs3b = load_part(PART3B)
     plan4, runs4 = load_part(PART4, "data/campaign3/tails_flowing.toml")
+    plan4c, runs4c = load_part(PART4C)
     plan5a, runs5a = load_part(PART5A)
     plan5b, runs5b = load_part(PART5B)
     p1 = part1(runs1, plan1)
@@ -594,6 +597,7 @@ def main():
     out += c_n_text(cn_rows, transient_rows)
     out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
+    out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, f"{FIGURES}/tails_start.png")
     out += [""] + part5_text(plan5a, runs5a, plan5b, runs5b, f"{FIGURES}/rbc_law.png")
     out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
@@ -602,6 +606,7 @@ def main():
                              ("2, from rest", plan2r, runs2r), ("2b. SBC at the larger N", plan2b, runs2b),
                              ("3. Fig. 4 at H = 96", plan3, runs3), ("3b. Fig. 4 from a flowing start", plan3b, runs3b),
                              ("4. tails at H = 192 and 96, started flowing", plan4, runs4),
+                             ("4c. the slow speed-up from three starts", plan4c, runs4c),
                              ("5a. the RBC law, N = 1e-3", plan5a, runs5a), ("5b. the RBC law at L = 96", plan5b, runs5b)):
         out.append(f"| {name} | {sum(finished(r) for r in runs.values())} / {len(plan)} | {cpu_hours(runs):.2f} | "
                    f"{cpu_hours(runs, done=False):.2f} |")
@@ -616,6 +621,7 @@ def main():
         ("Part 3, Fig. 4 at H = 96 from rest", plan3, runs3, ["loading.stress_ratio", "run.seed"]),
         ("Part 3b, Fig. 4 from I = 1e-2", plan3b, runs3b, ["loading.stress_ratio", "run.seed"]),
         ("Part 4, tails, started flowing", plan4, runs4, ["layer.thickness", "loading.stress_ratio", "run.seed"]),
+        ("Part 4c, the slow speed-up from three starts", plan4c, runs4c, ["run.initial_inertial_number"]),
         ("Part 5a, the RBC law at N = 1e-3", plan5a, runs5a, ["loading.inertial_number", "run.seed"]),
         ("Part 5b, the RBC law at L = 96", plan5b, runs5b, ["loading.inertial_number", "run.seed"])])
 

@@ -42,7 +42,9 @@ def scene_number(path):
 
 def load(pattern):
     runs = []
-    for path in sorted(glob.glob(pattern), key=scene_number):
+    # A run's trajectory (sceneK-traj.h5, run.trajectory_every > 0) matches the pattern too.
+    results = [p for p in glob.glob(pattern) if re.search(r"scene\d+\.h5$", p)]
+    for path in sorted(results, key=scene_number):
         r = gouge.read(path)
         scene = tomllib.loads(r.scene)
         s = r.summary

@@ -1,0 +1,150 @@
+"""Part 4c of campaign 3 (data/campaign3/tails_start): part 4's slow speed-up at H = 96,
+mu = 0.32 looked into. The same scene from three starts (I = 0.04 as part 4, 0.06, 0.025), and
+the grain structure of each against strain (scripts/structure_over_strain.py over the runs'
+trajectories: the per-frame measures are committed as structure_scene*.csv, the trajectories
+are not). Used by scripts/campaign3_report.py; every number from the committed files."""
+import csv
+import os
+
+import h5py
+import matplotlib.pyplot as plt
+import numpy as np
+
+FINISHED = ("steady", "transient", "stopped")
+WINDOW = 12.0  # strains per window, as part 4's drift figures
+MEASURES = (("psi6", "mean modulus of psi_6"), ("crystalline", "share with psi_6's modulus > 0.7"),
+            ("coordination", "contacts per grain"), ("anisotropy", "contact-fabric anisotropy"),
+            ("wall_diameter", "mean diameter within 4 d of the walls / the middle half's"))
+
+
+def inertial_series(path):
+    """The run's series (strain, I = V / (H sqrt(N / rho))) and, at each snapshot, its strain,
+    the middle half's porosity and shear rate as an inertial number (|y - H/2| < H/4; the rate a
+    line fitted to the snapshot's velocity profile there, times sqrt(rho / N))."""
+    with h5py.File(path, "r") as f:
+        s = f["series"]
+        strain, V, H, time = s["strain"][:], s["top_velocity_x"][:], s["thickness"][:], s["time"][:]
+        N = f["summary"].attrs["normal_stress"]
+        snap = f["snapshots"]
+        y, phi, vx, snap_time = snap["y"][:], snap["porosity"][:], snap["velocity_x"][:], snap["time"][:]
+    scale = np.sqrt(N / (4 / np.pi))
+    middle = np.abs(y - np.mean(H) / 2) < np.mean(H) / 4
+    rate = np.polyfit(y[middle], vx[:, middle].T, 1)[0] / scale
+    return dict(strain=strain, inertial=V / H / scale, snap_strain=np.interp(snap_time, time, strain),
+                phi_middle=phi[:, middle].mean(axis=1), inertial_middle=rate)
+
+
+def window_mean(x, values, lo, hi, blocks=4):
+    """Mean of `values` over lo <= x < hi, its error the scatter of `blocks` consecutive blocks."""
+    edges = np.linspace(lo, hi, blocks + 1)
+    means = [np.mean(values[(x >= a) & (x < b)]) for a, b in zip(edges[:-1], edges[1:])]
+    return float(np.mean(means)), float(np.std(means, ddof=1) / np.sqrt(blocks))
+
+
+def read_structure(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def rbc_slope(rbc_runs):
+    """d phi / d ln I between the steady RBC runs of part 5a at I = 1e-2 and 0.1 (seed means):
+    the layer's own porosity law near the I of these runs."""
+    by_I = {}
+    for r in rbc_runs.values():
+        if r["state"] == "steady" and r["scene"]["loading"].get("inertial_number") in (1e-2, 0.1):
+            by_I.setdefault(r["scene"]["loading"]["inertial_number"], []).append((r["I"], r["phi"]))
+    if len(by_I) < 2:
+        return None, 0
+    (I1, p1), (I2, p2) = (np.mean(by_I[k], axis=0) for k in sorted(by_I))
+    return (p2 - p1) / np.log(I2 / I1), sum(len(v) for v in by_I.values())
+
+
+def part4c_text(plan, runs, directory, rbc_runs, figure):
+    done = {i: r for i, r in runs.items() if r["state"] in FINISHED}
+    out = ["### Part 4c, the slow speed-up looked into (data/campaign3/tails_start; figure "
+           f"{figure})", "",
+           "Part 4's H = 96, mu = 0.32 run (L = 96, 9527 grains, seed 1) again, from three starts: "
+           + ", ".join(f"I = {plan[i]['run.initial_inertial_number']:g}" for i in range(len(plan)))
+           + f"; {len(done)} of {len(plan)} finished. The first is part 4's run itself: its series, snapshots and "
+           "profiles are part 4's bit for bit (a check: trajectory frames change nothing)."]
+    if not done:
+        return out
+    slope, n_rbc = rbc_slope(rbc_runs)
+    rows = ["", "| start I | state (strain) | I, strains 12-24 | I, last 12 | change | middle half's I, change | "
+            "middle half's porosity, 12-24 -> last 12 | expected from the RBC runs' phi(I) |",
+            "|---|---|---|---|---|---|---|---|"]
+    series = {}
+    for i, r in sorted(done.items()):
+        d = series[i] = inertial_series(r["path"])
+        end = float(d["strain"][-1])
+        windows = [(12, 24), (end - 12, end)]
+        (a, ea), (b, eb) = (window_mean(d["strain"], d["inertial"], *w) for w in windows)
+        (ma, _), (mb, _) = (window_mean(d["snap_strain"], d["inertial_middle"], *w) for w in windows)
+        (pa, epa), (pb, epb) = (window_mean(d["snap_strain"], d["phi_middle"], *w) for w in windows)
+        expected = f"{slope * np.log(mb / ma):+.4f}" if slope is not None else "no RBC runs"
+        rows.append(f"| {plan[i]['run.initial_inertial_number']:g} | {r['state']} ({end:.0f}) | {a:.4f} +- {ea:.4f} | "
+                    f"{b:.4f} +- {eb:.4f} | {100 * (b / a - 1):+.1f}% | {ma:.4f} -> {mb:.4f} "
+                    f"({100 * (mb / ma - 1):+.1f}%) | {pa:.4f} -> {pb:.4f} ({pb - pa:+.4f} +- "
+                    f"{np.hypot(epa, epb):.4f}) | {expected} |")
+    out += rows
+    if slope is not None:
+        out += ["", "I from the top wall's velocity; errors: the scatter of 4 blocks of 3 strains in each window. "
+                "The middle half's I from its shear rate. Expected porosity change: d phi / d ln I of part 5a's "
+                f"steady RBC runs at I = 1e-2 and 0.1 ({n_rbc} runs, seed means: {slope:.4f}) times the change of "
+                "the middle half's ln I."]
+    structure = {i: read_structure(f"{directory}/structure_scene{i}.csv") for i in done
+                 if os.path.exists(f"{directory}/structure_scene{i}.csv")}
+    if structure:
+        out += ["", "The grain structure (scripts/structure_over_strain.py, free grains of each trajectory frame), "
+                "strains 12-24 against the last 12 (frames in each window; mean +- standard error of the frames):", "",
+                "| start I | frames | " + " | ".join(label for _, label in MEASURES) + " |",
+                "|---|---|" + "---|" * len(MEASURES)]
+        for i, s in sorted(structure.items()):
+            end = float(s["strain"][-1])
+            first, last = (s["strain"] >= 12) & (s["strain"] < 24), s["strain"] >= end - 12
+            cells = []
+            for key, _ in MEASURES:
+                a, b = s[key][first], s[key][last]
+                err = np.hypot(np.std(a, ddof=1) / np.sqrt(len(a)), np.std(b, ddof=1) / np.sqrt(len(b)))
+                cells.append(f"{a.mean():.4f} -> {b.mean():.4f} ({b.mean() - a.mean():+.4f} +- {err:.4f})")
+            out.append(f"| {plan[i]['run.initial_inertial_number']:g} | {first.sum()}, {last.sum()} | "
+                       + " | ".join(cells) + " |")
+    figure_part4c(plan, series, structure, figure)
+    return out
+
+
+def block_means(x, values, width=4.0):
+    edges = np.arange(0, x[-1] + 1e-9, width)
+    centre = 0.5 * (edges[:-1] + edges[1:])
+    return centre, np.array([np.mean(values[(x >= a) & (x < b)]) for a, b in zip(edges[:-1], edges[1:])])
+
+
+def figure_part4c(plan, series, structure, path):
+    """(a) I of the layer (top wall, solid) and of its middle half (dashed), (b) the middle half's
+    porosity, (c) the hexatic order, (d) the size ratio at the walls, each against strain."""
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
+    (ax_i, ax_phi), (ax_psi, ax_d) = axes
+    colours = {}
+    for i, d in sorted(series.items()):
+        label = f"start I = {plan[i]['run.initial_inertial_number']:g}"
+        line, = ax_i.plot(*block_means(d["strain"], d["inertial"]), "o-", ms=3, label=label + ", layer (top wall)")
+        colours[i] = line.get_color()
+        ax_i.plot(*block_means(d["snap_strain"], d["inertial_middle"]), "s--", ms=3, color=colours[i],
+                  label=label + ", middle half")
+        ax_phi.plot(*block_means(d["snap_strain"], d["phi_middle"]), "o-", ms=3, color=colours[i], label=label)
+    for i, s in sorted(structure.items()):
+        label = f"start I = {plan[i]['run.initial_inertial_number']:g}"
+        ax_psi.plot(s["strain"], s["psi6"], ".-", ms=3, lw=0.7, color=colours.get(i), label=label)
+        ax_d.plot(s["strain"], s["wall_diameter"], ".-", ms=3, lw=0.7, color=colours.get(i), label=label)
+    ax_i.set_ylabel("I, means of 4 strains")
+    ax_i.set_title("H = 96, L = 96, mu = 0.32, N = 1e-3")
+    ax_phi.set_ylabel("porosity of the middle half, means of 4 strains")
+    ax_psi.set_ylabel("mean modulus of psi_6 (free grains)")
+    ax_d.set_ylabel("mean diameter within 4 d of the walls / middle half's")
+    for ax in axes.flat:
+        ax.set_xlabel("shear strain")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
