@@ -330,21 +330,20 @@ void command_line_rows(bool quick, double& check) {
     std::printf("(the scene's V %.12g differs from the core problem's %.12g)\n", V_scene, V_core);
 }
 
-int run_continuum_bench(const BenchOptions& o) {
-  const auto scipy = o.skip_reference ? std::vector<ScipyRow>{} : scipy_rows(o.quick);
-  const bool have_scipy = !scipy.empty();
-  const std::vector<int> grids =
-      o.quick ? std::vector<int>{16, 64, 256} : std::vector<int>{16, 32, 64, 128, 256, 512, 1024};
-  double check = 0;  // keeps the optimiser from dropping the work
-  std::printf("gouge bench continuum: KK-NGF, Eq. 5, N = 1e-4, H = 96, A = 0.7, dirichlet g_w = 1e-4\n");
-  std::printf("(median seconds per solve; errors by gouge for both codes; ratio = SciPy / gouge at that error)\n\n");
-
-  // Steady SBC at mu = 0.30 against the closed form V(mu).
-  const double V_exact = analytic_wall_velocity(bench_column(16), 0.30);
-  // 'gouge s' computes what SciPy's side does (fluidity, shear rate, velocity); '+outputs' adds
-  // the porosity profile (and for RBC the closed-form branch scan), as the command line does.
+/// What SciPy's side computes (fluidity, shear rate, velocity): the 'gouge s' columns. The
+/// '+outputs' columns add the porosity profile (and for RBC the closed-form branch scan), as the
+/// command line does.
+SteadyOutputs core_outputs() {
   SteadyOutputs core;
   core.porosity = core.branches = false;
+  return core;
+}
+
+/// Steady SBC at mu = 0.30 against the closed form V(mu), per grid, beside SciPy and a plain
+/// Newton-Thomas loop.
+void sbc_rows(const BenchOptions& o, const std::vector<int>& grids, const std::vector<ScipyRow>& scipy, double& check) {
+  const double V_exact = analytic_wall_velocity(bench_column(16), 0.30);
+  const SteadyOutputs core = core_outputs();
   std::printf(
       "steady SBC, mu = 0.30: error of V against the closed form (CPU seconds per solve; 'plain': a\n"
       "hand-written Newton with a Thomas elimination on the same rows, in this binary)\n");
@@ -371,8 +370,11 @@ int run_continuum_bench(const BenchOptions& o) {
       std::printf(" %12s %12s %10s\n", "not run", "not run", "n/a");
     }
   }
+}
 
-  // Steady RBC at V = 1e-2 (mu unknown) against the closed-form root.
+/// Steady RBC at V = 1e-2 (mu unknown) against the closed-form root, per grid, beside SciPy.
+void rbc_rows(const BenchOptions& o, const std::vector<int>& grids, const std::vector<ScipyRow>& scipy, double& check) {
+  const SteadyOutputs core = core_outputs();
   const std::vector<double> roots = analytic_branches(bench_column(16), 1e-2, 1.0);
   const double mu_exact = roots.empty() ? NAN : roots.back();
   std::printf("\nsteady RBC, V = 1e-2 (mu unknown): error of mu against the closed-form root %.12f (CPU s)\n",
@@ -398,9 +400,12 @@ int run_continuum_bench(const BenchOptions& o) {
       std::printf(" %12s %12s %10s %14.3e\n", "not run", "not run", "n/a", t_dq);
     }
   }
+}
 
-  // Start-up from rest (momentum, fluidity, porosity), 256 cells, to t = 1000 inertial times:
-  // error of the top friction at t = 1, 10, 100, 1000 against gouge at rtol 1e-10.
+/// Start-up from rest (momentum, fluidity, porosity), 256 cells, to t = 1000 inertial times:
+/// error of the top friction at t = 1, 10, 100, 1000 against gouge at rtol 1e-10, per tolerance.
+void startup_rows(const BenchOptions& o, const std::vector<ScipyRow>& scipy, double& check) {
+  const bool have_scipy = !scipy.empty();
   const Column c = bench_column(256);
   const double t_inertial = std::sqrt(units::grain_density / c.normal_stress);
   TransientOptions startup;
@@ -442,8 +447,11 @@ int run_continuum_bench(const BenchOptions& o) {
         std::printf("  %.0e: %.3e, %.3e", r.setting, worst_relative(r.answers, reference), r.seconds);
     std::printf("\n");
   }
+}
 
-  // The targets, at the defaults.
+/// The targets, at the defaults (256 cells).
+void target_rows(const BenchOptions& o, const std::vector<ScipyRow>& scipy, double& check) {
+  const Column c = bench_column(256);
   TransientOptions full;
   full.wall_velocity = 1e-2;
   const double startup_full =
@@ -469,8 +477,21 @@ int run_continuum_bench(const BenchOptions& o) {
   std::printf("1e4-point SBC sweep                            %10.3e   1.0e+00", sweep);
   if (std::isfinite(scipy_sweep)) std::printf("   (SciPy %.3e, ratio %.1f)", scipy_sweep, scipy_sweep / sweep);
   std::printf("\n");
-  if (!have_scipy && !o.skip_reference)
+  if (scipy.empty() && !o.skip_reference)
     std::printf("(SciPy not run: needs /usr/bin/python3 with python3-scipy, from the repository root)\n");
+}
+
+int run_continuum_bench(const BenchOptions& o) {
+  const auto scipy = o.skip_reference ? std::vector<ScipyRow>{} : scipy_rows(o.quick);
+  const std::vector<int> grids =
+      o.quick ? std::vector<int>{16, 64, 256} : std::vector<int>{16, 32, 64, 128, 256, 512, 1024};
+  double check = 0;  // keeps the optimiser from dropping the work
+  std::printf("gouge bench continuum: KK-NGF, Eq. 5, N = 1e-4, H = 96, A = 0.7, dirichlet g_w = 1e-4\n");
+  std::printf("(median seconds per solve; errors by gouge for both codes; ratio = SciPy / gouge at that error)\n\n");
+  sbc_rows(o, grids, scipy, check);
+  rbc_rows(o, grids, scipy, check);
+  startup_rows(o, scipy, check);
+  target_rows(o, scipy, check);
   command_line_rows(o.quick, check);
   if (check == 0.12345) std::printf("\n");
   return 0;
