@@ -378,15 +378,8 @@ py::object vectorised(F f, const py::object& x) {
   return py::vectorize(f)(py::array_t<double, py::array::forcecast>(x));
 }
 
-}  // namespace
-
-}  // namespace gouge::python
-
-PYBIND11_MODULE(gouge, m) {
-  using namespace gouge::python;
-  namespace continuum = gouge::continuum;
-  m.doc() = "gouge: planar shear of granular layers (DEM, continuum, the paper's laws) from Python";
-
+/// gouge.Laws: the paper's laws (Eqs. 5, 6, 8, 12) with a fit file's intervals.
+void def_laws_class(py::module_& m) {
   py::class_<Laws>(m, "Laws", "The laws of the paper: Eq. 5 (mu_*), Eq. 6 (c_N), Eq. 8 (phi_*), Eq. 12")
       .def(py::init([](double mu_qs, double mu_a, double mu_b, double phi_qs, double phi_a, double phi_b, double c_N,
                        double sbc_exponent, double critical_porosity_excess) {
@@ -421,7 +414,10 @@ PYBIND11_MODULE(gouge, m) {
           << ", critical_porosity_excess=" << l.laws.critical_porosity_excess << ")  # " << l.source;
         return s.str();
       });
+}
 
+/// gouge.Result: a result file's summary, profiles and series.
+void def_result_class(py::module_& m) {
   py::class_<Result>(m, "Result", "A result: summary attributes, profiles and series as numpy arrays")
       .def_readonly("path", &Result::path)
       .def_readonly("engine", &Result::engine)
@@ -447,7 +443,10 @@ PYBIND11_MODULE(gouge, m) {
       .def("__repr__", [](const Result& r) {
         return "<gouge.Result " + r.engine + " " + r.state + (r.path.empty() ? "" : " " + r.path) + ">";
       });
+}
 
+/// The verbs: solve, sweep, read, localization, read_fit, dem.
+void def_verbs(py::module_& m) {
   m.def("solve", &gouge::python::solve, py::arg("scene"), py::kw_only(), py::arg("model") = py::none(),
         py::arg("transient") = false, py::arg("set") = std::vector<std::string>{}, py::arg("laws") = py::none(),
         "Continuum solve of a scene (dict or TOML path), as `gouge solve`; returns a Result. "
@@ -471,8 +470,10 @@ PYBIND11_MODULE(gouge, m) {
         "A DEM run in-process (as `gouge dem`), for small layers; progress(strain, target, friction) is "
         "called at every sample and may raise to stop. engine='lammps' runs it with LAMMPS (on `ranks` MPI "
         "ranks; progress then follows the converted frames). Returns the Result read from `output`.");
+}
 
-  py::module_ laws = m.def_submodule("laws", "The paper's laws as vectorised functions of numpy arrays");
+/// gouge.laws: the paper's laws as vectorised functions of numpy arrays.
+void def_laws_module(py::module_ laws) {
   const Laws defaults;
   laws.def(
       "friction",
@@ -533,4 +534,17 @@ PYBIND11_MODULE(gouge, m) {
       },
       py::arg("inertial_number"), py::arg("laws") = defaults,
       "Barker-Gray C(I) of incompressible mu(I): ill-posed where C > 0");
+}
+
+}  // namespace
+
+}  // namespace gouge::python
+
+PYBIND11_MODULE(gouge, m) {
+  using namespace gouge::python;
+  m.doc() = "gouge: planar shear of granular layers (DEM, continuum, the paper's laws) from Python";
+  def_laws_class(m);
+  def_result_class(m);
+  def_verbs(m);
+  def_laws_module(m.def_submodule("laws", "The paper's laws as vectorised functions of numpy arrays"));
 }
