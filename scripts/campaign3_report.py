@@ -665,7 +665,7 @@ def part4_drift_text(plan, done):
             "I from the top wall's velocity and the porosity, strains 12-24 -> the last 12: " + "; ".join(parts) + ". "
             f"{faster} of {len(thick)} speed up meanwhile; "
             + (f"at mu = {', '.join(flat)} the porosity changes by less than 0.001, so there the acceleration is not "
-               "a compaction. " if flat else "") + "No explanation found."]
+               "a compaction. " if flat else "") + "Part 4c (below) follows the same drift at H = 96 from three starts."]
 
 
 def part4_speedup_text(plan, done):

@@ -74,7 +74,7 @@ def part4c_text(plan, runs, directory, rbc_runs, figure):
     rows = ["", "| start I | state (strain) | I, strains 12-24 | I, last 12 | change | middle half's I, change | "
             "middle half's porosity, 12-24 -> last 12 | expected from the RBC runs' phi(I) |",
             "|---|---|---|---|---|---|---|---|"]
-    series = {}
+    series, windows_of, porosity_z = {}, {}, []
     for i, r in sorted(done.items()):
         d = series[i] = inertial_series(r["path"])
         end = float(d["strain"][-1])
@@ -82,17 +82,24 @@ def part4c_text(plan, runs, directory, rbc_runs, figure):
         (a, ea), (b, eb) = (window_mean(d["strain"], d["inertial"], *w) for w in windows)
         (ma, _), (mb, _) = (window_mean(d["snap_strain"], d["inertial_middle"], *w) for w in windows)
         (pa, epa), (pb, epb) = (window_mean(d["snap_strain"], d["phi_middle"], *w) for w in windows)
+        windows_of[i] = (a, b)
         expected = f"{slope * np.log(mb / ma):+.4f}" if slope is not None else "no RBC runs"
+        if slope is not None:
+            porosity_z.append((pb - pa - slope * np.log(mb / ma)) / np.hypot(epa, epb))
         rows.append(f"| {plan[i]['run.initial_inertial_number']:g} | {r['state']} ({end:.0f}) | {a:.4f} +- {ea:.4f} | "
                     f"{b:.4f} +- {eb:.4f} | {100 * (b / a - 1):+.1f}% | {ma:.4f} -> {mb:.4f} "
                     f"({100 * (mb / ma - 1):+.1f}%) | {pa:.4f} -> {pb:.4f} ({pb - pa:+.4f} +- "
                     f"{np.hypot(epa, epb):.4f}) | {expected} |")
     out += rows
+    out += convergence_text(plan, windows_of)
     if slope is not None:
         out += ["", "I from the top wall's velocity; errors: the scatter of 4 blocks of 3 strains in each window. "
                 "The middle half's I from its shear rate. Expected porosity change: d phi / d ln I of part 5a's "
                 f"steady RBC runs at I = 1e-2 and 0.1 ({n_rbc} runs, seed means: {slope:.4f}) times the change of "
-                "the middle half's ln I."]
+                "the middle half's ln I. Measured minus expected, in standard errors of the measured change: "
+                + ", ".join(f"{z:+.1f}" for z in porosity_z)
+                + (": within 3 in every run, so the middle half's porosity follows the layer's own phi(I) as it "
+                   "speeds up or slows down." if max(abs(z) for z in porosity_z) < 3 else ".")]
     structure = {i: read_structure(f"{directory}/structure_scene{i}.csv") for i in done
                  if os.path.exists(f"{directory}/structure_scene{i}.csv")}
     if structure:
@@ -100,16 +107,32 @@ def part4c_text(plan, runs, directory, rbc_runs, figure):
                 "strains 12-24 against the last 12 (frames in each window; mean +- standard error of the frames):", "",
                 "| start I | frames | " + " | ".join(label for _, label in MEASURES) + " |",
                 "|---|---|" + "---|" * len(MEASURES)]
+        beyond = {}
         for i, s in sorted(structure.items()):
             end = float(s["strain"][-1])
             first, last = (s["strain"] >= 12) & (s["strain"] < 24), s["strain"] >= end - 12
             cells = []
-            for key, _ in MEASURES:
+            for key, label in MEASURES:
                 a, b = s[key][first], s[key][last]
                 err = np.hypot(np.std(a, ddof=1) / np.sqrt(len(a)), np.std(b, ddof=1) / np.sqrt(len(b)))
                 cells.append(f"{a.mean():.4f} -> {b.mean():.4f} ({b.mean() - a.mean():+.4f} +- {err:.4f})")
+                if abs(b.mean() - a.mean()) > 3 * err:
+                    beyond.setdefault(label, []).append(f"from I = {plan[i]['run.initial_inertial_number']:g} "
+                                                        f"{b.mean() - a.mean():+.4f} +- {err:.4f}")
             out.append(f"| {plan[i]['run.initial_inertial_number']:g} | {first.sum()}, {last.sum()} | "
                        + " | ".join(cells) + " |")
+        quiet = [label for _, label in MEASURES if label not in beyond]
+        out += ["", "Changes beyond 3 standard errors: "
+                + ("; ".join(f"{label}: {', '.join(v)}" for label, v in beyond.items()) if beyond else "none")
+                + ". Within 3: " + (", ".join(quiet) if quiet else "none") + " (3-6 frames a window: rough errors)."]
+        size_label = dict(MEASURES)["wall_diameter"]
+        if size_label in beyond:
+            largest = max(abs(float(v.split()[4])) for v in beyond[size_label])  # "from I = x change +- err"
+            changes = [abs(100 * (b / a - 1)) for a, b in windows_of.values()]
+            out[-1] += (f" The small grains gathering at the walls (at most {100 * largest:.1f}% in their mean "
+                        "diameter) would move the local I there by about as much (I is proportional to d at a given "
+                        f"shear rate), against changes of {min(changes):.0f}-{max(changes):.0f}% in the layer's I: "
+                        "they do not account for them. No explanation of the slow drift found.")
     figure_part4c(plan, series, structure, figure)
     return out
 
@@ -118,6 +141,24 @@ def block_means(x, values, width=4.0):
     edges = np.arange(0, x[-1] + 1e-9, width)
     centre = 0.5 * (edges[:-1] + edges[1:])
     return centre, np.array([np.mean(values[(x >= a) & (x < b)]) for a, b in zip(edges[:-1], edges[1:])])
+
+
+def convergence_text(plan, windows_of):
+    """Whether the runs from different starts approach one another: the span of their I in the
+    first window against the last, and which way each one moves."""
+    if len(windows_of) < 2:
+        return []
+    first = [a for a, _ in windows_of.values()]
+    last = [b for _, b in windows_of.values()]
+    span_first, span_last = max(first) - min(first), max(last) - min(last)
+    moves = "; ".join(f"from I = {plan[i]['run.initial_inertial_number']:g} {'rising' if b > a else 'falling'} "
+                      f"({100 * (b / a - 1):+.1f}%)" for i, (a, b) in sorted(windows_of.items()))
+    verdict = ("they approach one another, from both sides: one steady I between them, not reached in 144 strains"
+               if span_last < span_first and max(b - a for a, b in windows_of.values()) > 0 > min(
+                   b - a for a, b in windows_of.values())
+               else "they approach one another" if span_last < span_first else "they do not approach one another")
+    return ["", f"Across the {len(windows_of)} starts, I spans {span_first:.4f} at strains 12-24 and {span_last:.4f} "
+            f"in the last 12 strains: {verdict} ({moves})."]
 
 
 def figure_part4c(plan, series, structure, path):
