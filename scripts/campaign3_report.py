@@ -597,7 +597,7 @@ def main():
     out += c_n_text(cn_rows, transient_rows)
     out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
-    out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, f"{FIGURES}/tails_start.png")
+    out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, f"{FIGURES}/tails_start")
     out += [""] + part5_text(plan5a, runs5a, plan5b, runs5b, f"{FIGURES}/rbc_law.png")
     out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",

@@ -60,22 +60,42 @@ def rbc_slope(rbc_runs):
     return (p2 - p1) / np.log(I2 / I1), sum(len(v) for v in by_I.values())
 
 
-def part4c_text(plan, runs, directory, rbc_runs, figure):
+def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
+    """Part 4c's section: per thickness, I and the middle half's porosity from each start, the
+    grain structure, and a figure `figure_stem`_H<thickness>.png."""
     done = {i: r for i, r in runs.items() if r["state"] in FINISHED}
-    out = ["### Part 4c, the slow speed-up looked into (data/campaign3/tails_start; figure "
-           f"{figure})", "",
-           "Part 4's H = 96, mu = 0.32 run (L = 96, 9527 grains, seed 1) again, from three starts: "
-           + ", ".join(f"I = {plan[i]['run.initial_inertial_number']:g}" for i in range(len(plan)))
-           + f"; {len(done)} of {len(plan)} finished. The first is part 4's run itself: its series, snapshots and "
-           "profiles are part 4's bit for bit (a check: trajectory frames change nothing)."]
-    if not done:
-        return out
+    thicknesses = sorted({int(p["layer.thickness"]) for p in plan}, reverse=True)
+    out = ["### Part 4c, the slow speed-up looked into (data/campaign3/tails_start; figures "
+           + ", ".join(f"{figure_stem}_H{H}.png" for H in thicknesses) + ")", "",
+           "Part 4's H = 96, mu = 0.32 run (L = 96, seed 1) again, from three starts, and the same at H = 48: "
+           + "; ".join(f"H = {H}: I = " + ", ".join(f"{q['run.initial_inertial_number']:g}" for q in plan
+                                                   if q["layer.thickness"] == H) for H in thicknesses)
+           + f"; {len(done)} of {len(plan)} runs finished. Scene 0 is part 4's run itself: its series, snapshots "
+           "and profiles are part 4's bit for bit (a check: trajectory frames change nothing)."]
     slope, n_rbc = rbc_slope(rbc_runs)
+    for H in thicknesses:
+        group = {i: r for i, r in done.items() if plan[i]["layer.thickness"] == H}
+        if not group:
+            out += ["", f"H = {H}: not run yet."]
+            continue
+        series, windows_of, text = inertia_table(plan, group, slope, n_rbc)
+        out += ["", f"#### H = {H}"] + text
+        structure = {i: read_structure(f"{directory}/structure_scene{i}.csv") for i in group
+                     if os.path.exists(f"{directory}/structure_scene{i}.csv")}
+        if structure:
+            out += structure_table(plan, structure, windows_of)
+        figure_part4c(plan, series, structure, f"{figure_stem}_H{H}.png", H)
+    return out
+
+
+def inertia_table(plan, group, slope, n_rbc):
+    """I of the layer and of its middle half, and the middle half's porosity, strains 12-24 against
+    the last 12, one row per start; whether the starts approach one another."""
     rows = ["", "| start I | state (strain) | I, strains 12-24 | I, last 12 | change | middle half's I, change | "
             "middle half's porosity, 12-24 -> last 12 | expected from the RBC runs' phi(I) |",
             "|---|---|---|---|---|---|---|---|"]
     series, windows_of, porosity_z = {}, {}, []
-    for i, r in sorted(done.items()):
+    for i, r in sorted(group.items()):
         d = series[i] = inertial_series(r["path"])
         end = float(d["strain"][-1])
         windows = [(12, 24), (end - 12, end)]
@@ -90,50 +110,52 @@ def part4c_text(plan, runs, directory, rbc_runs, figure):
                     f"{b:.4f} +- {eb:.4f} | {100 * (b / a - 1):+.1f}% | {ma:.4f} -> {mb:.4f} "
                     f"({100 * (mb / ma - 1):+.1f}%) | {pa:.4f} -> {pb:.4f} ({pb - pa:+.4f} +- "
                     f"{np.hypot(epa, epb):.4f}) | {expected} |")
-    out += rows
-    out += convergence_text(plan, windows_of)
+    rows += convergence_text(plan, windows_of)
     if slope is not None:
-        out += ["", "I from the top wall's velocity; errors: the scatter of 4 blocks of 3 strains in each window. "
-                "The middle half's I from its shear rate. Expected porosity change: d phi / d ln I of part 5a's "
-                f"steady RBC runs at I = 1e-2 and 0.1 ({n_rbc} runs, seed means: {slope:.4f}) times the change of "
-                "the middle half's ln I. Measured minus expected, in standard errors of the measured change: "
-                + ", ".join(f"{z:+.1f}" for z in porosity_z)
-                + (": within 3 in every run, so the middle half's porosity follows the layer's own phi(I) as it "
-                   "speeds up or slows down." if max(abs(z) for z in porosity_z) < 3 else ".")]
-    structure = {i: read_structure(f"{directory}/structure_scene{i}.csv") for i in done
-                 if os.path.exists(f"{directory}/structure_scene{i}.csv")}
-    if structure:
-        out += ["", "The grain structure (scripts/structure_over_strain.py, free grains of each trajectory frame), "
-                "strains 12-24 against the last 12 (frames in each window; mean +- standard error of the frames):", "",
-                "| start I | frames | " + " | ".join(label for _, label in MEASURES) + " |",
-                "|---|---|" + "---|" * len(MEASURES)]
-        beyond = {}
-        for i, s in sorted(structure.items()):
-            end = float(s["strain"][-1])
-            first, last = (s["strain"] >= 12) & (s["strain"] < 24), s["strain"] >= end - 12
-            cells = []
-            for key, label in MEASURES:
-                a, b = s[key][first], s[key][last]
-                err = np.hypot(np.std(a, ddof=1) / np.sqrt(len(a)), np.std(b, ddof=1) / np.sqrt(len(b)))
-                cells.append(f"{a.mean():.4f} -> {b.mean():.4f} ({b.mean() - a.mean():+.4f} +- {err:.4f})")
-                if abs(b.mean() - a.mean()) > 3 * err:
-                    beyond.setdefault(label, []).append(f"from I = {plan[i]['run.initial_inertial_number']:g} "
-                                                        f"{b.mean() - a.mean():+.4f} +- {err:.4f}")
-            out.append(f"| {plan[i]['run.initial_inertial_number']:g} | {first.sum()}, {last.sum()} | "
-                       + " | ".join(cells) + " |")
-        quiet = [label for _, label in MEASURES if label not in beyond]
-        out += ["", "Changes beyond 3 standard errors: "
-                + ("; ".join(f"{label}: {', '.join(v)}" for label, v in beyond.items()) if beyond else "none")
-                + ". Within 3: " + (", ".join(quiet) if quiet else "none") + " (3-6 frames a window: rough errors)."]
-        size_label = dict(MEASURES)["wall_diameter"]
-        if size_label in beyond:
-            largest = max(abs(float(v.split()[4])) for v in beyond[size_label])  # "from I = x change +- err"
-            changes = [abs(100 * (b / a - 1)) for a, b in windows_of.values()]
-            out[-1] += (f" The small grains gathering at the walls (at most {100 * largest:.1f}% in their mean "
-                        "diameter) would move the local I there by about as much (I is proportional to d at a given "
-                        f"shear rate), against changes of {min(changes):.0f}-{max(changes):.0f}% in the layer's I: "
-                        "they do not account for them. No explanation of the slow drift found.")
-    figure_part4c(plan, series, structure, figure)
+        rows += ["", "I from the top wall's velocity; errors: the scatter of 4 blocks of 3 strains in each window. "
+                 "The middle half's I from its shear rate. Expected porosity change: d phi / d ln I of part 5a's "
+                 f"steady RBC runs at I = 1e-2 and 0.1 ({n_rbc} runs, seed means: {slope:.4f}) times the change of "
+                 "the middle half's ln I. Measured minus expected, in standard errors of the measured change: "
+                 + ", ".join(f"{z:+.1f}" for z in porosity_z)
+                 + (": within 3 in every run, so the middle half's porosity follows the layer's own phi(I) as it "
+                    "speeds up or slows down." if max(abs(z) for z in porosity_z) < 3 else ".")]
+    return series, windows_of, rows
+
+
+def structure_table(plan, structure, windows_of):
+    """The structure measures, strains 12-24 against the last 12, and which moved beyond 3 errors."""
+    out = ["", "The grain structure (scripts/structure_over_strain.py, free grains of each trajectory frame), "
+           "strains 12-24 against the last 12 (frames in each window; mean +- standard error of the frames):", "",
+           "| start I | frames | " + " | ".join(label for _, label in MEASURES) + " |",
+           "|---|---|" + "---|" * len(MEASURES)]
+    beyond = {}
+    for i, s in sorted(structure.items()):
+        end = float(s["strain"][-1])
+        first, last = (s["strain"] >= 12) & (s["strain"] < 24), s["strain"] >= end - 12
+        cells = []
+        for key, label in MEASURES:
+            a, b = s[key][first], s[key][last]
+            change = b.mean() - a.mean()
+            err = np.hypot(np.std(a, ddof=1) / np.sqrt(len(a)), np.std(b, ddof=1) / np.sqrt(len(b)))
+            cells.append(f"{a.mean():.4f} -> {b.mean():.4f} ({change:+.4f} +- {err:.4f})")
+            if abs(change) > 3 * err:
+                beyond.setdefault(key, []).append((plan[i]["run.initial_inertial_number"], change, err))
+        out.append(f"| {plan[i]['run.initial_inertial_number']:g} | {first.sum()}, {last.sum()} | "
+                   + " | ".join(cells) + " |")
+    labels = dict(MEASURES)
+    quiet = [label for key, label in MEASURES if key not in beyond]
+    out += ["", "Changes beyond 3 standard errors: "
+            + ("; ".join(f"{labels[key]}: " + ", ".join(f"from I = {start:g} {c:+.4f} +- {e:.4f}" for start, c, e in v)
+                         for key, v in beyond.items()) if beyond else "none")
+            + ". Within 3: " + (", ".join(quiet) if quiet else "none") + " (3-6 frames a window: rough errors)."]
+    if "wall_diameter" in beyond:
+        largest = max(abs(c) for _, c, _ in beyond["wall_diameter"])
+        changes = [abs(100 * (b / a - 1)) for a, b in windows_of.values()]
+        out[-1] += (f" The small grains gathering at the walls (at most {100 * largest:.1f}% in their mean "
+                    "diameter) would move the local I there by about as much (I is proportional to d at a given "
+                    f"shear rate), against changes of {min(changes):.0f}-{max(changes):.0f}% in the layer's I: "
+                    "they do not account for them.")
+    out[-1] += " No explanation of the slow drift found."
     return out
 
 
@@ -161,7 +183,7 @@ def convergence_text(plan, windows_of):
             f"in the last 12 strains: {verdict} ({moves})."]
 
 
-def figure_part4c(plan, series, structure, path):
+def figure_part4c(plan, series, structure, path, thickness):
     """(a) I of the layer (top wall, solid) and of its middle half (dashed), (b) the middle half's
     porosity, (c) the hexatic order, (d) the size ratio at the walls, each against strain."""
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
@@ -179,7 +201,7 @@ def figure_part4c(plan, series, structure, path):
         ax_psi.plot(s["strain"], s["psi6"], ".-", ms=3, lw=0.7, color=colours.get(i), label=label)
         ax_d.plot(s["strain"], s["wall_diameter"], ".-", ms=3, lw=0.7, color=colours.get(i), label=label)
     ax_i.set_ylabel("I, means of 4 strains")
-    ax_i.set_title("H = 96, L = 96, mu = 0.32, N = 1e-3")
+    ax_i.set_title(f"H = {thickness}, L = 96, mu = 0.32, N = 1e-3")
     ax_phi.set_ylabel("porosity of the middle half, means of 4 strains")
     ax_psi.set_ylabel("mean modulus of psi_6 (free grains)")
     ax_d.set_ylabel("mean diameter within 4 d of the walls / middle half's")
