@@ -80,11 +80,43 @@ def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
             continue
         series, windows_of, text = inertia_table(plan, group, slope, n_rbc)
         out += ["", f"#### H = {H}"] + text
+        out += first_pass_text(plan, [i for i, q in enumerate(plan) if q["layer.thickness"] == H], directory)
         structure = {i: read_structure(f"{directory}/structure_scene{i}.csv") for i in group
                      if os.path.exists(f"{directory}/structure_scene{i}.csv")}
         if structure:
             out += structure_table(plan, structure, windows_of)
         figure_part4c(plan, series, structure, f"{figure_stem}_H{H}.png", H)
+    return out
+
+
+def first_pass_text(plan, group, directory):
+    """The runs' first pass, kept in `directory`/until_steady: each run until the steady-state test
+    said steady (or its cap), as every other campaign run, before it went on to its full strain."""
+    first = {}
+    for i in sorted(group):
+        path = f"{directory}/until_steady/scene{i}.h5"
+        if os.path.exists(path):
+            with h5py.File(path, "r") as f:
+                a = f["summary"].attrs
+                state = a["state"].decode() if isinstance(a["state"], bytes) else str(a["state"])
+                first[i] = (state, float(a["strain"]), float(a["inertial_number"]),
+                            float(a.get("inertial_number_err", np.nan)))
+    if not first:
+        return []
+    out = ["", "First pass (kept in until_steady/): each run until the steady-state test said steady or its cap, "
+           "as every other campaign run, before it went on to the full strain:", "",
+           "| start I | state (strain) | I | error |", "|---|---|---|---|"]
+    for i, (state, strain, inertial, err) in first.items():
+        out.append(f"| {plan[i]['run.initial_inertial_number']:g} | {state} ({strain:.0f}) | {inertial:.4f} | "
+                   f"{err:.4f} |")
+    steady = [(plan[i]["run.initial_inertial_number"], v[2], v[3]) for i, v in first.items() if v[0] == "steady"]
+    if len(steady) >= 2:
+        (s1, a, ea), (s2, b, eb) = min(steady, key=lambda x: x[1]), max(steady, key=lambda x: x[1])
+        z = (b - a) / np.hypot(ea, eb)
+        out += ["", f"Two starts judged steady at I = {a:.4f} (from {s1:g}) and {b:.4f} (from {s2:g}), "
+                f"{100 * (b / a - 1):.0f}% apart ({z:.1f} combined standard errors): "
+                + ("a verdict of steady does not rule out a slow approach of this kind; what a run reports still "
+                   "carries its start." if z > 3 else "within their errors.")]
     return out
 
 
@@ -102,7 +134,7 @@ def inertia_table(plan, group, slope, n_rbc):
         (a, ea), (b, eb) = (window_mean(d["strain"], d["inertial"], *w) for w in windows)
         (ma, _), (mb, _) = (window_mean(d["snap_strain"], d["inertial_middle"], *w) for w in windows)
         (pa, epa), (pb, epb) = (window_mean(d["snap_strain"], d["phi_middle"], *w) for w in windows)
-        windows_of[i] = (a, b)
+        windows_of[i] = (a, b, end)
         expected = f"{slope * np.log(mb / ma):+.4f}" if slope is not None else "no RBC runs"
         if slope is not None:
             porosity_z.append((pb - pa - slope * np.log(mb / ma)) / np.hypot(epa, epb))
@@ -150,7 +182,7 @@ def structure_table(plan, structure, windows_of):
             + ". Within 3: " + (", ".join(quiet) if quiet else "none") + " (3-6 frames a window: rough errors)."]
     if "wall_diameter" in beyond:
         largest = max(abs(c) for _, c, _ in beyond["wall_diameter"])
-        changes = [abs(100 * (b / a - 1)) for a, b in windows_of.values()]
+        changes = [abs(100 * (w[1] / w[0] - 1)) for w in windows_of.values()]
         out[-1] += (f" The small grains gathering at the walls (at most {100 * largest:.1f}% in their mean "
                     "diameter) would move the local I there by about as much (I is proportional to d at a given "
                     f"shear rate), against changes of {min(changes):.0f}-{max(changes):.0f}% in the layer's I: "
@@ -168,16 +200,18 @@ def block_means(x, values, width=4.0):
 def convergence_text(plan, windows_of):
     """Whether the runs from different starts approach one another: the span of their I in the
     first window against the last, and which way each one moves."""
+    # Only runs whose two windows do not overlap (a run judged steady at 24 strains has one window).
+    windows_of = {i: w for i, w in windows_of.items() if w[2] >= 36}
     if len(windows_of) < 2:
         return []
-    first = [a for a, _ in windows_of.values()]
-    last = [b for _, b in windows_of.values()]
+    first = [w[0] for w in windows_of.values()]
+    last = [w[1] for w in windows_of.values()]
     span_first, span_last = max(first) - min(first), max(last) - min(last)
     moves = "; ".join(f"from I = {plan[i]['run.initial_inertial_number']:g} {'rising' if b > a else 'falling'} "
-                      f"({100 * (b / a - 1):+.1f}%)" for i, (a, b) in sorted(windows_of.items()))
+                      f"({100 * (b / a - 1):+.1f}%)" for i, (a, b, _) in sorted(windows_of.items()))
     verdict = ("they approach one another, from both sides: one steady I between them, not reached in 144 strains"
-               if span_last < span_first and max(b - a for a, b in windows_of.values()) > 0 > min(
-                   b - a for a, b in windows_of.values())
+               if span_last < span_first and max(w[1] - w[0] for w in windows_of.values()) > 0 > min(
+                   w[1] - w[0] for w in windows_of.values())
                else "they approach one another" if span_last < span_first else "they do not approach one another")
     return ["", f"Across the {len(windows_of)} starts, I spans {span_first:.4f} at strains 12-24 and {span_last:.4f} "
             f"in the last 12 strains: {verdict} ({moves})."]
@@ -207,7 +241,8 @@ def figure_part4c(plan, series, structure, path, thickness):
     ax_d.set_ylabel("mean diameter within 4 d of the walls / middle half's")
     for ax in axes.flat:
         ax.set_xlabel("shear strain")
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
