@@ -28,7 +28,7 @@ import h5py  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from campaign3_rbc_law import part5_text, run_gouge_fit  # noqa: E402
-from campaign3_tails_start import part4c_text  # noqa: E402
+from campaign3_tails_start import part4c_text, start_dependence  # noqa: E402
 from doc_section import replace_section  # noqa: E402
 from sbc_campaign import PAPER_CN, PAPER_EQ5, fit_c_n, load, planned, scene_number  # noqa: E402
 
@@ -493,7 +493,23 @@ def part1_text(p1, diffs):
     return out
 
 
-def c_n_text(cn_rows, transient_rows):
+def start_caveat(sbc, plan4c, runs4c):
+    """What part 4c says of the SBC runs behind c_N: how much of a start is left after 144 strains."""
+    spread = start_dependence(plan4c, runs4c, 96)
+    if spread is None:
+        return []
+    span, mean, n, strain = spread
+    strains = [r["strain"] for r in sbc]
+    return ["", f"How far these SBC runs have forgotten their start: part 4c ran one of these scenes (H = 96, mu = "
+            f"0.32, N = 1e-3, at L = 96) from {n} starts; after {strain:.0f} strains their I still spans "
+            f"{100 * span:.0f}% of its mean ({mean:.4f}; part 4c below). The steady SBC runs "
+            f"above started at the same-N RBC runs' I and stopped when the test said steady, after "
+            f"{min(strains):.0f}-{max(strains):.0f} strains: a ratio I_SBC / I_RBC - 1 within about +-{50 * span:.0f}% "
+            "may be their start's, not Eq. 6's, and the signs above are decided only against the stated errors, not "
+            "against this."]
+
+
+def c_n_text(cn_rows, transient_rows, caveat=()):
     """The c_N section: per-N fits, the model-free ratios, the transient runs."""
     out = ["", "### c_N per N against the same-N RBC law (figure docs/figures/campaign3/c_N_per_N.png)", "",
            f"Eq. 6 as gouge fits it, I = I0(mu) (1 + c_N N^{SBC_EXPONENT} / (mu - mu_qs(N))), I0 the inverse of "
@@ -519,7 +535,7 @@ def c_n_text(cn_rows, transient_rows):
     out += ["", f"Paper: c_N = {PAPER_CN[0]} ± {PAPER_CN[1]}, one value for every N. The earlier SBC runs at "
             "H = 96 (data/sbc_H96, one seed each, the earlier preparation) are not used: 19 of their 20 are "
             "transient by the steady-state test."]
-    return out
+    return out + list(caveat)
 
 
 def fig4_text(h96, h48, runs3, plan3b, runs3b):
@@ -594,7 +610,7 @@ def main():
     out += ["", "### Eq. 8 at equal N (part 1; figure docs/figures/campaign3/eq8_equal_N.png)", "",
             "The porosity of the same runs (the layer's, walls excluded), fitted the same way:", ""]
     out += part1_text(p8, matched_differences(p8))
-    out += c_n_text(cn_rows, transient_rows)
+    out += c_n_text(cn_rows, transient_rows, start_caveat(sbc, plan4c, runs4c))
     out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
     out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, f"{FIGURES}/tails_start")

@@ -60,6 +60,22 @@ def rbc_slope(rbc_runs):
     return (p2 - p1) / np.log(I2 / I1), sum(len(v) for v in by_I.values())
 
 
+def start_dependence(plan, runs, thickness):
+    """The spread of I over the starts at one thickness, in the last 12 strains of runs that went
+    at least 36 strains: (span / mean, mean, runs, shortest strain), or None below two such runs."""
+    last = []
+    for i, r in runs.items():
+        if r["state"] in FINISHED and plan[i]["layer.thickness"] == thickness:
+            d = inertial_series(r["path"])
+            end = float(d["strain"][-1])
+            if end >= 36:
+                last.append((window_mean(d["strain"], d["inertial"], end - 12, end)[0], end))
+    if len(last) < 2:
+        return None
+    values = [v for v, _ in last]
+    return (max(values) - min(values)) / np.mean(values), float(np.mean(values)), len(last), min(e for _, e in last)
+
+
 def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
     """Part 4c's section: per thickness, I and the middle half's porosity from each start, the
     grain structure, and a figure `figure_stem`_H<thickness>.png."""
