@@ -28,6 +28,7 @@ import h5py  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from campaign3_rbc_law import part5_text, run_gouge_fit  # noqa: E402
+from campaign3_bracket import part2c_text  # noqa: E402
 from campaign3_tails_start import part4c_text, start_dependence  # noqa: E402
 from doc_section import replace_section  # noqa: E402
 from sbc_campaign import PAPER_CN, PAPER_EQ5, fit_c_n, load, planned, scene_number  # noqa: E402
@@ -37,6 +38,7 @@ PART1 = "data/campaign3/rbc_equal_N"
 PART2 = "data/campaign3/sbc_small_N"
 PART2B = "data/campaign3/sbc_high_N"
 PART2_REST = "data/campaign3/sbc_small_N_rest"
+PART2C = "data/campaign3/sbc_bracket"
 PART3 = "data/campaign3/yield_H96"
 PART3B = "data/campaign3/yield_H96_fast"
 PART4 = "data/campaign3/tails"  # its sweep file: tails_flowing.toml
@@ -493,6 +495,14 @@ def part1_text(p1, diffs):
     return out
 
 
+def rbc_inertial_at(p1, refits):
+    """I of the same-N RBC law at a stress ratio, best and 95% over the refits: f(mu, N)."""
+    def at(mu, N):
+        draws = [eq5_inverse(mu, same_n_law(q, p1, N)) for q in refits]
+        return eq5_inverse(mu, same_n_law(p1["params"], p1, N)), np.nanpercentile(draws, [2.5, 97.5])
+    return at
+
+
 def start_caveat(sbc, plan4c, runs4c):
     """What part 4c says of the SBC runs behind c_N: how much of a start is left after 144 strains."""
     spread = start_dependence(plan4c, runs4c, 96)
@@ -582,6 +592,7 @@ def main():
     plan3b, runs3b = load_part(PART3B)
     plan4, runs4 = load_part(PART4, "data/campaign3/tails_flowing.toml")
     plan4c, runs4c = load_part(PART4C)
+    plan2c, runs2c = load_part(PART2C)
     plan5a, runs5a = load_part(PART5A)
     plan5b, runs5b = load_part(PART5B)
     p1 = part1(runs1, plan1)
@@ -611,6 +622,7 @@ def main():
             "The porosity of the same runs (the layer's, walls excluded), fitted the same way:", ""]
     out += part1_text(p8, matched_differences(p8))
     out += c_n_text(cn_rows, transient_rows, start_caveat(sbc, plan4c, runs4c))
+    out += [""] + part2c_text(plan2c, runs2c, list(runs2b.values()), rbc_inertial_at(p1, refits))
     out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
     out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, f"{FIGURES}/tails_start")
@@ -620,6 +632,7 @@ def main():
             "|---|---|---|---|"]
     for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("2. SBC at small N", plan2, runs2),
                              ("2, from rest", plan2r, runs2r), ("2b. SBC at the larger N", plan2b, runs2b),
+                             ("2c. SBC at N = 1e-3 from below and above", plan2c, runs2c),
                              ("3. Fig. 4 at H = 96", plan3, runs3), ("3b. Fig. 4 from a flowing start", plan3b, runs3b),
                              ("4. tails at H = 192 and 96, started flowing", plan4, runs4),
                              ("4c. the slow speed-up from three starts", plan4c, runs4c),
@@ -634,6 +647,8 @@ def main():
         ("Part 2, SBC at small N", plan2, runs2, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
         ("Part 2, from rest", plan2r, runs2r, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
         ("Part 2b, SBC at the larger N", plan2b, runs2b, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
+        ("Part 2c, SBC at N = 1e-3 from below and above", plan2c, runs2c,
+         ["loading.stress_ratio", "run.initial_inertial_number"]),
         ("Part 3, Fig. 4 at H = 96 from rest", plan3, runs3, ["loading.stress_ratio", "run.seed"]),
         ("Part 3b, Fig. 4 from I = 1e-2", plan3b, runs3b, ["loading.stress_ratio", "run.seed"]),
         ("Part 4, tails, started flowing", plan4, runs4, ["layer.thickness", "loading.stress_ratio", "run.seed"]),
