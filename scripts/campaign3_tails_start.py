@@ -9,6 +9,9 @@ import os
 import h5py
 import matplotlib.pyplot as plt
 import numpy as np
+from scipy.optimize import least_squares
+
+from campaign3_rbc_law import fitted_laws, law_fits
 
 FINISHED = ("steady", "transient", "stopped")
 WINDOW = 12.0  # strains per window, as part 4's drift figures
@@ -76,6 +79,68 @@ def start_dependence(plan, runs, thickness):
     return (max(values) - min(values)) / np.mean(values), float(np.mean(values)), len(last), min(e for _, e in last)
 
 
+def relaxation_fit(series, start=12.0, width=4.0):
+    """One steady I and one relaxation strain for every start: I(g) = I_inf + A_k exp(-(g - start) /
+    g_r) fitted by least squares to each run's means over `width` strains from `start` on.
+    (I_inf, its error, g_r, its error, rms residual, points); errors from the Jacobian, scaled by
+    the residual variance (the block means are correlated: a rough guide)."""
+    data = []
+    for d in series.values():
+        edges = np.arange(start, d["strain"][-1] + 1e-9, width)
+        centre = 0.5 * (edges[:-1] + edges[1:])
+        data.append((centre, np.array([np.mean(d["inertial"][(d["strain"] >= a) & (d["strain"] < b)])
+                                       for a, b in zip(edges[:-1], edges[1:])])))
+    guess = float(np.mean([y[-1] for _, y in data]))
+
+    def residual(p):
+        return np.concatenate([p[0] + p[2 + k] * np.exp(-(x - start) / p[1]) - y for k, (x, y) in enumerate(data)])
+
+    fit = least_squares(residual, [guess, 50.0] + [y[0] - guess for _, y in data])
+    dof = len(fit.fun) - len(fit.x)
+    cov = np.linalg.inv(fit.jac.T @ fit.jac) * np.sum(fit.fun**2) / dof
+    return (fit.x[0], np.sqrt(cov[0, 0]), fit.x[1], np.sqrt(cov[1, 1]), float(np.sqrt(np.mean(fit.fun**2))),
+            len(fit.fun), dict(zip(series, fit.x[2:])))
+
+
+def momentum_diffusion_strain(thickness, inertial, porosity, a, b):
+    """Shear strain over which a layer under constant shear stress relaxes to its steady flow, if
+    only momentum diffusion with the local law sets it: the slowest mode of rho (1 - phi) dv/dt =
+    d tau / dy with tau = N mu(I) (no slip at the bottom, tau fixed at the top) decays in
+    t_r = 4 H^2 rho (1 - phi) / (pi^2 mu'(I) d sqrt(rho N)); times the shear rate I sqrt(N / rho) / d:
+    g_r = (4 / pi^2) (1 - phi) (H / d)^2 I / mu'(I), independent of N; mu'(I) = a b I^(b - 1) (Eq. 5)."""
+    slope = a * b * inertial ** (b - 1)
+    return 4 / np.pi**2 * (1 - porosity) * thickness**2 * inertial / slope, slope
+
+
+def relaxation_text(H, series, law):
+    """The fitted relaxation against momentum diffusion's estimate."""
+    if len(series) < 2:
+        return []
+    I_inf, I_err, g_r, g_err, rms, points, _ = relaxation_fit(series)
+    out = ["", f"Fitted over the {len(series)} starts at once (one steady I and one relaxation strain g_r, each start "
+           "its own amplitude: I = I_inf + A_k exp(-(strain - 12) / g_r), means of 4 strains from strain 12 on, "
+           f"{points} points): I_inf = {I_inf:.4f} +- {I_err:.4f}, g_r = {g_r:.0f} +- {g_err:.0f} strains (rms "
+           f"residual {rms:.4f} in I; errors from the fit's Jacobian, a rough guide: the means are correlated)."]
+    if law is not None:
+        phi = float(np.mean([d["phi_middle"][d["snap_strain"] >= d["strain"][-1] - 12].mean() for d in series.values()]))
+        predicted, slope = momentum_diffusion_strain(H, I_inf, phi, law[0], law[1])
+        out[-1] += (f" Momentum diffusion alone predicts g_r = (4/pi^2) (1 - phi) (H/d)^2 I / mu'(I) = {predicted:.0f} "
+                    f"strains (at I_inf, phi = {phi:.4f} of the middle halves' last 12 strains, mu'(I) = {slope:.3f} "
+                    f"from Eq. 5 as fitted over part 5a's I >= 1e-3 runs: a = {law[0]:.4f}, b = {law[1]:.4f}): "
+                    f"the fitted g_r is {g_r / predicted:.2f} times this.")
+    return out
+
+
+def rbc_law_slope_parameters(rbc_runs):
+    """(a, b) of Eq. 5 fitted by `gouge fit` over part 5a's steady L = 48 runs at I >= 1e-3, or None."""
+    for label, _, fit in law_fits(list(rbc_runs.values())):
+        if label == "I >= 1e-3":
+            laws = fitted_laws(fit)
+            if "mu_a" in laws and "mu_b" in laws:
+                return laws["mu_a"][0], laws["mu_b"][0]
+    return None
+
+
 def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
     """Part 4c's section: per thickness, I and the middle half's porosity from each start, the
     grain structure, and a figure `figure_stem`_H<thickness>.png."""
@@ -89,19 +154,31 @@ def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
            + f"; {len(done)} of {len(plan)} runs finished. Scene 0 is part 4's run itself: its series, snapshots "
            "and profiles are part 4's bit for bit (a check: trajectory frames change nothing)."]
     slope, n_rbc = rbc_slope(rbc_runs)
+    law = rbc_law_slope_parameters(rbc_runs)
+    fitted = {}
     for H in thicknesses:
         group = {i: r for i, r in done.items() if plan[i]["layer.thickness"] == H}
         if not group:
             out += ["", f"H = {H}: not run yet."]
             continue
         series, windows_of, text = inertia_table(plan, group, slope, n_rbc)
-        out += ["", f"#### H = {H}"] + text
+        out += ["", f"#### H = {H}"] + text + relaxation_text(H, series, law)
+        if len(series) >= 2:
+            fitted[H] = relaxation_fit(series)[2:4]
         out += first_pass_text(plan, [i for i, q in enumerate(plan) if q["layer.thickness"] == H], directory)
         structure = {i: read_structure(f"{directory}/structure_scene{i}.csv") for i in group
                      if os.path.exists(f"{directory}/structure_scene{i}.csv")}
         if structure:
             out += structure_table(plan, structure, windows_of)
         figure_part4c(plan, series, structure, f"{figure_stem}_H{H}.png", H)
+    if len(fitted) >= 2:
+        (H1, (g1, e1)), (H2, (g2, e2)) = sorted(fitted.items(), reverse=True)[:2]
+        ratio = g1 / g2
+        out += ["", f"The relaxation strain grows with the thickness: g_r(H = {H1}) / g_r(H = {H2}) = {ratio:.2f} +- "
+                f"{ratio * np.hypot(e1 / g1, e2 / g2):.2f}, against (H1/H2)^2 = {(H1 / H2) ** 2:.0f} from momentum "
+                "diffusion (at equal I and mu'; the I_inf differ a little). A constant-stress run needs several g_r "
+                f"to forget its start; by the same scaling H = {2 * H1}'s g_r at this mu would be ~{4 * g1:.0f} "
+                "strains (an extrapolation, not measured)."]
     return out
 
 
@@ -203,7 +280,6 @@ def structure_table(plan, structure, windows_of):
                     "diameter) would move the local I there by about as much (I is proportional to d at a given "
                     f"shear rate), against changes of {min(changes):.0f}-{max(changes):.0f}% in the layer's I: "
                     "they do not account for them.")
-    out[-1] += " No explanation of the slow drift found."
     return out
 
 
@@ -239,6 +315,7 @@ def figure_part4c(plan, series, structure, path, thickness):
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
     (ax_i, ax_phi), (ax_psi, ax_d) = axes
     colours = {}
+    relaxation = relaxation_fit(series) if len(series) >= 2 else None
     for i, d in sorted(series.items()):
         label = f"start I = {plan[i]['run.initial_inertial_number']:g}"
         line, = ax_i.plot(*block_means(d["strain"], d["inertial"]), "o-", ms=3, label=label + ", layer (top wall)")
@@ -246,12 +323,17 @@ def figure_part4c(plan, series, structure, path, thickness):
         ax_i.plot(*block_means(d["snap_strain"], d["inertial_middle"]), "s--", ms=3, color=colours[i],
                   label=label + ", middle half")
         ax_phi.plot(*block_means(d["snap_strain"], d["phi_middle"]), "o-", ms=3, color=colours[i], label=label)
+        if relaxation:
+            g = np.linspace(12, d["strain"][-1], 100)
+            ax_i.plot(g, relaxation[0] + relaxation[6][i] * np.exp(-(g - 12) / relaxation[2]), "k-", lw=0.8,
+                      label="fit: one I_inf, one g_r" if i == min(series) else None)
     for i, s in sorted(structure.items()):
         label = f"start I = {plan[i]['run.initial_inertial_number']:g}"
         ax_psi.plot(s["strain"], s["psi6"], ".-", ms=3, lw=0.7, color=colours.get(i), label=label)
         ax_d.plot(s["strain"], s["wall_diameter"], ".-", ms=3, lw=0.7, color=colours.get(i), label=label)
     ax_i.set_ylabel("I, means of 4 strains")
-    ax_i.set_title(f"H = {thickness}, L = 96, mu = 0.32, N = 1e-3")
+    ax_i.set_title(f"H = {thickness}, L = 96, mu = 0.32, N = 1e-3"
+                   + (f": g_r = {relaxation[2]:.0f} strains" if relaxation else ""))
     ax_phi.set_ylabel("porosity of the middle half, means of 4 strains")
     ax_psi.set_ylabel("mean modulus of psi_6 (free grains)")
     ax_d.set_ylabel("mean diameter within 4 d of the walls / middle half's")
