@@ -1,5 +1,6 @@
 // IDA transients: long-time limit equals the KINSOL steady state, independence of t_g,
-// linear stability of g = 0, flow cessation, and localization with a non-monotonic law.
+// linear stability of g = 0, flow cessation, the constant-stress approach at momentum diffusion's rate,
+// and localization with a non-monotonic law.
 #include "continuum/transient_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -105,6 +106,54 @@ TEST(TransientSolver, StressBelowYieldComesToRest) {
   const TransientResult r = solve_transient(c, spec, o);
   EXPECT_EQ(r.state, TransientState::stopped) << r.message;
   EXPECT_LT(std::abs(r.top_velocity_x.back()), 1e-9 * std::sqrt(c.normal_stress / units::grain_density));
+}
+
+TEST(TransientSolver, ConstantStressApproachDecaysOverTheMomentumDiffusionStrain) {
+  // Under a constant shear stress the local law's layer reaches its steady flow through the
+  // slowest mode of rho (1 - phi) dv/dt = d tau / dy, tau = N mu(I): v = 0 at the bottom, tau
+  // fixed at the top, so sin(pi y / 2H), decaying in t_r = 4 H^2 rho (1 - phi) / (pi^2 mu'(I) d
+  // sqrt(rho N)). In shear strain (times I sqrt(N / rho) / d) that is
+  // g_r = (4 / pi^2) (1 - phi) (H / d)^2 I / mu'(I), whatever N: the DEM's slow drift at constant
+  // stress (docs/validation.md, part 4c) is measured against it.
+  for (double H : {24.0, 48.0}) {
+    Column c = column(64, H);
+    c.kind = ModelKind::local;
+    const double mu = 0.32;
+    const double I = inertial_number_for(c.law.friction, mu);
+    const double slope = c.law.friction.a * c.law.friction.b * std::pow(I, c.law.friction.b - 1);
+    const double phi = c.law.dilatancy.phi_qs;  // the initial porosity, fixed without dilatancy
+    const double expected = 4 / (units::pi * units::pi) * (1 - phi) * H * H * I / slope;
+    TransientOptions o;
+    o.drive = Drive::stress;
+    o.shear_stress = mu * c.normal_stress;
+    o.initial_fluidity = 1e-3;
+    o.dilatancy = false;
+    o.wall_mass = 0.0;  // the mode above has no wall of its own
+    o.outputs_per_decade = 200;
+    ModelSpec spec;
+    // The fluidity's own relaxation lags the law by ~10 t_g (the local source's slope at this mu):
+    // 0.5 strain at t_g = 1 inertial time, here made 100 times shorter so that only momentum is left.
+    spec.fluidity_time = 0.01;
+    const TransientResult r = solve_transient(c, spec, o);
+    ASSERT_EQ(r.state, TransientState::steady) << r.message;
+    // The late approach: log |V - V_end| / V_end against strain, between 1e-2 (the mode is
+    // linear to 1%) and 1e-5 (well above IDA's tolerance 1e-6 and the steadiness threshold).
+    const double V_end = r.top_velocity_x.back();
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < r.strain.size(); ++k) {
+      const double deviation = std::abs(r.top_velocity_x[k] - V_end) / V_end;
+      if (deviation > 1e-2 || deviation < 1e-5) continue;
+      const double x = r.strain[k], y = std::log(deviation);
+      sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+    }
+    ASSERT_GE(n, 10) << "too few outputs in the late approach";
+    const double rate = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    // The next mode decays 9x faster, the grid's 64 cells move the slowest mode by ~5e-5, the
+    // fluidity's lag is ~0.005 strain (0.1% at H = 24) and mu(I) is linear to ~1% over the
+    // window's deviations: 2% (measured: -0.9% at H = 24, -0.3% at H = 48).
+    EXPECT_NEAR(-1 / rate / expected, 1.0, 0.02) << "H = " << H << ": expected " << expected << " strains";
+  }
 }
 
 TEST(TransientSolver, ReportsIdaCounters) {
