@@ -112,6 +112,25 @@ def momentum_diffusion_strain(thickness, inertial, porosity, a, b):
     return 4 / np.pi**2 * (1 - porosity) * thickness**2 * inertial / slope, slope
 
 
+def continuum_relaxation(thickness, mu, normal_stress, law):
+    """gouge's continuum on the same scene (local Eq. 5 with `law` = (mu_qs, a, b), SBC, IDA from
+    rest with inertia and dilatancy): the relaxation strain of its late approach, from the slope of
+    log |V - V_end| / V_end against strain where that lies in [1e-5, 1e-2]; None if it did not
+    settle."""
+    import gouge  # the Python module of this build (PYTHONPATH=build/python)
+
+    scene = {"layer": {"thickness": thickness},
+             "loading": {"mode": "stress", "stress_ratio": mu, "normal_stress": normal_stress},
+             "laws": {"mu_qs": law[0], "mu_a": law[1], "mu_b": law[2]}}
+    r = gouge.solve(scene, model="local", transient=True)
+    strain, V = np.asarray(r.series["strain"]), np.asarray(r.series["top_velocity_x"])
+    deviation = np.abs(V - V[-1]) / V[-1]
+    late = (deviation < 1e-2) & (deviation > 1e-5)
+    if r.state != "steady" or late.sum() < 5:
+        return None
+    return -1 / np.polyfit(strain[late], np.log(deviation[late]), 1)[0], r.inertial_number
+
+
 def relaxation_text(H, series, law):
     """The fitted relaxation against momentum diffusion's estimate."""
     if len(series) < 2:
@@ -124,20 +143,26 @@ def relaxation_text(H, series, law):
     if law is not None:
         phi = float(np.mean([d["phi_middle"][d["snap_strain"] >= d["strain"][-1] - 12].mean() for d in series.values()]))
         predicted, slope = momentum_diffusion_strain(H, I_inf, phi, law[0], law[1])
+        continuum_law = (law[2], law[0], law[1])  # (mu_qs, a, b)
         out[-1] += (f" Momentum diffusion alone predicts g_r = (4/pi^2) (1 - phi) (H/d)^2 I / mu'(I) = {predicted:.0f} "
                     f"strains (at I_inf, phi = {phi:.4f} of the middle halves' last 12 strains, mu'(I) = {slope:.3f} "
                     f"from Eq. 5 as fitted over part 5a's I >= 1e-3 runs: a = {law[0]:.4f}, b = {law[1]:.4f}): "
                     f"the fitted g_r is {g_r / predicted:.2f} times this.")
+        continuum = continuum_relaxation(H, 0.32, 1e-3, continuum_law)
+        if continuum:
+            out[-1] += (f" gouge's continuum on this scene (`gouge solve --transient`, the local law with the same "
+                        f"Eq. 5, from rest): g_r = {continuum[0]:.0f} strains at its steady I = {continuum[1]:.4f}.")
     return out
 
 
 def rbc_law_slope_parameters(rbc_runs):
-    """(a, b) of Eq. 5 fitted by `gouge fit` over part 5a's steady L = 48 runs at I >= 1e-3, or None."""
+    """(a, b, mu_qs) of Eq. 5 fitted by `gouge fit` over part 5a's steady L = 48 runs at I >= 1e-3, or
+    None."""
     for label, _, fit in law_fits(list(rbc_runs.values())):
         if label == "I >= 1e-3":
             laws = fitted_laws(fit)
             if "mu_a" in laws and "mu_b" in laws:
-                return laws["mu_a"][0], laws["mu_b"][0]
+                return laws["mu_a"][0], laws["mu_b"][0], laws["mu_qs"][0]
     return None
 
 
