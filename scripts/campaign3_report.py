@@ -499,7 +499,8 @@ def rbc_inertial_at(p1, refits):
     """I of the same-N RBC law at a stress ratio, best and 95% over the refits: f(mu, N)."""
     def at(mu, N):
         draws = [eq5_inverse(mu, same_n_law(q, p1, N)) for q in refits]
-        return eq5_inverse(mu, same_n_law(p1["params"], p1, N)), np.nanpercentile(draws, [2.5, 97.5])
+        law = same_n_law(p1["params"], p1, N)
+        return eq5_inverse(mu, law), np.nanpercentile(draws, [2.5, 97.5]), law[0]
     return at
 
 
@@ -622,7 +623,8 @@ def main():
             "The porosity of the same runs (the layer's, walls excluded), fitted the same way:", ""]
     out += part1_text(p8, matched_differences(p8))
     out += c_n_text(cn_rows, transient_rows, start_caveat(sbc, plan4c, runs4c))
-    out += [""] + part2c_text(plan2c, runs2c, list(runs2b.values()), rbc_inertial_at(p1, refits))
+    out += [""] + part2c_text(plan2c, runs2c, list(runs2b.values()), rbc_inertial_at(p1, refits),
+                              (PAPER_CN[0], SBC_EXPONENT))
     out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
     out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, f"{FIGURES}/tails_start")
