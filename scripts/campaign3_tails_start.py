@@ -131,11 +131,11 @@ def continuum_relaxation(thickness, mu, normal_stress, law):
     return -1 / np.polyfit(strain[late], np.log(deviation[late]), 1)[0], r.inertial_number
 
 
-def relaxation_text(H, series, law):
-    """The fitted relaxation against momentum diffusion's estimate."""
-    if len(series) < 2:
+def relaxation_text(H, series, relaxation, law):
+    """The fitted relaxation (relaxation_fit's answer, or None) against momentum diffusion's estimate."""
+    if relaxation is None:
         return []
-    I_inf, I_err, g_r, g_err, rms, points, _ = relaxation_fit(series)
+    I_inf, I_err, g_r, g_err, rms, points, _ = relaxation
     out = ["", f"Fitted over the {len(series)} starts at once (one steady I and one relaxation strain g_r, each start "
            "its own amplitude: I = I_inf + A_k exp(-(strain - 12) / g_r), means of 4 strains from strain 12 on, "
            f"{points} points): I_inf = {I_inf:.4f} +- {I_err:.4f}, g_r = {g_r:.0f} +- {g_err:.0f} strains (rms "
@@ -187,15 +187,16 @@ def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
             out += ["", f"H = {H}: not run yet."]
             continue
         series, windows_of, text = inertia_table(plan, group, slope, n_rbc)
-        out += ["", f"#### H = {H}"] + text + relaxation_text(H, series, law)
-        if len(series) >= 2:
-            fitted[H] = relaxation_fit(series)[2:4]
+        relaxation = relaxation_fit(series) if len(series) >= 2 else None
+        out += ["", f"#### H = {H}"] + text + relaxation_text(H, series, relaxation, law)
+        if relaxation:
+            fitted[H] = relaxation[2:4]
         out += first_pass_text(plan, [i for i, q in enumerate(plan) if q["layer.thickness"] == H], directory)
         structure = {i: read_structure(f"{directory}/structure_scene{i}.csv") for i in group
                      if os.path.exists(f"{directory}/structure_scene{i}.csv")}
         if structure:
             out += structure_table(plan, structure, windows_of)
-        figure_part4c(plan, series, structure, f"{figure_stem}_H{H}.png", H)
+        figure_part4c(plan, series, structure, relaxation, f"{figure_stem}_H{H}.png", H)
     if len(fitted) >= 2:
         (H1, (g1, e1)), (H2, (g2, e2)) = sorted(fitted.items(), reverse=True)[:2]
         ratio = g1 / g2
@@ -334,13 +335,12 @@ def convergence_text(plan, windows_of):
             f"in the last 12 strains: {verdict} ({moves})."]
 
 
-def figure_part4c(plan, series, structure, path, thickness):
+def figure_part4c(plan, series, structure, relaxation, path, thickness):
     """(a) I of the layer (top wall, solid) and of its middle half (dashed), (b) the middle half's
     porosity, (c) the hexatic order, (d) the size ratio at the walls, each against strain."""
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
     (ax_i, ax_phi), (ax_psi, ax_d) = axes
     colours = {}
-    relaxation = relaxation_fit(series) if len(series) >= 2 else None
     for i, d in sorted(series.items()):
         label = f"start I = {plan[i]['run.initial_inertial_number']:g}"
         line, = ax_i.plot(*block_means(d["strain"], d["inertial"]), "o-", ms=3, label=label + ", layer (top wall)")
