@@ -66,8 +66,8 @@ def frame_row(position, radius, species, length):
     np.add.at(contacts, pairs[touching, 0], 1)
     np.add.at(contacts, pairs[touching, 1], 1)
     normal = d[touching] / dist[touching, None]
-    both_free = free[pairs[touching, 0]] | free[pairs[touching, 1]]
-    fabric = np.einsum("ki,kj->ij", normal[both_free], normal[both_free]) / max(both_free.sum(), 1)
+    with_free = free[pairs[touching, 0]] | free[pairs[touching, 1]]  # a free grain in the contact
+    fabric = np.einsum("ki,kj->ij", normal[with_free], normal[with_free]) / max(with_free.sum(), 1)
     eig = np.linalg.eigvalsh(fabric)
     anisotropy = 2.0 * (eig[1] - eig[0])
 
