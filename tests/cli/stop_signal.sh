@@ -8,9 +8,11 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 export GOUGE_CACHE_DIR="$dir/cache"
 fail() { echo "FAIL: $*"; exit 1; }
-# I = 1e-3 on a 12 x 10 layer: 0.6 strain is ~8e5 steps (~6 s here), checkpoints only at the end;
-# the signal comes 1 s in (a signal while the sample loads stops the run at its first steps).
-printf '[layer]\nlength = 12\nthickness = 10\n[loading]\ninertial_number = 1e-3\n[run]\nstrain = 0.6\ncheckpoint_every = 10\n' > "$dir/s.toml"
+# I = 1e-3 on a 12 x 10 layer: 2.4 strains is ~3.2e6 steps of ~120 grains (several seconds even
+# for an engine at 1e8 particle-steps/s: 0.6 strain once ended inside the 1.5 s below), checkpoints
+# only at the end; the signal comes 1 s in (a signal while the sample loads stops the run at its
+# first steps).
+printf '[layer]\nlength = 12\nthickness = 10\n[loading]\ninertial_number = 1e-3\n[run]\nstrain = 2.4\ncheckpoint_every = 10\n' > "$dir/s.toml"
 "$gouge" dem "$dir/s.toml" -o "$dir/whole.h5" --quiet > /dev/null 2>&1 || fail "unbroken run"  # prepares the sample
 "$gouge" dem "$dir/s.toml" -o "$dir/part.h5" --quiet > /dev/null 2> "$dir/err" &
 pid=$!
@@ -33,7 +35,9 @@ assert a['summary'].attrs['steps'] == b['summary'].attrs['steps']
 printf 'scene = "s.toml"\nengine = "dem"\noutput = "sw"\nprocesses = 1\n[grid]\n"run.seed" = [1]\n' > "$dir/sw.toml"
 "$gouge" sweep "$dir/sw.toml" --quiet > /dev/null 2> "$dir/sweep_err" &
 pid=$!
-sleep 1.5
+# The signal goes 1 s after the sweep's run has started (its child process exists).
+for _ in $(seq 100); do pgrep -P "$pid" > /dev/null && break; sleep 0.05; done
+sleep 1
 kill -TERM "$pid"
 wait "$pid"
 rc=$?
