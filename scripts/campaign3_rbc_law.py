@@ -151,8 +151,9 @@ def figure(runs5a, runs5b, fits, path):
     plt.close(fig)
 
 
-def part5_text(plan5a, runs5a, plan5b, runs5b, figure_path):
-    fits = law_fits(runs5a.values())
+def part5_text(plan5a, runs5a, plan5b, runs5b, figure_path, fits=None):
+    """`fits`: law_fits(runs5a.values()) when the caller has them already."""
+    fits = law_fits(runs5a.values()) if fits is None else fits
     figure(runs5a, runs5b, fits, figure_path)
     lines = [f"### Part 5, the RBC law re-measured (N = 1e-3; figure {figure_path})", "",
              "Part 5a (L = 48) and 5b (L = 96), each run on until steady by the steady-state test or its strain cap; "

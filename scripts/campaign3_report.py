@@ -27,7 +27,7 @@ import numpy as np  # noqa: E402
 import h5py  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from campaign3_rbc_law import part5_text, run_gouge_fit  # noqa: E402
+from campaign3_rbc_law import law_fits, part5_text, run_gouge_fit  # noqa: E402
 from campaign3_bracket import part2c_text  # noqa: E402
 from campaign3_tails_start import part4c_text, start_dependence  # noqa: E402
 from doc_section import replace_section  # noqa: E402
@@ -627,8 +627,9 @@ def main():
                               (PAPER_CN[0], SBC_EXPONENT))
     out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
-    out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, f"{FIGURES}/tails_start")
-    out += [""] + part5_text(plan5a, runs5a, plan5b, runs5b, f"{FIGURES}/rbc_law.png")
+    fits5a = law_fits(runs5a.values())  # Eq. 5 and 8 over part 5a, for parts 4c and 5
+    out += [""] + part4c_text(plan4c, runs4c, PART4C, runs5a, fits5a, f"{FIGURES}/tails_start")
+    out += [""] + part5_text(plan5a, runs5a, plan5b, runs5b, f"{FIGURES}/rbc_law.png", fits5a)
     out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
             "|---|---|---|---|"]

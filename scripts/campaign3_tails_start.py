@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from scipy.optimize import least_squares
 
-from campaign3_rbc_law import fitted_laws, law_fits
+from campaign3_rbc_law import fitted_laws
 
 FINISHED = ("steady", "transient", "stopped")
 WINDOW = 12.0  # strains per window, as part 4's drift figures
@@ -155,10 +155,10 @@ def relaxation_text(H, series, relaxation, law):
     return out
 
 
-def rbc_law_slope_parameters(rbc_runs):
+def rbc_law_slope_parameters(rbc_fits):
     """(a, b, mu_qs) of Eq. 5 fitted by `gouge fit` over part 5a's steady L = 48 runs at I >= 1e-3, or
     None."""
-    for label, _, fit in law_fits(list(rbc_runs.values())):
+    for label, _, fit in rbc_fits:
         if label == "I >= 1e-3":
             laws = fitted_laws(fit)
             if "mu_a" in laws and "mu_b" in laws:
@@ -166,7 +166,7 @@ def rbc_law_slope_parameters(rbc_runs):
     return None
 
 
-def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
+def part4c_text(plan, runs, directory, rbc_runs, rbc_fits, figure_stem):
     """Part 4c's section: per thickness, I and the middle half's porosity from each start, the
     grain structure, and a figure `figure_stem`_H<thickness>.png."""
     done = {i: r for i, r in runs.items() if r["state"] in FINISHED}
@@ -179,7 +179,7 @@ def part4c_text(plan, runs, directory, rbc_runs, figure_stem):
            + f"; {len(done)} of {len(plan)} runs finished. Scene 0 is part 4's run itself: its series, snapshots "
            "and profiles are part 4's bit for bit (a check: trajectory frames change nothing)."]
     slope, n_rbc = rbc_slope(rbc_runs)
-    law = rbc_law_slope_parameters(rbc_runs)
+    law = rbc_law_slope_parameters(rbc_fits)
     fitted = {}
     for H in thicknesses:
         group = {i: r for i, r in done.items() if plan[i]["layer.thickness"] == H}
