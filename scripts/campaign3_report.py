@@ -35,10 +35,12 @@ from sbc_campaign import PAPER_CN, PAPER_EQ5, fit_c_n, load, planned, scene_numb
 
 FIGURES = "docs/figures/campaign3"
 PART1 = "data/campaign3/rbc_equal_N"
+PART1B = "data/campaign3/rbc_equal_N_more"  # more seeds at N = 1e-5, I = 0.04; joins part 1
 PART2 = "data/campaign3/sbc_small_N"
 PART2B = "data/campaign3/sbc_high_N"
 PART2_REST = "data/campaign3/sbc_small_N_rest"
 PART2C = "data/campaign3/sbc_bracket"
+PART2C_LOW = "data/campaign3/sbc_bracket_low_mu"  # part 2c at mu = 0.29, N = 1e-5
 PART3 = "data/campaign3/yield_H96"
 PART3B = "data/campaign3/yield_H96_fast"
 PART4 = "data/campaign3/tails"  # its sweep file: tails_flowing.toml
@@ -159,6 +161,18 @@ def part1(runs, plan, key="mu"):
                 finished=sum(finished(r) for r in runs.values()))
 
 
+def weighted_mean(runs, key):
+    """Inverse-variance mean of `key` over runs and its standard error (runs of unequal length)."""
+    w = np.array([1 / r[key + "_sigma"] ** 2 for r in runs])
+    return float(np.sum(w * [r[key] for r in runs]) / np.sum(w)), float(1 / math.sqrt(np.sum(w)))
+
+
+def seeds_per_group(p1):
+    """How many runs stand in each (N, I) group, as text: "2 seeds" or "2-6 seeds"."""
+    counts = sorted({len(g) for g in p1["groups"].values()})
+    return f"{counts[0]} seeds" if len(counts) == 1 else f"{counts[0]}-{counts[-1]} seeds"
+
+
 def matched_differences(p1):
     """q(N, I) - q(reference N, I) at the designed I, from the group means (model-free)."""
     key = p1["key"]
@@ -167,14 +181,12 @@ def matched_differences(p1):
         ref = p1["groups"].get((REFERENCE_N, I_nominal), [])
         if not ref:
             continue
-        ref_mean = np.mean([r[key] for r in ref])
-        ref_se = math.sqrt(sum(r[key + "_sigma"] ** 2 for r in ref)) / len(ref)
+        ref_mean, ref_se = weighted_mean(ref, key)
         for N in p1["Ns"][1:]:
             g = p1["groups"].get((N, I_nominal), [])
             if not g:
                 continue
-            mean = np.mean([r[key] for r in g])
-            se = math.sqrt(sum(r[key + "_sigma"] ** 2 for r in g)) / len(g)
+            mean, se = weighted_mean(g, key)
             rows.append((I_nominal, N, mean - ref_mean, Z95 * math.hypot(se, ref_se), len(g), len(ref)))
     return rows
 
@@ -467,7 +479,7 @@ def part1_text(p1, diffs):
     p, h = p1["params"], p1["half"]
     q = p1["key"]  # mu (Eq. 5) or phi (Eq. 8)
     out = [f"{len(p1['steady'])} steady runs of {p1['planned']} planned ({p1['finished']} finished), "
-           f"{len(p1['groups'])} (N, I) groups of 2 seeds; replicate scatter beyond the runs' own errors: "
+           f"{len(p1['groups'])} (N, I) groups of {seeds_per_group(p1)}; replicate scatter beyond the runs' own errors: "
            f"{p1['scatter']:.4f} in {q} ({p1['scatter_dof']} degrees of freedom).", "",
            f"Joint fit {q} = {q}_qs + delta_N + a I^b over all {len(p1['steady'])} runs (delta = 0 at N = "
            f"{REFERENCE_N:g}; chi2/dof = {p1['chi2'] / p1['dof']:.2f}, {p1['dof']} dof): {q}_qs = {p[0]:.4f} ± {h[0]:.4f}, "
@@ -488,10 +500,10 @@ def part1_text(p1, diffs):
             e = Z95 * math.sqrt(p1["cov"][k, k] + p1["cov"][k2, k2] - 2 * p1["cov"][k, k2])
             verdict = "differs from 0" if abs(d) > e else "consistent with 0"
             out.append(f"| {N:g} against {second:g} | {d:+.5f} | [{d - e:+.5f}, {d + e:+.5f}] | {verdict} |")
-    out += ["", "Model-free, the same: group means at matched I (2 seeds each):", "",
-            f"| I | N | {q}(N) - {q}(1e-3) | 95% interval |", "|---|---|---|---|"]
-    for I_nominal, N, d, e, _, _ in diffs:
-        out.append(f"| {I_nominal:g} | {N:g} | {d:+.5f} | [{d - e:+.5f}, {d + e:+.5f}] |")
+    out += ["", "Model-free, the same: group means at matched I (inverse-variance weighted; runs in each group beside):",
+            "", f"| I | N | {q}(N) - {q}(1e-3) | 95% interval | runs (N, 1e-3) |", "|---|---|---|---|---|"]
+    for I_nominal, N, d, e, n, n_ref in diffs:
+        out.append(f"| {I_nominal:g} | {N:g} | {d:+.5f} | [{d - e:+.5f}, {d + e:+.5f}] | {n}, {n_ref} |")
     return out
 
 
@@ -586,6 +598,9 @@ def fig4_text(h96, h48, runs3, plan3b, runs3b):
 def main():
     os.makedirs(FIGURES, exist_ok=True)
     plan1, runs1 = load_part(PART1)
+    plan1b, runs1b = load_part(PART1B)
+    # Part 1b's runs are more seeds of part 1's scenes: one joint fit over both.
+    runs1_all = {**{("1", k): r for k, r in runs1.items()}, **{("1b", k): r for k, r in runs1b.items()}}
     plan2, runs2 = load_part(PART2)
     plan2b, runs2b = load_part(PART2B)
     plan2r, runs2r = load_part(PART2_REST)
@@ -594,12 +609,16 @@ def main():
     plan4, runs4 = load_part(PART4, "data/campaign3/tails_flowing.toml")
     plan4c, runs4c = load_part(PART4C)
     plan2c, runs2c = load_part(PART2C)
+    plan2c_low, runs2c_low = load_part(PART2C_LOW)
+    # One part 2c in the text: the second sweep's scenes numbered after the first's.
+    plan2c_all = plan2c + plan2c_low
+    runs2c_all = {**runs2c, **{len(plan2c) + k: r for k, r in runs2c_low.items()}}
     plan5a, runs5a = load_part(PART5A)
     plan5b, runs5b = load_part(PART5B)
-    p1 = part1(runs1, plan1)
+    p1 = part1(runs1_all, plan1 + plan1b)
     diffs = matched_differences(p1)
     figure_law(p1, PAPER_EQ5, "Eq. 5", "mu (RBC, measured)", "eq5_equal_N.png")
-    p8 = part1(runs1, plan1, "phi")
+    p8 = part1(runs1_all, plan1 + plan1b, "phi")
     figure_law(p8, PAPER_EQ8, "Eq. 8", "porosity (RBC, measured)", "eq8_equal_N.png")
     sbc = sbc_points()
     refits = rbc_refits(p1)
@@ -623,8 +642,8 @@ def main():
             "The porosity of the same runs (the layer's, walls excluded), fitted the same way:", ""]
     out += part1_text(p8, matched_differences(p8))
     out += c_n_text(cn_rows, transient_rows, start_caveat(sbc, plan4c, runs4c))
-    out += [""] + part2c_text(plan2c, runs2c, list(runs2b.values()), rbc_inertial_at(p1, refits),
-                              (PAPER_CN[0], SBC_EXPONENT))
+    out += [""] + part2c_text(plan2c_all, runs2c_all, list(runs2.values()) + list(runs2b.values()), rbc_inertial_at(p1, refits),
+                              (PAPER_CN[0], SBC_EXPONENT), f"{FIGURES}/sbc_bracket.png")
     out += fig4_text(h96, h48, runs3, plan3b, runs3b)
     out += [""] + part4_text(plan4, runs4)
     fits5a = law_fits(runs5a.values())  # Eq. 5 and 8 over part 5a, for parts 4c and 5
@@ -633,9 +652,10 @@ def main():
     out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
             "|---|---|---|---|"]
-    for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("2. SBC at small N", plan2, runs2),
+    for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("1b. more seeds at N = 1e-5, I = 0.04", plan1b, runs1b),
+                             ("2. SBC at small N", plan2, runs2),
                              ("2, from rest", plan2r, runs2r), ("2b. SBC at the larger N", plan2b, runs2b),
-                             ("2c. SBC from below and above the RBC runs' I", plan2c, runs2c),
+                             ("2c. SBC from below and above the RBC runs' I", plan2c_all, runs2c_all),
                              ("3. Fig. 4 at H = 96", plan3, runs3), ("3b. Fig. 4 from a flowing start", plan3b, runs3b),
                              ("4. tails at H = 192 and 96, started flowing", plan4, runs4),
                              ("4c. the slow speed-up from three starts", plan4c, runs4c),
@@ -647,10 +667,14 @@ def main():
 
     write_run_report([
         ("Part 1, RBC at equal N", plan1, runs1, ["loading.normal_stress", "loading.inertial_number", "run.seed"]),
+        ("Part 1b, more seeds at N = 1e-5, I = 0.04", plan1b, runs1b,
+         ["loading.normal_stress", "loading.inertial_number", "run.seed"]),
         ("Part 2, SBC at small N", plan2, runs2, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
         ("Part 2, from rest", plan2r, runs2r, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
         ("Part 2b, SBC at the larger N", plan2b, runs2b, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
         ("Part 2c, SBC from below and above the RBC runs' I", plan2c, runs2c,
+         ["loading.normal_stress", "loading.stress_ratio", "run.initial_inertial_number"]),
+        ("Part 2c at mu = 0.29 (sbc_bracket_low_mu)", plan2c_low, runs2c_low,
          ["loading.normal_stress", "loading.stress_ratio", "run.initial_inertial_number"]),
         ("Part 3, Fig. 4 at H = 96 from rest", plan3, runs3, ["loading.stress_ratio", "run.seed"]),
         ("Part 3b, Fig. 4 from I = 1e-2", plan3b, runs3b, ["loading.stress_ratio", "run.seed"]),

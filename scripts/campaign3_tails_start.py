@@ -79,11 +79,14 @@ def start_dependence(plan, runs, thickness):
     return (max(values) - min(values)) / np.mean(values), float(np.mean(values)), len(last), min(e for _, e in last)
 
 
-def relaxation_fit(series, start=12.0, width=4.0):
+def relaxation_fit(series, start=12.0, width=4.0, shared_rate=True):
     """One steady I and one relaxation strain for every start: I(g) = I_inf + A_k exp(-(g - start) /
     g_r) fitted by least squares to each run's means over `width` strains from `start` on.
-    (I_inf, its error, g_r, its error, rms residual, points); errors from the Jacobian, scaled by
-    the residual variance (the block means are correlated: a rough guide)."""
+    (I_inf, its error, g_r, its error, rms residual, points, amplitudes by start); errors from the
+    Jacobian, scaled by the residual variance (the block means are correlated: a rough guide).
+    With shared_rate False each start has its own g_k (g_r and its error are then dicts by start):
+    momentum diffusion's g_r grows with I (momentum_diffusion_strain), so a start above the steady
+    I relaxes more slowly than one below it."""
     data = []
     for d in series.values():
         edges = np.arange(start, d["strain"][-1] + 1e-9, width)
@@ -91,15 +94,21 @@ def relaxation_fit(series, start=12.0, width=4.0):
         data.append((centre, np.array([np.mean(d["inertial"][(d["strain"] >= a) & (d["strain"] < b)])
                                        for a, b in zip(edges[:-1], edges[1:])])))
     guess = float(np.mean([y[-1] for _, y in data]))
+    rates = 1 if shared_rate else len(data)
 
     def residual(p):
-        return np.concatenate([p[0] + p[2 + k] * np.exp(-(x - start) / p[1]) - y for k, (x, y) in enumerate(data)])
+        return np.concatenate([p[0] + p[1 + rates + k] * np.exp(-(x - start) / p[1 + (0 if shared_rate else k)]) - y
+                               for k, (x, y) in enumerate(data)])
 
-    fit = least_squares(residual, [guess, 50.0] + [y[0] - guess for _, y in data])
+    fit = least_squares(residual, [guess] + [50.0] * rates + [y[0] - guess for _, y in data])
     dof = len(fit.fun) - len(fit.x)
-    cov = np.linalg.inv(fit.jac.T @ fit.jac) * np.sum(fit.fun**2) / dof
-    return (fit.x[0], np.sqrt(cov[0, 0]), fit.x[1], np.sqrt(cov[1, 1]), float(np.sqrt(np.mean(fit.fun**2))),
-            len(fit.fun), dict(zip(series, fit.x[2:])))
+    err = np.sqrt(np.diag(np.linalg.inv(fit.jac.T @ fit.jac) * np.sum(fit.fun**2) / dof))
+    if shared_rate:
+        g_r, g_err = fit.x[1], err[1]
+    else:
+        g_r, g_err = dict(zip(series, fit.x[1:1 + rates])), dict(zip(series, err[1:1 + rates]))
+    return (fit.x[0], err[0], g_r, g_err, float(np.sqrt(np.mean(fit.fun**2))), len(fit.fun),
+            dict(zip(series, fit.x[1 + rates:])))
 
 
 def momentum_diffusion_strain(thickness, inertial, porosity, a, b):
@@ -131,8 +140,21 @@ def continuum_relaxation(thickness, mu, normal_stress, law):
     return -1 / np.polyfit(strain[late], np.log(deviation[late]), 1)[0], r.inertial_number
 
 
-def relaxation_text(H, series, relaxation, law):
-    """The fitted relaxation (relaxation_fit's answer, or None) against momentum diffusion's estimate."""
+def per_start_text(series, starts, shared_I_inf):
+    """The same fit with a relaxation strain per start (relaxation_fit with shared_rate False):
+    a sentence, with each start named by its I (`starts`: scene -> start I), set against the
+    shared-rate fit's I_inf."""
+    I_inf, I_err, g_k, g_err, rms, points, _ = relaxation_fit(series, shared_rate=False)
+    rates = ", ".join(f"{g_k[i]:.0f} +- {g_err[i]:.0f} from I = {starts[i]:g}" for i in sorted(series))
+    return (f" With a relaxation strain per start instead (momentum diffusion's g_r grows with I, so the starts need "
+            f"not share one): I_inf = {I_inf:.4f} +- {I_err:.4f}, g_k = {rates} (rms residual {rms:.4f}); the two "
+            f"forms' I_inf differ by {abs(I_inf - shared_I_inf):.4f}: an extrapolation's form is part of "
+            "its answer.")
+
+
+def relaxation_text(H, series, relaxation, law, starts=None):
+    """The fitted relaxation (relaxation_fit's answer, or None) against momentum diffusion's
+    estimate; with `starts` (scene -> start I), the fit with a relaxation strain per start beside it."""
     if relaxation is None:
         return []
     I_inf, I_err, g_r, g_err, rms, points, _ = relaxation
@@ -140,6 +162,8 @@ def relaxation_text(H, series, relaxation, law):
            "its own amplitude: I = I_inf + A_k exp(-(strain - 12) / g_r), means of 4 strains from strain 12 on, "
            f"{points} points): I_inf = {I_inf:.4f} +- {I_err:.4f}, g_r = {g_r:.0f} +- {g_err:.0f} strains (rms "
            f"residual {rms:.4f} in I; errors from the fit's Jacobian, a rough guide: the means are correlated)."]
+    if starts is not None:
+        out[-1] += per_start_text(series, starts, I_inf)
     if law is not None:
         phi = float(np.mean([d["phi_middle"][d["snap_strain"] >= d["strain"][-1] - 12].mean() for d in series.values()]))
         predicted, slope = momentum_diffusion_strain(H, I_inf, phi, law[0], law[1])
@@ -188,7 +212,8 @@ def part4c_text(plan, runs, directory, rbc_runs, rbc_fits, figure_stem):
             continue
         series, windows_of, text = inertia_table(plan, group, slope, n_rbc)
         relaxation = relaxation_fit(series) if len(series) >= 2 else None
-        out += ["", f"#### H = {H}"] + text + relaxation_text(H, series, relaxation, law)
+        starts = {i: plan[i]["run.initial_inertial_number"] for i in series}
+        out += ["", f"#### H = {H}"] + text + relaxation_text(H, series, relaxation, law, starts)
         if relaxation:
             fitted[H] = relaxation[2:4]
         out += first_pass_text(plan, [i for i, q in enumerate(plan) if q["layer.thickness"] == H], directory)
