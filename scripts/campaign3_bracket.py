@@ -92,6 +92,38 @@ def extrapolation(series, best, lo, hi, shared_rate):
                               f"[{ratio - half:+.3f}, {ratio + half:+.3f}]")
 
 
+def truncated(d, end):
+    """A run's series up to strain `end`."""
+    keep = d["strain"] < end
+    return dict(d, strain=d["strain"][keep], inertial=d["inertial"][keep])
+
+
+def forecast_text(series_at, plan, horizon=144.0):
+    """Where a scene's runs went past `horizon` strains: each form fitted up to the horizon only,
+    its forecast of each run's mean I over the run's last 12 strains against what the run did."""
+    rows = []
+    for key, series in sorted(series_at.items()):
+        if len(series) < 2 or min(d["strain"][-1] for d in series.values()) < horizon + 24:
+            continue
+        early = {i: truncated(d, horizon) for i, d in series.items()}
+        fits = [relaxation_fit(early, shared_rate=shared) for _, shared in FORMS]
+        for i, d in sorted(series.items()):
+            end = float(d["strain"][-1])
+            measured, err = window_mean(d["strain"], d["inertial"], end - 12, end)
+            g = np.linspace(end - 12, end, 50)
+            forecasts = [np.mean(f[0] + f[6][i] * np.exp(-(g - 12) / (f[2] if shared else f[2][i])))
+                         for f, (_, shared) in zip(fits, FORMS)]
+            rows.append(f"| {key[0]:g} | {key[1]:g} | {plan[i]['run.initial_inertial_number']:g} | {end:.0f} | "
+                        f"{measured:.4f} +- {err:.4f} | " + " | ".join(
+                            f"{x:.4f} ({100 * (x / measured - 1):+.1f}%)" for x in forecasts) + " |")
+    if not rows:
+        return []
+    return ["", f"The forms tested: where a scene's runs went on past {horizon:.0f} strains, each form fitted up to "
+            f"strain {horizon:.0f} only forecasts the runs' last 12 strains:", "",
+            "| N | mu | start I | run's end (strain) | I, last 12 (measured) | forecast, one g | forecast, a g_k per start |",
+            "|---|---|---|---|---|---|---|"] + rows
+
+
 def sign_of(low, high):
     """The sign of I_SBC / I_RBC - 1 an interval decides, in words."""
     if low > 0:
@@ -110,14 +142,17 @@ def part2c_text(plan, runs, part2b, rbc_inertial, paper, figure=None):
     out = ["### Part 2c, c_N's sign bracketed against the start (data/campaign3/sbc_bracket, sbc_bracket_low_mu"
            + (f"; figure {figure}" if figure else "") + ")", "",
            "SBC (H = 96, L = 48, seed 1) started below and above the same-N RBC runs' I, each run the "
-           f"whole 144 strains; {len(done)} of {len(plan)} finished. Where the two starts approach each other from "
-           "both sides, the steady I lies between their last values.", ""]
+           f"whole 144 strains or more (its sweep file's run.strain); {len(done)} of {len(plan)} finished. Where the two starts approach each other from "
+           "both sides, the steady I lies between their last values (if it is one and the approach is monotone). "
+           "Where Eq. 6's I, with the RBC law's whole interval, lies outside the bracket, the runs reject Eq. 6 there "
+           "without any fitted form of the approach.", ""]
     if not done:
         return out
     rows, ends, series_at = start_table(plan, done)
     out += rows
     out += ["", "| N | mu | bracket (last 12 strains) | same-N RBC law's I [95%] | parts 2, 2b (started at the RBC runs' I) | "
-            "verdict of the bracket | Eq. 6 with the paper's c_N |", "|---|---|---|---|---|---|---|"]
+            "verdict of the bracket | Eq. 6 with the paper's c_N: ratio; I_RBC (1 + ratio) [95%] | Eq. 6 against the "
+            "bracket |", "|---|---|---|---|---|---|---|---|"]
     extrapolated, panels = [], []
     for (N, mu), runs_at in sorted(ends.items()):
         best, (lo, hi), mu_qs = rbc_inertial(mu, N)
@@ -127,11 +162,15 @@ def part2c_text(plan, runs, part2b, rbc_inertial, paper, figure=None):
                         if earlier else "none")
         if len(runs_at) < 2:
             out.append(f"| {N:g} | {mu:g} | one start finished | {best:.4f} [{lo:.4f}, {hi:.4f}] | {earlier_text} | "
-                       f"not bracketed yet | {paper_ratio:+.3f} |")
+                       f"not bracketed yet | {paper_ratio:+.3f} | |")
             continue
         lower, upper, verdict = bracket_verdict(runs_at, lo, hi, best)
+        paper_lo, paper_hi = lo * (1 + paper_ratio), hi * (1 + paper_ratio)
+        against = ("above the bracket" if paper_lo > upper else "below the bracket" if paper_hi < lower
+                   else "overlaps the bracket")
         out.append(f"| {N:g} | {mu:g} | [{lower:.4f}, {upper:.4f}] | {best:.4f} [{lo:.4f}, {hi:.4f}] | {earlier_text} | "
-                   f"{verdict} | {paper_ratio:+.3f} |")
+                   f"{verdict} | {paper_ratio:+.3f}; {best * (1 + paper_ratio):.4f} [{paper_lo:.4f}, {paper_hi:.4f}] | "
+                   f"{against} |")
         forms = [extrapolation(series_at[(N, mu)], best, lo, hi, shared) for _, shared in FORMS]
         extrapolated.append(((N, mu), forms, paper_ratio))
         panels.append(((N, mu), series_at[(N, mu)], {i: plan[i]["run.initial_inertial_number"] for i in series_at[(N, mu)]},
@@ -140,7 +179,7 @@ def part2c_text(plan, runs, part2b, rbc_inertial, paper, figure=None):
         figure_part2c(panels, figure)
     if extrapolated:
         out += [""] + extrapolation_text(extrapolated)
-    return out
+    return out + forecast_text(series_at, plan, 96.0) + forecast_text(series_at, plan, 144.0)
 
 
 def extrapolation_text(extrapolated):
