@@ -35,7 +35,7 @@ from sbc_campaign import PAPER_CN, PAPER_EQ5, fit_c_n, load, planned, scene_numb
 
 FIGURES = "docs/figures/campaign3"
 PART1 = "data/campaign3/rbc_equal_N"
-PART1B = "data/campaign3/rbc_equal_N_more"  # more seeds at N = 1e-5, I = 0.04; joins part 1
+PART1B = "data/campaign3/rbc_equal_N_more"  # more seeds at N = 1e-5, I = 0.04 and 0.02; joins part 1
 PART2 = "data/campaign3/sbc_small_N"
 PART2B = "data/campaign3/sbc_high_N"
 PART2_REST = "data/campaign3/sbc_small_N_rest"
@@ -652,7 +652,7 @@ def main():
     out += ["", "### Cost and what still runs", "",
             "| part | runs finished / planned | CPU hours, finished runs | CPU hours so far, unfinished runs |",
             "|---|---|---|---|"]
-    for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("1b. more seeds at N = 1e-5, I = 0.04", plan1b, runs1b),
+    for name, plan, runs in (("1. RBC at equal N", plan1, runs1), ("1b. more seeds at N = 1e-5, I = 0.04 and 0.02", plan1b, runs1b),
                              ("2. SBC at small N", plan2, runs2),
                              ("2, from rest", plan2r, runs2r), ("2b. SBC at the larger N", plan2b, runs2b),
                              ("2c. SBC from below and above the RBC runs' I", plan2c_all, runs2c_all),
@@ -667,7 +667,7 @@ def main():
 
     write_run_report([
         ("Part 1, RBC at equal N", plan1, runs1, ["loading.normal_stress", "loading.inertial_number", "run.seed"]),
-        ("Part 1b, more seeds at N = 1e-5, I = 0.04", plan1b, runs1b,
+        ("Part 1b, more seeds at N = 1e-5, I = 0.04 and 0.02", plan1b, runs1b,
          ["loading.normal_stress", "loading.inertial_number", "run.seed"]),
         ("Part 2, SBC at small N", plan2, runs2, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
         ("Part 2, from rest", plan2r, runs2r, ["loading.normal_stress", "loading.stress_ratio", "run.seed"]),
