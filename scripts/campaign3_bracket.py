@@ -45,7 +45,7 @@ def figure_part2c(panels, path):
     plt.close(fig)
 
 
-FORMS = (("one g_r", True), ("a g_r per start", False))  # relaxation_fit's two forms (shared_rate)
+FORMS = (True, False)  # relaxation_fit's two forms: shared_rate (one g) and a g_k per start
 
 
 def start_table(plan, done):
@@ -79,15 +79,16 @@ def bracket_verdict(runs_at, lo, hi, best):
     return lower, upper, "not decided: the RBC law's interval overlaps the bracket"
 
 
-def extrapolation(series, best, lo, hi, shared_rate):
+def extrapolation(series, starts, best, lo, hi, shared_rate):
     """relaxation_fit of one form and its I_inf / I_RBC - 1 with a 95% interval (the RBC law's 95%
-    and I_inf's 2 errors, combined as independent): (fit, ratio, half-width, cell text)."""
+    and I_inf's 2 errors, combined as independent): (fit, ratio, half-width, cell text); the g_k
+    in the order of the starts (`starts`: scene -> start I)."""
     fit = relaxation_fit(series, shared_rate=shared_rate)
     I_inf, I_err, g_r, g_err, rms = fit[:5]
     half = (I_inf / best) * np.hypot(2 * I_err / I_inf, (hi - lo) / 2 / best)
     ratio = I_inf / best - 1
     rates = (f"{g_r:.0f} +- {g_err:.0f}" if shared_rate else
-             " / ".join(f"{g_r[i]:.0f} +- {g_err[i]:.0f}" for i in sorted(series)))
+             " / ".join(f"{g_r[i]:.0f} +- {g_err[i]:.0f}" for i in sorted(series, key=starts.get)))
     return fit, ratio, half, (f"{I_inf:.4f} +- {I_err:.4f}; {rates}; rms {rms:.5f} | {ratio:+.3f} "
                               f"[{ratio - half:+.3f}, {ratio + half:+.3f}]")
 
@@ -106,13 +107,13 @@ def forecast_text(series_at, plan, horizon=144.0):
         if len(series) < 2 or min(d["strain"][-1] for d in series.values()) < horizon + 24:
             continue
         early = {i: truncated(d, horizon) for i, d in series.items()}
-        fits = [relaxation_fit(early, shared_rate=shared) for _, shared in FORMS]
+        fits = [relaxation_fit(early, shared_rate=shared) for shared in FORMS]
         for i, d in sorted(series.items()):
             end = float(d["strain"][-1])
             measured, err = window_mean(d["strain"], d["inertial"], end - 12, end)
             g = np.linspace(end - 12, end, 50)
             forecasts = [np.mean(f[0] + f[6][i] * np.exp(-(g - 12) / (f[2] if shared else f[2][i])))
-                         for f, (_, shared) in zip(fits, FORMS)]
+                         for f, shared in zip(fits, FORMS)]
             rows.append(f"| {key[0]:g} | {key[1]:g} | {plan[i]['run.initial_inertial_number']:g} | {end:.0f} | "
                         f"{measured:.4f} +- {err:.4f} | " + " | ".join(
                             f"{x:.4f} ({100 * (x / measured - 1):+.1f}%)" for x in forecasts) + " |")
@@ -171,10 +172,10 @@ def part2c_text(plan, runs, part2b, rbc_inertial, paper, figure=None):
         out.append(f"| {N:g} | {mu:g} | [{lower:.4f}, {upper:.4f}] | {best:.4f} [{lo:.4f}, {hi:.4f}] | {earlier_text} | "
                    f"{verdict} | {paper_ratio:+.3f}; {best * (1 + paper_ratio):.4f} [{paper_lo:.4f}, {paper_hi:.4f}] | "
                    f"{against} |")
-        forms = [extrapolation(series_at[(N, mu)], best, lo, hi, shared) for _, shared in FORMS]
+        starts = {i: plan[i]["run.initial_inertial_number"] for i in series_at[(N, mu)]}
+        forms = [extrapolation(series_at[(N, mu)], starts, best, lo, hi, shared) for shared in FORMS]
         extrapolated.append(((N, mu), forms, paper_ratio))
-        panels.append(((N, mu), series_at[(N, mu)], {i: plan[i]["run.initial_inertial_number"] for i in series_at[(N, mu)]},
-                       [f[0] for f in forms], (best, lo, hi), paper_ratio))
+        panels.append(((N, mu), series_at[(N, mu)], starts, [f[0] for f in forms], (best, lo, hi), paper_ratio))
     if figure and panels:
         figure_part2c(panels, figure)
     if extrapolated:
