@@ -5,7 +5,8 @@ Eq. 6's form). Used by scripts/campaign3_report.py; every number from the commit
 import matplotlib.pyplot as plt
 import numpy as np
 
-from campaign3_tails_start import FINISHED, block_means, inertial_series, relaxation_fit, window_mean
+from campaign3_tails_start import (FINISHED, block_means, inertial_series, relaxation_curve, relaxation_fit,
+                                   window_mean)
 
 
 def figure_part2c(panels, path):
@@ -23,9 +24,9 @@ def figure_part2c(panels, path):
             ax.plot(*block_means(d["strain"], d["inertial"]), "o", ms=2.5, color=colour,
                     label=("lower" if k == 0 else "upper") + " start (means of 4 strains)")
             g = np.linspace(12, d["strain"][-1], 100)
-            ax.plot(g, shared[0] + shared[6][i] * np.exp(-(g - 12) / shared[2]), "-", lw=0.9, color=colour,
+            ax.plot(g, relaxation_curve(shared, i, g), "-", lw=0.9, color=colour,
                     label="fit, one g (solid)" if k == 0 else None)
-            ax.plot(g, per_start[0] + per_start[6][i] * np.exp(-(g - 12) / per_start[2][i]), "--", lw=0.9,
+            ax.plot(g, relaxation_curve(per_start, i, g), "--", lw=0.9,
                     color=colour, label="fit, a g_k per start (dashed)" if k == 0 else None)
         ax.axhspan(lo, hi, color="0.85", label="same-N RBC law's I (95%)")
         ax.axhline(best, color="0.4", lw=0.8)
@@ -112,8 +113,7 @@ def forecast_text(series_at, plan, horizon=144.0):
             end = float(d["strain"][-1])
             measured, err = window_mean(d["strain"], d["inertial"], end - 12, end)
             g = np.linspace(end - 12, end, 50)
-            forecasts = [np.mean(f[0] + f[6][i] * np.exp(-(g - 12) / (f[2] if shared else f[2][i])))
-                         for f, shared in zip(fits, FORMS)]
+            forecasts = [np.mean(relaxation_curve(f, i, g)) for f in fits]
             rows.append(f"| {key[0]:g} | {key[1]:g} | {plan[i]['run.initial_inertial_number']:g} | {end:.0f} | "
                         f"{measured:.4f} +- {err:.4f} | " + " | ".join(
                             f"{x:.4f} ({100 * (x / measured - 1):+.1f}%)" for x in forecasts) + " |")

@@ -111,6 +111,12 @@ def relaxation_fit(series, start=12.0, width=4.0, shared_rate=True):
             dict(zip(series, fit.x[1 + rates:])))
 
 
+def relaxation_curve(fit, scene, strain, start=12.0):
+    """The fitted I of one start (`scene`) at `strain`, for either form of relaxation_fit's answer."""
+    g_r = fit[2][scene] if isinstance(fit[2], dict) else fit[2]
+    return fit[0] + fit[6][scene] * np.exp(-(strain - start) / g_r)
+
+
 def momentum_diffusion_strain(thickness, inertial, porosity, a, b):
     """Shear strain over which a layer under constant shear stress relaxes to its steady flow, if
     only momentum diffusion with the local law sets it: the slowest mode of rho (1 - phi) dv/dt =
@@ -375,7 +381,7 @@ def figure_part4c(plan, series, structure, relaxation, path, thickness):
         ax_phi.plot(*block_means(d["snap_strain"], d["phi_middle"]), "o-", ms=3, color=colours[i], label=label)
         if relaxation:
             g = np.linspace(12, d["strain"][-1], 100)
-            ax_i.plot(g, relaxation[0] + relaxation[6][i] * np.exp(-(g - 12) / relaxation[2]), "k-", lw=0.8,
+            ax_i.plot(g, relaxation_curve(relaxation, i, g), "k-", lw=0.8,
                       label="fit: one I_inf, one g_r" if i == min(series) else None)
     for i, s in sorted(structure.items()):
         label = f"start I = {plan[i]['run.initial_inertial_number']:g}"
